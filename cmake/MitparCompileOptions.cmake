@@ -1,0 +1,33 @@
+# Compile options shared by all project code.
+#   mitpar_warnings      warnings as errors, for every project target
+#   mitpar_freestanding  the firmware rules: no exceptions, no RTTI (host and board alike)
+
+add_library(mitpar_warnings INTERFACE)
+target_compile_options(mitpar_warnings INTERFACE
+  $<$<COMPILE_LANGUAGE:C,CXX>:-Wall -Wextra -Wpedantic -Wshadow -Wcast-align -Wformat=2 -Werror>
+  $<$<COMPILE_LANGUAGE:CXX>:-Wnon-virtual-dtor -Woverloaded-virtual>)
+
+add_library(mitpar_freestanding INTERFACE)
+target_compile_options(mitpar_freestanding INTERFACE
+  $<$<COMPILE_LANGUAGE:CXX>:-fno-exceptions -fno-rtti -fno-threadsafe-statics>)
+target_link_libraries(mitpar_freestanding INTERFACE mitpar_warnings)
+
+if(MITPAR_SANITIZE AND NOT MITPAR_BOARD_BUILD)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# mitpar_firmware_library(NAME SOURCES...): a library of firmware code (learner/, hal/,
+# board/, firmware/). Built freestanding for both the board and the host.
+function(mitpar_firmware_library name)
+  add_library(${name} STATIC ${ARGN})
+  target_link_libraries(${name} PUBLIC mitpar_freestanding)
+  target_include_directories(${name} PUBLIC ${PROJECT_SOURCE_DIR})
+endfunction()
+
+# mitpar_host_library(NAME SOURCES...): a library of host-only code (tools, simulation).
+function(mitpar_host_library name)
+  add_library(${name} STATIC ${ARGN})
+  target_link_libraries(${name} PUBLIC mitpar_warnings)
+  target_include_directories(${name} PUBLIC ${PROJECT_SOURCE_DIR})
+endfunction()
