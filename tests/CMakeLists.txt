@@ -1,4 +1,10 @@
 # Test suites mirror the source tree: tests/<layer>/... tests <layer>/...
+if(MITPAR_BOARD_BUILD)
+  # Board-side pieces of the tests: images built only to be run by host tests.
+  add_subdirectory(firmware/boot_check)
+  return()
+endif()
+
 foreach(layer toolchain learner hal board firmware host_sim)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt)
     add_subdirectory(${layer})

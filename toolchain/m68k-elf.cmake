@@ -23,6 +23,7 @@ set(CMAKE_ASM_COMPILER ${MITPAR_M68K_PREFIX}/bin/m68k-elf-gcc)
 set(CMAKE_OBJCOPY ${MITPAR_M68K_PREFIX}/bin/m68k-elf-objcopy CACHE FILEPATH "")
 set(CMAKE_SIZE ${MITPAR_M68K_PREFIX}/bin/m68k-elf-size CACHE FILEPATH "")
 set(CMAKE_NM ${MITPAR_M68K_PREFIX}/bin/m68k-elf-nm CACHE FILEPATH "")
+set(CMAKE_READELF ${MITPAR_M68K_PREFIX}/bin/m68k-elf-readelf CACHE FILEPATH "")
 
 set(MITPAR_CPU_FLAGS "-mcpu=68020 -m68881")
 set(CMAKE_C_FLAGS_INIT "${MITPAR_CPU_FLAGS} -ffunction-sections -fdata-sections")

@@ -1,0 +1,23 @@
+#include "firmware/common/banner.hpp"
+
+#include <cinttypes>
+#include <cstdio>
+
+namespace mitpar::firmware {
+
+const char* version() {
+    return MITPAR_VERSION;
+}
+
+void print_banner(const char* image_name, const hal::BootInfo& boot) {
+    std::printf("MITPAR %s image %s on %s\n", image_name, version(), boot.board_name);
+    std::printf("68881: %s\n", boot.fpu_present ? "present" : "absent");
+    std::printf("memory layout:\n");
+    for (std::size_t i = 0; i < boot.region_count; ++i) {
+        const hal::MemoryRegion& region = boot.regions[i];
+        std::printf("  %-12s 0x%08" PRIX32 "-0x%08" PRIX32 " %7" PRIu32 " bytes\n", region.name,
+                    region.start, region.start + region.size - 1, region.size);
+    }
+}
+
+}  // namespace mitpar::firmware

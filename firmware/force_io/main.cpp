@@ -1,0 +1,12 @@
+// The force_io image. Until its services land it only proves the board start-up:
+// it prints its banner and returns to the monitor.
+#include <cstdio>
+
+#include "firmware/common/banner.hpp"
+#include "hal/boot_info.hpp"
+
+int firmware_main(const mitpar::hal::BootInfo& boot) {
+    mitpar::firmware::print_banner("force_io", boot);
+    std::printf("JR3 force sensing and digital I/O: nothing is read yet\n");
+    return 0;
+}

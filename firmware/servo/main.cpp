@@ -1,0 +1,12 @@
+// The servo image. Until its services land it only proves the board start-up:
+// it prints its banner and returns to the monitor.
+#include <cstdio>
+
+#include "firmware/common/banner.hpp"
+#include "hal/boot_info.hpp"
+
+int firmware_main(const mitpar::hal::BootInfo& boot) {
+    mitpar::firmware::print_banner("servo", boot);
+    std::printf("six-axis servo: nothing is driven yet\n");
+    return 0;
+}

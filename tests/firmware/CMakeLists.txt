@@ -1,0 +1,6 @@
+# The boot smoke test runs the images of the board build (./mitpar test builds it first).
+if(NOT MITPAR_M68K_BUILD_DIR)
+  set(MITPAR_M68K_BUILD_DIR ${PROJECT_SOURCE_DIR}/build/m68k)
+endif()
+mitpar_add_gtest(boot_smoke_test SOURCES boot_smoke_test.cpp LIBS mitpar_boot_harness mitpar_srec)
+target_compile_definitions(boot_smoke_test PRIVATE MITPAR_M68K_BUILD_DIR="${MITPAR_M68K_BUILD_DIR}")

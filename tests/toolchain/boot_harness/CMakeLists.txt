@@ -1,0 +1,1 @@
+mitpar_add_gtest(boot_harness_test SOURCES boot_harness_test.cpp LIBS mitpar_boot_harness)
