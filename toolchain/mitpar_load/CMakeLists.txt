@@ -1,1 +1,13 @@
-# placeholder until the loader lands
+# mitpar-load: the host side of the ROM monitor download (DESIGN.md §4).
+find_package(CLI11 CONFIG REQUIRED)
+find_package(tomlplusplus REQUIRED)
+
+mitpar_host_library(mitpar_load_core
+  serial_port.cpp
+  link.cpp
+  monitor_dialogue.cpp
+  download_session.cpp)
+target_link_libraries(mitpar_load_core PUBLIC mitpar_srec tomlplusplus::tomlplusplus)
+
+add_executable(mitpar-load main.cpp)
+target_link_libraries(mitpar-load PRIVATE mitpar_load_core CLI11::CLI11 mitpar_warnings)
