@@ -37,10 +37,10 @@ int main(int argc, char** argv) {
         ->check(CLI::IsMember({7u, 8u}))
         ->capture_default_str();
     app.add_option("--parity", serial.parity, "none|even|odd")
-        ->transform(CLI::CheckedTransformer(parities))
+        ->transform(CLI::CheckedTransformer(parities).description(""))
         ->default_str("none");
     app.add_option("--flow", serial.flow, "none|rts-cts|xon-xoff")
-        ->transform(CLI::CheckedTransformer(flows))
+        ->transform(CLI::CheckedTransformer(flows).description(""))
         ->default_str("none");
     app.add_option("--monitor", monitor_file,
                    "TOML monitor dialogue table (default: Motorola Bug LO/G; see "
