@@ -12,28 +12,22 @@ namespace mitpar::srec {
 
 namespace {
 
-RecordType data_type(AddressWidth width) {
-    switch (width) {
-        case AddressWidth::k16:
-            return RecordType::kData16;
-        case AddressWidth::k24:
-            return RecordType::kData24;
-        case AddressWidth::k32:
-            break;
-    }
-    return RecordType::kData32;
-}
+struct WidthTypes {
+    RecordType data;
+    RecordType entry;
+};
 
-RecordType entry_type(AddressWidth width) {
+// Data records and the termination record that goes with them.
+WidthTypes types_for(AddressWidth width) {
     switch (width) {
         case AddressWidth::k16:
-            return RecordType::kEntry16;
+            return {RecordType::kData16, RecordType::kEntry16};
         case AddressWidth::k24:
-            return RecordType::kEntry24;
+            return {RecordType::kData24, RecordType::kEntry24};
         case AddressWidth::k32:
             break;
     }
-    return RecordType::kEntry32;
+    return {RecordType::kData32, RecordType::kEntry32};
 }
 
 }  // namespace
@@ -49,7 +43,7 @@ AddressWidth smallest_width(const Image& image) {
 }
 
 std::string write_srec(const Image& image, const WriteOptions& options) {
-    const RecordType type = data_type(options.width);
+    const auto [type, entry_type] = types_for(options.width);
     if (options.bytes_per_record == 0 || options.bytes_per_record > max_data_bytes(type))
         throw std::invalid_argument(fmt::format("{} bytes per record: S{} holds 1 to {}",
                                                 options.bytes_per_record, static_cast<int>(type),
@@ -80,7 +74,7 @@ std::string write_srec(const Image& image, const WriteOptions& options) {
             emit({RecordType::kCount24, data_records, {}});
         // More records than S6 can count: the count is optional, so leave it out.
     }
-    emit({entry_type(options.width), image.entry().value_or(0), {}});
+    emit({entry_type, image.entry().value_or(0), {}});
     return out;
 }
 
