@@ -1,5 +1,7 @@
 # toolchain/: host-side image tools (the cross toolchain itself is toolchain/setup).
-if(MITPAR_BOARD_BUILD)
-  return()
+# The board build sees none of them.
+if(NOT MITPAR_BOARD_BUILD)
+  add_subdirectory(srec)
+  add_subdirectory(mitpar_load)
+  add_subdirectory(boot_harness)
 endif()
-add_subdirectory(boot_harness)

@@ -1,1 +1,3 @@
+add_subdirectory(srec)
+add_subdirectory(mitpar_load)
 add_subdirectory(boot_harness)
