@@ -36,9 +36,12 @@ using StateRanges = std::array<StateRange, kQuantityCount>;
 struct StateKey {
     std::array<std::int16_t, kMaxStateDimension> index{};
     std::uint8_t count = 0;
+    std::uint8_t reserved = 0;  // fills the padding: the table hashes the key's 16 bytes
 
     friend bool operator==(const StateKey&, const StateKey&) = default;
 };
+
+static_assert(sizeof(StateKey) == 16);
 
 // The continuous state measured at a branch point.
 struct StateSample {

@@ -1,5 +1,7 @@
 #include "learner/state_table.hpp"
 
+#include <cstring>
+
 namespace mitpar::learner {
 
 namespace {
@@ -16,7 +18,7 @@ std::int16_t saturate16(std::int32_t v) {
 
 // Unused index slots must be zero: keys compare all of them.
 bool valid_key(const StateKey& key) {
-    if (key.count == 0 || key.count > kMaxStateDimension) {
+    if (key.reserved != 0 || key.count == 0 || key.count > kMaxStateDimension) {
         return false;
     }
     for (std::size_t i = key.count; i < kMaxStateDimension; ++i) {
@@ -27,38 +29,54 @@ bool valid_key(const StateKey& key) {
     return true;
 }
 
+struct KeyWords {
+    std::uint32_t w[4];
+};
+
+KeyWords words_of(const StateKey& key) {
+    KeyWords k;
+    std::memcpy(k.w, &key, sizeof k.w);
+    return k;
+}
+
 }  // namespace
 
 StateTable::StateTable(StateEntry* entries, std::uint32_t* slots, std::size_t capacity,
                        std::size_t slot_count)
     : entries_(entries), slots_(slots), capacity_(capacity), slot_mask_(slot_count - 1) {}
 
+// The key as four 32-bit words (32-bit arithmetic only, for the 68020), then a final
+// mix so that neighbouring states spread out.
 std::size_t StateTable::slot_of(const StateKey& key) const {
-    // FNV-1a over the indices, then a final mix so neighbouring states spread out.
-    std::uint32_t h = 2166136261u ^ key.count;
-    for (std::size_t i = 0; i < key.count; ++i) {
-        h ^= static_cast<std::uint16_t>(key.index[i]);
-        h *= 16777619u;
-    }
-    h ^= h >> 16;
-    h *= 0x7feb352du;
+    const KeyWords k = words_of(key);
+    std::uint32_t h =
+        k.w[0] * 0x9e3779b1u + k.w[1] * 0x85ebca77u + k.w[2] * 0xc2b2ae3du + k.w[3] * 0x27d4eb2fu;
     h ^= h >> 15;
+    h *= 0x2c1b3c6du;
+    h ^= h >> 12;
     return h & slot_mask_;
 }
+
+namespace {
+
+bool same_key(const StateKey& a, const StateKey& b) {
+    const KeyWords x = words_of(a), y = words_of(b);
+    return ((x.w[0] ^ y.w[0]) | (x.w[1] ^ y.w[1]) | (x.w[2] ^ y.w[2]) | (x.w[3] ^ y.w[3])) == 0;
+}
+
+}  // namespace
 
 // The slot holding `key`, or the empty slot where it would go.
 std::size_t StateTable::probe(const StateKey& key) const {
     std::size_t s = slot_of(key);
-    while (slots_[s] != 0 && !(entries_[slots_[s] - 1].key == key)) {
+    while (slots_[s] != 0 && !same_key(entries_[slots_[s] - 1].key, key)) {
         s = (s + 1) & slot_mask_;
     }
     return s;
 }
 
+// No key check here: an invalid key matches no stored (valid) key.
 const StateEntry* StateTable::find(const StateKey& key) const {
-    if (!valid_key(key)) {
-        return nullptr;
-    }
     const std::uint32_t e = slots_[probe(key)];
     return e == 0 ? nullptr : &entries_[e - 1];
 }
@@ -66,9 +84,6 @@ const StateEntry* StateTable::find(const StateKey& key) const {
 TableStatus StateTable::record_distance(const StateKey& key, std::int32_t distance, bool* was_new) {
     if (was_new != nullptr) {
         *was_new = false;
-    }
-    if (!valid_key(key)) {
-        return TableStatus::kInvalidKey;
     }
     const std::size_t s = probe(key);
     if (slots_[s] != 0) {
@@ -78,6 +93,9 @@ TableStatus StateTable::record_distance(const StateKey& key, std::int32_t distan
             ++entry.visits;
         }
         return TableStatus::kOk;
+    }
+    if (!valid_key(key)) {
+        return TableStatus::kInvalidKey;
     }
     if (full()) {
         return TableStatus::kFull;

@@ -88,6 +88,16 @@ std::vector<StateKey> keys(std::size_t n) {
     return out;
 }
 
+// The states to touch, drawn up front so that the timed loop holds no division.
+std::vector<std::uint32_t> order(std::size_t n) {
+    std::vector<std::uint32_t> out(4096);
+    Random r(2);
+    for (std::uint32_t& i : out) {
+        i = static_cast<std::uint32_t>(r.next_u32() % n);
+    }
+    return out;
+}
+
 // The operation timed: look the state up (best_move) then store a distance
 // (insert_new_data) for a state already in the table.
 void BM_HashedTable(benchmark::State& state) {
@@ -97,9 +107,10 @@ void BM_HashedTable(benchmark::State& state) {
     for (const StateKey& key : k) {
         table->record_distance(key, 1);
     }
-    Random r(2);
+    const std::vector<std::uint32_t> touch = order(n);
+    std::size_t t = 0;
     for (auto _ : state) {
-        const StateKey& key = k[r.next_u32() % n];
+        const StateKey& key = k[touch[t++ & 4095]];
         const StateEntry* e = table->find(key);
         benchmark::DoNotOptimize(e);
         benchmark::DoNotOptimize(table->record_distance(key, 3));
@@ -114,9 +125,10 @@ void BM_ThesisLinearScan(benchmark::State& state) {
     for (const StateKey& key : k) {
         list.insert(key, 1);
     }
-    Random r(2);
+    const std::vector<std::uint32_t> touch = order(n);
+    std::size_t t = 0;
     for (auto _ : state) {
-        const StateKey& key = k[r.next_u32() % n];
+        const StateKey& key = k[touch[t++ & 4095]];
         benchmark::DoNotOptimize(list.visits(key));
         list.insert(key, 3);
         benchmark::ClobberMemory();
