@@ -211,13 +211,8 @@ StepResult MoveDriver::search(const Measurement& m, double f) {
         return result(out);
     }
     if (f < best_force_) {
-        // The forces fell: keep going the same way.
-        best_ = at_;
-        best_force_ = f;
-        best_sample_ = s;
-        const Offsets d = branch_step();
-        move_to({at_.x + d.x, at_.t + d.t});
-        ++moves_here_;
+        // The forces fell: this is the branch's best point, keep going the same way.
+        start_branch(branch_, at_, f, s);
     } else if (config_.hysteresis && best_force_ < config_.force_limit) {
         // Test4: the lower limit could not be reached; "the system did the best it could
         // and continued the assembly" from the lowest-force point.

@@ -6,21 +6,10 @@
 
 #include "learner/table_text_format.hpp"
 
+#include "tests/learner/keys.hpp"
+
 namespace mitpar::learner {
 namespace {
-
-StateKey key5(int a, int b, int c, int d, int e) {
-    StateKey k;
-    k.count = 5;
-    k.index = {static_cast<std::int16_t>(a),
-               static_cast<std::int16_t>(b),
-               static_cast<std::int16_t>(c),
-               static_cast<std::int16_t>(d),
-               static_cast<std::int16_t>(e),
-               0,
-               0};
-    return k;
-}
 
 const StateKey kA = key5(3, 2, 5, 0, 2);
 const StateKey kB = key5(2, 4, 0, 5, 1);

@@ -4,21 +4,10 @@
 
 #include <memory>
 
+#include "tests/learner/keys.hpp"
+
 namespace mitpar::learner {
 namespace {
-
-StateKey key5(int a, int b, int c, int d, int e) {
-    StateKey k;
-    k.count = 5;
-    k.index = {static_cast<std::int16_t>(a),
-               static_cast<std::int16_t>(b),
-               static_cast<std::int16_t>(c),
-               static_cast<std::int16_t>(d),
-               static_cast<std::int16_t>(e),
-               0,
-               0};
-    return k;
-}
 
 TEST(StateTable, NewStateGetsSlotZeroAndOneVisit) {
     FixedStateTable<8> table;
