@@ -145,6 +145,10 @@ class RatioReporter : public benchmark::ConsoleReporter {
     void ReportRuns(const std::vector<Run>& runs) override {
         for (const Run& run : runs) {
             const std::string name = run.benchmark_name();
+            if (name.find("_stddev") != std::string::npos ||
+                name.find("_cv") != std::string::npos) {
+                continue;  // a ratio of spreads means nothing
+            }
             const auto slash = name.find('/');
             const double ns = run.GetAdjustedRealTime();  // default unit: ns
             results_[name.substr(slash + 1)][name.substr(0, slash)] = ns;
