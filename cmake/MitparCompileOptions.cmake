@@ -18,11 +18,17 @@ if(MITPAR_SANITIZE AND NOT MITPAR_BOARD_BUILD)
 endif()
 
 # mitpar_firmware_library(NAME SOURCES...): a library of firmware code (learner/, hal/,
-# board/, firmware/). Built freestanding for both the board and the host.
+# board/, firmware/). Built freestanding for both the board and the host, with a test
+# that its objects reference no heap, exception or RTTI symbols.
 function(mitpar_firmware_library name)
   add_library(${name} STATIC ${ARGN})
   target_link_libraries(${name} PUBLIC mitpar_freestanding)
   target_include_directories(${name} PUBLIC ${PROJECT_SOURCE_DIR})
+  if(CMAKE_NM)
+    add_test(NAME ${name}_no_heap_symbols
+             COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} -DARCHIVE=$<TARGET_FILE:${name}>
+                     -P ${PROJECT_SOURCE_DIR}/cmake/check_firmware_symbols.cmake)
+  endif()
 endfunction()
 
 # mitpar_host_library(NAME SOURCES...): a library of host-only code (tools, simulation).

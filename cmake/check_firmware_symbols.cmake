@@ -1,4 +1,4 @@
-# cmake -DNM=<nm> -DARCHIVE=<lib.a> -P check_no_heap.cmake
+# cmake -DNM=<nm> -DARCHIVE=<lib.a> -P check_firmware_symbols.cmake
 # Fails if the archive's objects reference allocation, exceptions or RTTI.
 execute_process(COMMAND ${NM} -u ${ARCHIVE} OUTPUT_VARIABLE undefined RESULT_VARIABLE rc)
 if(NOT rc EQUAL 0)
@@ -12,6 +12,6 @@ list(APPEND bad ${hits})
 string(REGEX MATCHALL "[^\n]* _ZT[IS][^\n]*" rtti "${all}")
 list(APPEND bad ${rtti})
 if(bad)
-  message(FATAL_ERROR "learner objects reference forbidden symbols:\n${bad}")
+  message(FATAL_ERROR "firmware objects reference forbidden symbols:\n${bad}")
 endif()
 message(STATUS "no heap, exception or RTTI symbols in ${ARCHIVE}")
