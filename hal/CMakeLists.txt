@@ -2,3 +2,4 @@
 # windows, console, interrupts) and inter-board messaging. Includes nothing of the
 # project but itself (DESIGN.md §2).
 mitpar_firmware_library(mitpar_hal status.cpp board_id.cpp)
+add_subdirectory(messaging)

@@ -1,0 +1,205 @@
+// The message catalogue: plain fixed-size structs, one type id each, and their explicit
+// serialisation into envelope payload words, so that boards and host agree bit for bit:
+// one field per word in declaration order; float as its IEEE-754 bits; 64-bit values
+// high word first; bytes packed four to a word, first byte in bits 31..24.
+// Units: inches, radians, pounds, inch-pounds, microseconds of simulated/board time.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+#include "hal/board_id.hpp"
+#include "hal/messaging/envelope.hpp"
+#include "hal/status.hpp"
+
+namespace mitpar::hal::messaging {
+
+enum class MessageType : std::uint16_t {
+    kSetPoint = 0x0101,        // learner -> servo (ring)
+    kServoStatus = 0x0102,     // servo -> learner (topic)
+    kForceSample = 0x0201,     // force_io -> learner (ring)
+    kSettled = 0x0202,         // force_io -> learner (ring)
+    kAbort = 0x0203,           // force_io -> servo and learner (ring)
+    kHeartbeat = 0x0301,       // every board (topic)
+    kAssemblyRecord = 0x0401,  // learner -> memory board, for the host (ring)
+    kTableChunk = 0x0402,      // learner <-> memory board (rings, one per direction)
+};
+
+inline constexpr std::size_t kAxisCount = 6;
+enum class Axis : std::uint8_t { kX, kY, kZ, kSpin, kPan, kTilt };
+
+struct Wrench {
+    float fx = 0, fy = 0, fz = 0;  // lb
+    float mx = 0, my = 0, mz = 0;  // in·lb
+    bool operator==(const Wrench&) const = default;
+};
+
+enum class SetPointFrame : std::uint32_t { kGrip = 0, kAxes = 1 };
+
+struct SetPoint {
+    static constexpr MessageType kType = MessageType::kSetPoint;
+    static constexpr std::uint16_t kWords = 11;
+    std::uint32_t move_id = 0;
+    SetPointFrame frame = SetPointFrame::kGrip;
+    // kGrip: the peg's grip point in the plane of the assembly.
+    float grip_x_in = 0, grip_z_in = 0, grip_theta_rad = 0;
+    // kAxes: X, Y, Z (in), Spin, Pan, Tilt (rad), indexed by Axis.
+    float axis[kAxisCount] = {};
+    bool operator==(const SetPoint&) const = default;
+};
+
+// ServoStatus::faults bits.
+inline constexpr std::uint32_t kFaultLimit = 1u << 0;
+inline constexpr std::uint32_t kFaultFollowingError = 1u << 1;
+inline constexpr std::uint32_t kFaultAmplifier = 1u << 2;
+inline constexpr std::uint32_t kFaultWatchdog = 1u << 3;
+inline constexpr std::uint32_t kFaultSetPointRejected = 1u << 4;
+
+struct ServoStatus {
+    static constexpr MessageType kType = MessageType::kServoStatus;
+    static constexpr std::uint16_t kWords = 16;
+    std::uint32_t tick = 0;
+    std::uint32_t move_id = 0;  // last set point accepted
+    float position[kAxisCount] = {};
+    float following_error[kAxisCount] = {};
+    std::uint32_t amplifiers_enabled = 0;  // bit i: Axis i
+    std::uint32_t faults = 0;
+    bool operator==(const ServoStatus&) const = default;
+};
+
+struct ForceSample {
+    static constexpr MessageType kType = MessageType::kForceSample;
+    static constexpr std::uint16_t kWords = 7;
+    std::uint32_t sample = 0;  // frame counter
+    Wrench wrench{};
+    bool operator==(const ForceSample&) const = default;
+};
+
+struct Settled {
+    static constexpr MessageType kType = MessageType::kSettled;
+    static constexpr std::uint16_t kWords = 15;
+    std::uint32_t move_id = 0;
+    Wrench mean{};   // averaged over the settled window
+    Wrench d_dz{};   // change of each component per inch of Z over the move (ΔF/ΔZ)
+    float z_in = 0;  // Z at which the forces settled
+    std::uint32_t samples = 0;
+    bool operator==(const Settled&) const = default;
+};
+
+enum class AbortReason : std::uint32_t {
+    kForceOverload = 1,
+    kSensorFault = 2,
+    kServoFault = 3,
+    kHeartbeatLost = 4,
+    kOperator = 5,
+};
+enum class Component : std::uint32_t {
+    kNone = 0,
+    kFx,
+    kFy,
+    kFz,
+    kMx,
+    kMy,
+    kMz,
+    kAxisX,
+    kAxisY,
+    kAxisZ,
+    kAxisSpin,
+    kAxisPan,
+    kAxisTilt,
+    kLink,  // a channel or heartbeat between boards
+};
+
+struct Abort {
+    static constexpr MessageType kType = MessageType::kAbort;
+    static constexpr std::uint16_t kWords = 6;
+    AbortReason reason = AbortReason::kForceOverload;
+    BoardId source = BoardId::kForceIo;
+    Component component = Component::kNone;
+    float value = 0;  // what was measured
+    float limit = 0;  // what it was compared against
+    std::uint32_t move_id = 0;
+    bool operator==(const Abort&) const = default;
+};
+
+// Heartbeat::flags bits.
+inline constexpr std::uint32_t kHeartbeatRunning = 1u << 0;
+inline constexpr std::uint32_t kHeartbeatFaulted = 1u << 1;
+
+struct Heartbeat {
+    static constexpr MessageType kType = MessageType::kHeartbeat;
+    static constexpr std::uint16_t kWords = 3;
+    BoardId board = BoardId::kServo;
+    std::uint32_t counter = 0;
+    std::uint32_t flags = 0;
+    bool operator==(const Heartbeat&) const = default;
+};
+
+enum class AssemblyOutcome : std::uint32_t { kInserted = 1, kFailed = 2, kAborted = 3 };
+enum class AssemblyReason : std::uint32_t {
+    kNone = 0,
+    kMoveLimit = 1,  // gave up after the allowed number of moves
+    kForceOverload = 2,
+    kNoMoveLeft = 3,  // backtracking exhausted every saved move
+    kOperator = 4,
+    kLinkLost = 5,
+};
+
+struct AssemblyRecord {
+    static constexpr MessageType kType = MessageType::kAssemblyRecord;
+    static constexpr std::uint16_t kWords = 10;
+    std::uint32_t number = 0;
+    AssemblyOutcome outcome = AssemblyOutcome::kInserted;
+    AssemblyReason reason = AssemblyReason::kNone;
+    std::uint32_t necessary_x_moves = 0;
+    std::uint32_t total_x_moves = 0;
+    std::uint32_t new_states = 0;
+    std::uint32_t states_visited = 0;
+    std::uint32_t branch_points = 0;
+    std::uint64_t sim_duration_us = 0;
+    bool operator==(const AssemblyRecord&) const = default;
+};
+
+enum class TableOp : std::uint32_t {
+    kStore = 1,        // learner -> memory board: bytes at offset
+    kLoadRequest = 2,  // learner -> memory board: send me the chunk at offset
+    kLoadData = 3,     // memory board -> learner: bytes at offset
+    kCommit = 4,       // learner -> memory board: table of `bytes` bytes complete, crc whole
+};
+inline constexpr std::size_t kTableChunkBytes = 64;
+
+struct TableChunk {
+    static constexpr MessageType kType = MessageType::kTableChunk;
+    static constexpr std::uint16_t kWords = 5 + kTableChunkBytes / 4;
+    TableOp op = TableOp::kStore;
+    std::uint32_t generation = 0;  // which save of the table this belongs to
+    std::uint32_t offset = 0;      // byte offset in the table
+    std::uint32_t bytes = 0;       // valid bytes in data (kStore, kLoadData) or table size
+    std::uint32_t crc = 0;         // CRC-32 of data[0, bytes) or, for kCommit, of the table
+    std::uint8_t data[kTableChunkBytes] = {};
+    bool operator==(const TableChunk&) const = default;
+};
+// The crc a kStore / kLoadData chunk must carry.
+std::uint32_t chunk_data_crc(const TableChunk& chunk);
+
+// encode: fills type, length and payload (sequence is the channel's business).
+// decode: kCorrupt if the type, length or any enum is wrong, or a chunk's data fails
+// its own CRC; `out` is then unspecified.
+void encode(const SetPoint& in, Message& out);
+void encode(const ServoStatus& in, Message& out);
+void encode(const ForceSample& in, Message& out);
+void encode(const Settled& in, Message& out);
+void encode(const Abort& in, Message& out);
+void encode(const Heartbeat& in, Message& out);
+void encode(const AssemblyRecord& in, Message& out);
+void encode(const TableChunk& in, Message& out);
+Status decode(const Message& in, SetPoint& out);
+Status decode(const Message& in, ServoStatus& out);
+Status decode(const Message& in, ForceSample& out);
+Status decode(const Message& in, Settled& out);
+Status decode(const Message& in, Abort& out);
+Status decode(const Message& in, Heartbeat& out);
+Status decode(const Message& in, AssemblyRecord& out);
+Status decode(const Message& in, TableChunk& out);
+
+}  // namespace mitpar::hal::messaging

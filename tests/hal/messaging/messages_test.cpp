@@ -1,0 +1,146 @@
+#include "hal/messaging/messages.hpp"
+
+#include <gtest/gtest.h>
+
+#include <bit>
+
+namespace mitpar::hal::messaging {
+namespace {
+
+template <typename T>
+T round_trip(const T& in) {
+    Message wire;
+    encode(in, wire);
+    EXPECT_EQ(wire.type, static_cast<std::uint16_t>(T::kType));
+    EXPECT_EQ(wire.length, T::kWords);
+    T out{};
+    EXPECT_EQ(decode(wire, out), Status::kOk);
+    return out;
+}
+
+Wrench sample_wrench(float base) {
+    return Wrench{base, base + 1.5f, -base, base * 0.25f, -2.0f, 1e-3f};
+}
+
+TEST(Messages, EveryMessageRoundTrips) {
+    SetPoint set_point;
+    set_point.move_id = 17;
+    set_point.frame = SetPointFrame::kAxes;
+    set_point.grip_x_in = 0.01f;
+    set_point.grip_z_in = -0.1f;
+    set_point.grip_theta_rad = 0.002f;
+    set_point.axis[5] = 3.25f;
+    EXPECT_EQ(round_trip(set_point), set_point);
+
+    ServoStatus status;
+    status.tick = 123456;
+    status.move_id = 17;
+    status.position[2] = -1.25f;
+    status.following_error[0] = 1e-4f;
+    status.amplifiers_enabled = 0x3F;
+    status.faults = kFaultFollowingError | kFaultLimit;
+    EXPECT_EQ(round_trip(status), status);
+
+    const ForceSample sample{99, sample_wrench(0.5f)};
+    EXPECT_EQ(round_trip(sample), sample);
+
+    const Settled settled{18, sample_wrench(3.0f), sample_wrench(-40.0f), -0.75f, 24};
+    EXPECT_EQ(round_trip(settled), settled);
+
+    const Abort abort{
+        AbortReason::kForceOverload, BoardId::kForceIo, Component::kFz, 51.0f, 50.0f, 18};
+    EXPECT_EQ(round_trip(abort), abort);
+
+    const Heartbeat heartbeat{BoardId::kLearner, 4000000000u, kHeartbeatRunning};
+    EXPECT_EQ(round_trip(heartbeat), heartbeat);
+
+    const AssemblyRecord record{
+        42, AssemblyOutcome::kFailed, AssemblyReason::kMoveLimit, 7, 31, 4, 25,
+        2,  0x123456789ABCull};
+    EXPECT_EQ(round_trip(record), record);
+
+    TableChunk chunk;
+    chunk.op = TableOp::kStore;
+    chunk.generation = 3;
+    chunk.offset = 640;
+    chunk.bytes = 61;
+    for (std::size_t i = 0; i < kTableChunkBytes; ++i) {
+        chunk.data[i] = static_cast<std::uint8_t>(i < chunk.bytes ? i * 7 + 1 : 0);
+    }
+    chunk.crc = chunk_data_crc(chunk);
+    EXPECT_EQ(round_trip(chunk), chunk);
+}
+
+TEST(Messages, WireLayoutIsFixedWordByWord) {
+    // The layout is the contract between boards and host: field order, float bits,
+    // 64-bit values high word first, bytes first-in-the-top.
+    SetPoint set_point;
+    set_point.move_id = 0x01020304u;
+    set_point.frame = SetPointFrame::kGrip;
+    set_point.grip_x_in = 1.5f;
+    Message wire;
+    encode(set_point, wire);
+    EXPECT_EQ(wire.payload[0], 0x01020304u);
+    EXPECT_EQ(wire.payload[1], 0u);
+    EXPECT_EQ(wire.payload[2], 0x3FC00000u);  // IEEE-754 single 1.5
+
+    AssemblyRecord record;
+    record.sim_duration_us = 0x0000000500000007ull;
+    encode(record, wire);
+    EXPECT_EQ(wire.payload[8], 5u);
+    EXPECT_EQ(wire.payload[9], 7u);
+
+    TableChunk chunk;
+    chunk.data[0] = 0xAB;
+    chunk.data[3] = 0xCD;
+    encode(chunk, wire);
+    EXPECT_EQ(wire.payload[5], 0xAB0000CDu);
+}
+
+TEST(Messages, DecodeRefusesWrongTypeLengthOrEnums) {
+    Message wire;
+    encode(Heartbeat{BoardId::kServo, 1, 0}, wire);
+    SetPoint wrong;
+    EXPECT_EQ(decode(wire, wrong), Status::kCorrupt);
+
+    Heartbeat heartbeat;
+    Message shortened = wire;
+    shortened.length = Heartbeat::kWords - 1;
+    EXPECT_EQ(decode(shortened, heartbeat), Status::kCorrupt);
+
+    Message bad_board = wire;
+    bad_board.payload[0] = kBoardCount;
+    EXPECT_EQ(decode(bad_board, heartbeat), Status::kCorrupt);
+
+    Abort abort;
+    encode(Abort{}, wire);
+    wire.payload[0] = 0;  // no such reason
+    EXPECT_EQ(decode(wire, abort), Status::kCorrupt);
+}
+
+TEST(Messages, TableChunkCarriesItsOwnCheck) {
+    TableChunk chunk;
+    chunk.op = TableOp::kLoadData;
+    chunk.bytes = 4;
+    chunk.data[0] = 1;
+    chunk.crc = chunk_data_crc(chunk);
+    Message wire;
+    encode(chunk, wire);
+    TableChunk out;
+    ASSERT_EQ(decode(wire, out), Status::kOk);
+    wire.payload[5] ^= 0x00010000u;  // a data byte changed after sealing
+    EXPECT_EQ(decode(wire, out), Status::kCorrupt);
+
+    chunk.bytes = kTableChunkBytes + 1;
+    encode(chunk, wire);
+    EXPECT_EQ(decode(wire, out), Status::kCorrupt);
+
+    chunk.op = TableOp::kCommit;  // bytes is the table size here, crc covers the table
+    chunk.bytes = 100000;
+    chunk.crc = 0x12345678u;
+    encode(chunk, wire);
+    EXPECT_EQ(decode(wire, out), Status::kOk);
+}
+
+}  // namespace
+}  // namespace mitpar::hal::messaging
