@@ -68,9 +68,7 @@ Status read_ring_geometry(SharedWindow window, RingGeometry& out) {
     return Status::kOk;
 }
 
-// ---- producer ---------------------------------------------------------------------------
-
-Status RingProducer::attach(SharedWindow window) {
+Status RingEnd::attach_end(SharedWindow window) {
     attached_ = false;
     RingGeometry geometry;
     if (const Status status = read_ring_geometry(window, geometry); status != Status::kOk) {
@@ -89,6 +87,15 @@ Status RingProducer::attach(SharedWindow window) {
     geometry_ = geometry;
     head_ = head;
     tail_ = tail;
+    return Status::kOk;
+}
+
+// ---- producer ---------------------------------------------------------------------------
+
+Status RingProducer::attach(SharedWindow window) {
+    if (const Status status = attach_end(window); status != Status::kOk) {
+        return status;
+    }
     std::uint32_t last = 0;
     next_sequence_ = last_sequence(window_, geometry_, head_, last) ? last + 1 : 1;
     attached_ = true;
@@ -149,24 +156,9 @@ Status RingProducer::push(std::uint16_t type, const std::uint32_t* payload, std:
 // ---- consumer ---------------------------------------------------------------------------
 
 Status RingConsumer::attach(SharedWindow window) {
-    attached_ = false;
-    RingGeometry geometry;
-    if (const Status status = read_ring_geometry(window, geometry); status != Status::kOk) {
+    if (const Status status = attach_end(window); status != Status::kOk) {
         return status;
     }
-    std::uint16_t head = 0;
-    std::uint16_t tail = 0;
-    if (!unguard_index(window.load(kRingHeadWord), head) ||
-        !unguard_index(window.load(kRingTailWord), tail)) {
-        return Status::kNotReady;
-    }
-    if (distance(tail, head) > geometry.capacity) {
-        return Status::kCorrupt;
-    }
-    window_ = window;
-    geometry_ = geometry;
-    head_ = head;
-    tail_ = tail;
     std::uint32_t last = 0;
     synced_ = last_sequence(window_, geometry_, tail_, last);
     expected_sequence_ = last + 1;

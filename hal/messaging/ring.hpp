@@ -55,6 +55,23 @@ Status format_ring(SharedWindow window, std::uint32_t capacity, std::size_t max_
 // Reads and checks the geometry a format left (kCorrupt if implausible or too big).
 Status read_ring_geometry(SharedWindow window, RingGeometry& out);
 
+// What both ends keep: the ring, its geometry and their own views of head and tail.
+class RingEnd {
+  public:
+    const RingGeometry& geometry() const { return geometry_; }
+
+  protected:
+    // Reads the geometry and a consistent head/tail pair (kNotReady if torn).
+    Status attach_end(SharedWindow window);
+
+    SharedWindow window_{};
+    RingGeometry geometry_{};
+    // Each end owns one counter and keeps the last good value it read of the other's.
+    std::uint16_t head_ = 0;
+    std::uint16_t tail_ = 0;
+    bool attached_ = false;
+};
+
 struct ProducerStats {
     std::uint32_t sent = 0;
     std::uint32_t overflows = 0;        // push refused: ring full
@@ -62,7 +79,7 @@ struct ProducerStats {
     std::uint32_t bad_tail = 0;         // tail outside [old tail, head]: control damaged
 };
 
-class RingProducer {
+class RingProducer : public RingEnd {
   public:
     // Checks the geometry and picks up head, tail and the next sequence number from the
     // ring itself, so a producer that restarts continues where it left off.
@@ -72,19 +89,13 @@ class RingProducer {
     Status push(std::uint16_t type, const std::uint32_t* payload, std::uint16_t length);
     // Slots free as of the last read of tail (re-reads it).
     std::uint32_t free_slots();
-    const RingGeometry& geometry() const { return geometry_; }
     const ProducerStats& stats() const { return stats_; }
     std::uint32_t next_sequence() const { return next_sequence_; }
 
   private:
     Status refresh_tail();
 
-    SharedWindow window_{};
-    RingGeometry geometry_{};
-    std::uint16_t head_ = 0;
-    std::uint16_t tail_ = 0;  // last good value read from the ring
     std::uint32_t next_sequence_ = 1;
-    bool attached_ = false;
     ProducerStats stats_{};
 };
 
@@ -98,7 +109,7 @@ struct ConsumerStats {
     std::uint32_t bad_head = 0;         // head more than capacity ahead of tail
 };
 
-class RingConsumer {
+class RingConsumer : public RingEnd {
   public:
     // Checks the geometry; picks up tail and, from the last consumed slot, the next
     // expected sequence number (a fresh ring syncs on its first message).
@@ -126,19 +137,13 @@ class RingConsumer {
     }
     // Slots published but not yet consumed, as of the last read of head.
     std::uint32_t pending() const { return static_cast<std::uint16_t>(head_ - tail_); }
-    const RingGeometry& geometry() const { return geometry_; }
     const ConsumerStats& stats() const { return stats_; }
 
   private:
     Status refresh_head();
 
-    SharedWindow window_{};
-    RingGeometry geometry_{};
-    std::uint16_t head_ = 0;  // last good value read from the ring
-    std::uint16_t tail_ = 0;
     std::uint32_t expected_sequence_ = 0;
     bool synced_ = false;
-    bool attached_ = false;
     bool head_damaged_ = false;
     ConsumerStats stats_{};
 };

@@ -65,57 +65,55 @@ TEST_P(EveryBitFlip, UntouchedCopyIsDelivered) {
 INSTANTIATE_TEST_SUITE_P(PayloadLengths, EveryBitFlip,
                          ::testing::Values<std::uint16_t>(0, 1, 7, kMaxPayloadWords));
 
-// Writes a well-formed envelope with any sequence straight into slot `index` and
-// publishes it, as a producer that lost messages (or repeats one) would.
-void inject(test::WordBuffer& buffer, std::uint16_t index, std::uint32_t sequence) {
-    const std::size_t slot_words = envelope_words(2);
-    const std::uint32_t payload[2] = {sequence, ~sequence};
-    Message m;
-    m.type = 9;
-    m.length = 2;
-    m.sequence = sequence;
-    m.payload[0] = payload[0];
-    m.payload[1] = payload[1];
-    const std::size_t slot = index & (kCapacity - 1);
-    ASSERT_EQ(
-        write_envelope(buffer.window().slice(kRingControlWords + slot * slot_words, slot_words), m),
-        Status::kOk);
-    buffer.words[kRingHeadWord] = guard_index(static_cast<std::uint16_t>(index + 1));
-}
-
-TEST(SequenceChecks, GapIsReportedAndTheMessageStillDelivered) {
-    test::WordBuffer buffer(ring_words(kCapacity, 2));
-    ASSERT_EQ(format_ring(buffer.window(), kCapacity, 2), Status::kOk);
+// A consumer on a ring into which the test writes well-formed envelopes with any
+// sequence, as a producer that lost messages (or repeats one) would.
+struct SequenceChecks : ::testing::Test {
+    static constexpr std::size_t kSlotWords = envelope_words(2);
+    SequenceChecks() : buffer(ring_words(kCapacity, 2)) {
+        EXPECT_EQ(format_ring(buffer.window(), kCapacity, 2), Status::kOk);
+        EXPECT_EQ(consumer.attach(buffer.window()), Status::kOk);
+    }
+    void inject(std::uint16_t index, std::uint32_t sequence) {
+        Message in;
+        in.type = 9;
+        in.length = 2;
+        in.sequence = sequence;
+        in.payload[0] = sequence;
+        in.payload[1] = ~sequence;
+        const std::size_t slot = index & (kCapacity - 1);
+        ASSERT_EQ(write_envelope(
+                      buffer.window().slice(kRingControlWords + slot * kSlotWords, kSlotWords), in),
+                  Status::kOk);
+        buffer.words[kRingHeadWord] = guard_index(static_cast<std::uint16_t>(index + 1));
+    }
+    test::WordBuffer buffer;
     RingConsumer consumer;
-    ASSERT_EQ(consumer.attach(buffer.window()), Status::kOk);
     Message m;
-    inject(buffer, 0, 1);
+};
+
+TEST_F(SequenceChecks, GapIsReportedAndTheMessageStillDelivered) {
+    inject(0, 1);
     ASSERT_EQ(consumer.pop(m), Status::kOk);
-    inject(buffer, 1, 5);  // 2, 3 and 4 never arrived
+    inject(1, 5);  // 2, 3 and 4 never arrived
     ASSERT_EQ(consumer.pop(m), Status::kOk);
     EXPECT_EQ(m.sequence, 5u);
     EXPECT_EQ(consumer.stats().gaps, 1u);
     EXPECT_EQ(consumer.stats().lost, 3u);
-    inject(buffer, 2, 6);
+    inject(2, 6);
     ASSERT_EQ(consumer.pop(m), Status::kOk);
     EXPECT_EQ(consumer.stats().gaps, 1u);
 }
 
-TEST(SequenceChecks, DuplicateOrStaleMessageIsDropped) {
-    test::WordBuffer buffer(ring_words(kCapacity, 2));
-    ASSERT_EQ(format_ring(buffer.window(), kCapacity, 2), Status::kOk);
-    RingConsumer consumer;
-    ASSERT_EQ(consumer.attach(buffer.window()), Status::kOk);
-    Message m;
-    inject(buffer, 0, 10);
+TEST_F(SequenceChecks, DuplicateOrStaleMessageIsDropped) {
+    inject(0, 10);
     ASSERT_EQ(consumer.pop(m), Status::kOk);
-    inject(buffer, 1, 10);  // the same message again
+    inject(1, 10);  // the same message again
     EXPECT_EQ(consumer.pop(m), Status::kCorrupt);
-    inject(buffer, 2, 7);  // an older one
+    inject(2, 7);  // an older one
     EXPECT_EQ(consumer.pop(m), Status::kCorrupt);
     EXPECT_EQ(consumer.stats().duplicates, 2u);
     EXPECT_EQ(consumer.stats().delivered, 1u);
-    inject(buffer, 3, 11);
+    inject(3, 11);
     ASSERT_EQ(consumer.pop(m), Status::kOk);
     EXPECT_EQ(m.sequence, 11u);
     EXPECT_EQ(consumer.stats().gaps, 0u);
