@@ -1,0 +1,174 @@
+// The compliant peg against the hole: sliding laws, stick without creep, wedging (Whitney's
+// quasi-static analysis, as quoted in issue 4).
+#include "host_sim/plant/peg_equilibrium.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "host_sim/plant/units.hpp"
+
+namespace mitpar::plant {
+namespace {
+
+PegModel model_for(double d, double c, double mu) {
+    PegModel m;
+    m.peg = {d, 12.0};
+    m.hole = {d / (1.0 - c), 12.0, 0.0, 0.0};
+    m.friction = {mu, mu, false, 0.0};
+    return m;
+}
+
+double normal_sum(const PegEquilibrium& eq) {
+    double n = 0.0;
+    for (int i = 0; i < eq.contacts().count; ++i) {
+        const Vec2 f = eq.contact_force(i);
+        n += std::fabs(dot(f, eq.contacts().c[i].normal));
+    }
+    return n;
+}
+
+TEST(PegEquilibrium, NoForceWithoutPenetration) {
+    PegEquilibrium eq(model_for(2.6, 0.04, 0.3), 1);
+    eq.reset({0.0, 1.0, 0.0});
+    for (double z = 1.0; z > -3.0; z -= 0.05) {
+        const SolveStats st = eq.solve({0.0, z, 0.0});
+        EXPECT_TRUE(st.converged);
+        const Wrench2 w = eq.contact_wrench({0.0, 0.0});
+        EXPECT_EQ(w.fx, 0.0);
+        EXPECT_EQ(w.fz, 0.0);
+        EXPECT_EQ(w.my, 0.0);
+        EXPECT_EQ(eq.mode(), ContactMode::kNone);
+    }
+}
+
+TEST(PegEquilibrium, OnePointSlidingRatioIsOneOverMu) {
+    for (const double mu : {0.1, 0.3}) {
+        PegModel m = model_for(2.6, 0.04, mu);
+        m.friction.mu_static = mu * 1.25;  // breakaway needs more than sliding
+        PegEquilibrium eq(m, 1);
+        // Gripper pushes the tip 0.01 in beyond the right wall, top leaning away from it.
+        const double x = 0.5 * (m.hole.width - m.peg.width) + 0.01;
+        const double tilt = deg_to_rad(-2.0);
+        eq.reset({0.0, -1.0, tilt});
+        int slipping_samples = 0;
+        for (double z = -1.0; z > -1.5; z -= 0.002) {
+            ASSERT_TRUE(eq.solve({x, z, tilt}).converged);
+            ASSERT_TRUE(eq.contacts().c[1].active);
+            ASSERT_EQ(eq.mode(), ContactMode::kOnePoint);
+            if (!eq.friction_state(1).slipping) {
+                continue;
+            }
+            const Wrench2 w = eq.contact_wrench({0.0, 0.0});
+            EXPECT_NEAR(std::fabs(w.fx / w.fz), 1.0 / mu, 1e-6 / mu);
+            ++slipping_samples;
+        }
+        EXPECT_GT(slipping_samples, 100);
+    }
+}
+
+TEST(PegEquilibrium, StuckContactDoesNotCreep) {
+    PegModel m = model_for(2.6, 0.04, 0.2);
+    m.friction.mu_static = 0.3;
+    PegEquilibrium eq(m, 1);
+    const double x = 0.5 * (m.hole.width - m.peg.width) + 0.01;
+    const double tilt = deg_to_rad(-2.0);
+    eq.reset({0.0, -1.0, tilt});
+    double z = -1.0;
+    for (int i = 0; i < 100; ++i) {
+        z -= 0.002;
+        eq.solve({x, z, tilt});
+    }
+    ASSERT_TRUE(eq.friction_state(1).slipping);
+    // Back off a little: the tangential load drops below mu_s N and the contact sticks.
+    z += 1e-5;
+    eq.solve({x, z, tilt});
+    const Pose2 held = eq.peg_pose();
+    ASSERT_FALSE(eq.friction_state(1).slipping);
+    for (int i = 0; i < 1000; ++i) {
+        eq.solve({x, z, tilt});
+    }
+    EXPECT_EQ(eq.peg_pose().z, held.z);
+    EXPECT_EQ(eq.peg_pose().x, held.x);
+}
+
+TEST(PegEquilibrium, TwoPointSlidingFollowsWhitneyLine) {
+    // Small angle and clearance: Whitney's analysis neglects terms of order theta/mu.
+    const double mu = 0.3;
+    PegModel m = model_for(1.0, 0.005, mu);
+    m.compliance.ktheta = 1e5;
+    PegEquilibrium eq(m, 1);
+    const double theta = deg_to_rad(0.4);
+    const double r = 0.5 * m.peg.width;
+    // Tip's left corner against the left wall, top leaning right (+theta about +Y).
+    const double x = -0.5 * (m.hole.width - m.peg.width) - 0.001;
+    eq.reset({x, -0.2, theta});
+    int samples = 0;
+    for (double z = -0.2; z > -1.5; z -= 0.0005) {
+        ASSERT_TRUE(eq.solve({x, z, theta}).converged);
+        if (eq.mode() != ContactMode::kTwoPoint || !eq.friction_state(0).slipping ||
+            !eq.friction_state(3).slipping) {
+            continue;
+        }
+        const Pose2 p = eq.peg_pose();
+        const Vec2 corner_b = Rot2::of(p.theta).inverse(eq.contacts().c[3].point - Vec2{p.x, p.z});
+        const double lambda = corner_b.z / (2.0 * r * mu);
+        // Whitney's signs: applied force on the peg, Fz positive into the hole.
+        const Wrench2 w = eq.contact_wrench({p.x, p.z});
+        const double fx = -w.fx;
+        const double fz = w.fz;
+        const double m_tip = w.my;
+        const double predicted = -lambda - mu * (1.0 + lambda) * fx / fz;
+        const double scale = lambda + mu * (1.0 + lambda) * std::fabs(fx / fz);
+        EXPECT_NEAR(m_tip / (r * fz), predicted, 0.05 * scale) << "z=" << z;
+        ++samples;
+    }
+    EXPECT_GT(samples, 50);
+}
+
+// Lets go of the peg gradually (the compliance softened 10^5 times in 25 steps) and reports
+// whether the contact forces persist: wedged parts hold each other by friction alone.
+bool wedged_after_release(PegEquilibrium eq) {
+    const double before = normal_sum(eq);
+    const Compliance firm = eq.model().compliance;
+    for (int k = 1; k <= 25; ++k) {
+        const double f = std::pow(10.0, -0.2 * k);
+        eq.set_compliance({firm.kx * f, firm.kz * f, firm.ktheta * f, firm.centre});
+        eq.solve(eq.gripper_pose());
+    }
+    return normal_sum(eq) > 0.5 * before;
+}
+
+// Lowers a peg tilted theta into the hole until two-point contact plus `extra` inches.
+bool wedges(double d, double c, double mu, double theta_deg) {
+    PegModel m = model_for(d, c, mu);
+    m.compliance.ktheta = 1e6;
+    PegEquilibrium eq(m, 1);
+    const double theta = deg_to_rad(theta_deg);
+    const double x = -0.5 * (m.hole.width - m.peg.width) * 0.5;
+    eq.reset({x, 0.2, theta});
+    double z = 0.2;
+    while (eq.mode() != ContactMode::kTwoPoint && z > -9.0) {
+        z -= 0.0005;
+        eq.solve({x, z, theta});
+    }
+    EXPECT_EQ(eq.mode(), ContactMode::kTwoPoint) << theta_deg;
+    for (int i = 0; i < 10; ++i) {
+        z -= 0.0005;
+        eq.solve({x, z, theta});
+    }
+    return wedged_after_release(eq);
+}
+
+TEST(PegEquilibrium, WedgesOnlyAboveClearanceOverMu) {
+    // c/mu = 0.005/0.3 = 0.95°: wedged at 3°, free at 0.5°.
+    EXPECT_TRUE(wedges(1.0, 0.005, 0.3, 3.0));
+    EXPECT_FALSE(wedges(1.0, 0.005, 0.3, 0.5));
+    // c/mu = 0.04/0.3 = 7.6°: ±5° errors never wedge.
+    for (const double deg : {1.0, 2.5, 4.0, 5.0}) {
+        EXPECT_FALSE(wedges(2.6, 0.04, 0.3, deg)) << deg;
+    }
+}
+
+}  // namespace
+}  // namespace mitpar::plant
