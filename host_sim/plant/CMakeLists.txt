@@ -7,4 +7,13 @@ mitpar_host_library(mitpar_plant
   geometry.cpp
   friction.cpp
   peg_equilibrium.cpp
+  axis.cpp
+  robot_axes.cpp
+  jr3_frame.cpp
+  jr3_sensor.cpp
+  initial_errors.cpp
+  presets.cpp
+  config_loader.cpp
+  plant.cpp
 )
+target_link_libraries(mitpar_plant PRIVATE tomlplusplus::tomlplusplus)

@@ -6,6 +6,7 @@
 
 #include <cmath>
 
+#include "host_sim/plant/initial_errors.hpp"
 #include "host_sim/plant/units.hpp"
 
 namespace mitpar::plant {
@@ -168,6 +169,37 @@ TEST(PegEquilibrium, WedgesOnlyAboveClearanceOverMu) {
     for (const double deg : {1.0, 2.5, 4.0, 5.0}) {
         EXPECT_FALSE(wedges(2.6, 0.04, 0.3, deg)) << deg;
     }
+}
+
+}  // namespace
+}  // namespace mitpar::plant
+
+namespace mitpar::plant {
+namespace {
+
+TEST(PegEquilibrium, RandomFiveDegreeErrorsJamButNeverWedge) {
+    // Coke can, c = 0.037, mu = 0.3 (c/mu = 7°): lower straight along the NAP whatever the
+    // initial errors, check every two-point state by letting go.
+    PegModel m = model_for(2.6, 0.037, 0.3);
+    m.hole.depth = 6.0;
+    int two_point_states = 0;
+    for (int seed = 0; seed < 12; ++seed) {
+        const InitialErrors e = draw_initial_errors(InitialErrorParams{}, 0.1, 100 + seed);
+        PegEquilibrium eq(m, seed);
+        eq.reset({e.x, 0.1, e.theta});
+        for (double z = 0.1; z > -5.5; z -= 0.01) {
+            eq.solve({e.x, z, e.theta});
+            const double n = normal_sum(eq);
+            if (eq.mode() == ContactMode::kTwoPoint && n > 1.0) {
+                ++two_point_states;
+                ASSERT_FALSE(wedged_after_release(eq)) << "seed " << seed << " z " << z;
+            }
+            if (n > 200.0) {
+                break;  // jammed: pushing harder only loads it
+            }
+        }
+    }
+    EXPECT_GT(two_point_states, 10);
 }
 
 }  // namespace

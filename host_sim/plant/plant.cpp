@@ -1,0 +1,66 @@
+#include "host_sim/plant/plant.hpp"
+
+namespace mitpar::plant {
+
+Plant::Plant(const PlantConfig& config, std::uint64_t seed)
+    : config_(config),
+      peg_(config.model, derive_seed(seed, 1)),
+      sensor_(config.sensor, derive_seed(seed, 2)) {
+    for (const AxisParams& p : config_.axes) {
+        axes_.emplace_back(p);
+    }
+    peg_.reset(gripper_from_axes());
+}
+
+void Plant::set_hole_error(double theta, double x) {
+    hole_theta_ = theta;
+    hole_x_ = x;
+    peg_.reset(gripper_from_axes());
+}
+
+Pose2 Plant::gripper_from_axes() const {
+    // World: X, Z from the axes with the tip start_height above the mouth at zero. The hole
+    // frame is the world turned by the table's tilt about the mouth centre (at hole_x_).
+    const double beta = axes_[static_cast<int>(AxisId::kTilt)].position() + hole_theta_;
+    const Vec2 world{axes_[static_cast<int>(AxisId::kX)].position() - hole_x_,
+                     axes_[static_cast<int>(AxisId::kZ)].position() + config_.start_height};
+    const Vec2 h = Rot2::of(beta).inverse(world);
+    return {h.x, h.z, -beta};
+}
+
+PlantStepStats Plant::step(double dt) {
+    for (int i = 0; i < kAxisCount; ++i) {
+        axes_[i].step(dt, volts_[i], loads_[i]);
+    }
+    PlantStepStats st = step_with_gripper(dt, gripper_from_axes());
+    // Reactions for the next step: the peg pushes the gripper with the contact force; the
+    // hole takes the opposite force, a moment about the tilt axis.
+    const double beta = axes_[static_cast<int>(AxisId::kTilt)].position() + hole_theta_;
+    const Wrench2 w = peg_.contact_wrench({0.0, 0.0});
+    const Vec2 fw = Rot2::of(beta).apply({w.fx, w.fz});
+    loads_[static_cast<int>(AxisId::kX)] = fw.x;
+    loads_[static_cast<int>(AxisId::kZ)] = fw.z;
+    loads_[static_cast<int>(AxisId::kTilt)] = -w.my;
+    return st;
+}
+
+PlantStepStats Plant::step_with_gripper(double dt, const Pose2& gripper) {
+    const SolveStats s = peg_.solve(gripper);
+    sense(dt);
+    time_ += dt;
+    return {s.evaluations, s.converged};
+}
+
+void Plant::sense(double dt) {
+    // The sensor sits on the gripper, sensor_offset up the undeflected peg axis; it reads
+    // the force of the peg on the gripper, which in equilibrium is the contact force.
+    const Pose2& g = peg_.gripper_pose();
+    const Rot2 rg = Rot2::of(g.theta);
+    const Vec2 origin = Vec2{g.x, g.z} + rg.apply({0.0, config_.sensor_offset});
+    const Wrench2 w = peg_.contact_wrench(origin);
+    const Vec2 f = rg.inverse({w.fx, w.fz});
+    wrench_ = {f.x, 0.0, f.z, 0.0, w.my, 0.0};
+    sensor_.step(dt, wrench_);
+}
+
+}  // namespace mitpar::plant

@@ -1,0 +1,25 @@
+#pragma once
+// Everything that defines a plant. Presets (presets.hpp) fill it; a config file
+// (config_loader.hpp) overrides it.
+
+#include <array>
+#include <string>
+
+#include "host_sim/plant/initial_errors.hpp"
+#include "host_sim/plant/jr3_sensor.hpp"
+#include "host_sim/plant/peg_equilibrium.hpp"
+#include "host_sim/plant/robot_axes.hpp"
+
+namespace mitpar::plant {
+
+struct PlantConfig {
+    std::string name = "coke_can";
+    PegModel model;
+    std::array<AxisParams, kAxisCount> axes = mitpar_axes();
+    Jr3Params sensor;
+    double sensor_offset = 3.45;  // in, sensor origin above the peg tip, on the peg axis
+    InitialErrorParams initial_errors;
+    double start_height = 0.25;  // in, peg tip above the hole mouth with all axes at zero
+};
+
+}  // namespace mitpar::plant

@@ -1,0 +1,66 @@
+#include "host_sim/plant/presets.hpp"
+
+#include <stdexcept>
+
+#include "host_sim/plant/units.hpp"
+
+namespace mitpar::plant {
+namespace {
+
+PlantConfig coke_can() {
+    PlantConfig c;
+    c.name = "coke_can";
+    c.model.peg = {2.60, 4.83};  // a 12 oz can
+    // Depth: not in the thesis; deep enough for two-point contact above 1.5° (§4.1 tilts).
+    c.model.hole = {2.70, 4.0, 0.0, 0.0};
+    // Can on aluminium; the thesis gives no coefficient. Friction ~10% of force (§3.1.3).
+    c.model.friction = {0.25, 0.20, false, 0.10};
+    c.model.compliance = {600.0, 2000.0, 300.0 * 180.0 / kPi, 3.45};
+    c.model.stiffness = {2.0e4, 2.0e4};  // a thin-walled can: soft surface
+    // Sensor and centre of compliance 3.45 in above the tip: the one-point torque/force
+    // ratio of Figure 4.1 (Ft/Fx ~ -3.44 in at both 1° and 1.5°).
+    c.sensor_offset = 3.45;
+    return c;
+}
+
+PlantConfig steel_peg() {
+    PlantConfig c = coke_can();
+    c.name = "steel_peg";
+    c.model.peg = {1.000, 4.0};
+    c.model.hole = {1.005, 2.0, 0.0, 0.0};         // clearance ratio 0.005
+    c.model.friction = {0.35, 0.30, false, 0.10};  // steel on aluminium, dry
+    c.model.stiffness = {1.0e5, 1.0e5};
+    c.model.compliance.centre = 3.0;
+    c.sensor_offset = 3.0;
+    return c;
+}
+
+PlantConfig test7_wrist() {
+    PlantConfig c = coke_can();
+    c.name = "test7_wrist";
+    c.model.compliance.kx = 5.0;
+    c.model.compliance.ktheta = 1.0 * 180.0 / kPi;
+    return c;
+}
+
+}  // namespace
+
+std::vector<std::string> preset_names() {
+    return {"coke_can", "steel_peg", "test7_wrist"};
+}
+
+PlantConfig preset(const std::string& name) {
+    if (name == "coke_can") {
+        return coke_can();
+    }
+    if (name == "steel_peg") {
+        return steel_peg();
+    }
+    if (name == "test7_wrist") {
+        return test7_wrist();
+    }
+    throw std::invalid_argument("unknown preset '" + name +
+                                "' (known: coke_can, steel_peg, test7_wrist)");
+}
+
+}  // namespace mitpar::plant

@@ -1,0 +1,91 @@
+// The assembled plant: axes move the gripper, contact loads the axes, the JR3 reads it.
+#include "host_sim/plant/plant.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "host_sim/plant/presets.hpp"
+
+namespace mitpar::plant {
+namespace {
+
+Wrench6 tare(Plant& plant, Jr3Decoder& dec, const Pose2* gripper) {
+    Wrench6 mean{};
+    for (int i = 0; i < 100; ++i) {
+        if (gripper != nullptr) {
+            plant.step_with_gripper(1e-3, *gripper);
+        } else {
+            plant.step(1e-3);
+        }
+        const Wrench6 w = dec.decode_untared(plant.jr3_frame());
+        for (int c = 0; c < kJr3Channels; ++c) {
+            mean[c] += w[c] / 100.0;
+        }
+    }
+    dec.tare(mean);
+    return mean;
+}
+
+TEST(Plant, NoContactReadsZeroAfterTare) {
+    Plant plant(preset("coke_can"), 11);
+    Jr3Decoder dec(plant.config().sensor);
+    tare(plant, dec, nullptr);
+    for (int i = 0; i < 300; ++i) {
+        plant.step(1e-3);
+        ASSERT_EQ(plant.contact_mode(), ContactMode::kNone);
+        const Wrench6 w = dec.decode(plant.jr3_frame());
+        EXPECT_LT(std::fabs(w[0]), 0.015);
+        EXPECT_LT(std::fabs(w[2]), 0.015);
+        EXPECT_LT(std::fabs(w[4]), 0.015);
+    }
+}
+
+TEST(Plant, ContactSeenAtTheSensorWithTheLeverArm) {
+    Plant plant(preset("coke_can"), 11);
+    plant.set_hole_error(0.0315, 0.0);  // hole tilted 1.8°
+    const PlantConfig& c = plant.config();
+    // Lower along the NAP until one-point contact loads the peg.
+    double z = 0.0;
+    Pose2 g = plant.gripper_from_axes();
+    while (plant.contact_mode() == ContactMode::kNone && z > -5.0) {
+        z -= 0.002;
+        plant.axis(AxisId::kZ).set_position(z);
+        g = plant.gripper_from_axes();
+        plant.step_with_gripper(1e-3, g);
+    }
+    for (int i = 0; i < 20; ++i) {
+        plant.axis(AxisId::kZ).set_position(z -= 0.002);
+        plant.step_with_gripper(1e-3, plant.gripper_from_axes());
+    }
+    ASSERT_EQ(plant.contact_mode(), ContactMode::kOnePoint);
+    const Wrench6 w = plant.true_sensor_wrench();
+    // Tip contact 3.45 in below the sensor: My / Fx ~ -sensor_offset (Figure 4.1 ratio).
+    EXPECT_NEAR(w[4] / w[0], -c.sensor_offset, 0.25 * c.sensor_offset);
+    EXPECT_GT(std::fabs(w[0]), 0.5);
+}
+
+TEST(Plant, DacDrivesAxesAndContactLoadsThem) {
+    Plant plant(preset("coke_can"), 3);
+    plant.set_dac_volts(AxisId::kZ, -3.0);
+    for (int i = 0; i < 50; ++i) {
+        plant.step(1e-3);
+    }
+    EXPECT_LT(plant.axis(AxisId::kZ).position(), -0.01);
+    EXPECT_LT(plant.encoder_counts(AxisId::kZ), -10);
+    plant.set_dac_volts(AxisId::kZ, 0.0);
+    // Same seed, same run.
+    Plant a(preset("coke_can"), 9);
+    Plant b(preset("coke_can"), 9);
+    for (int i = 0; i < 200; ++i) {
+        a.set_dac_volts(AxisId::kX, 0.5);
+        b.set_dac_volts(AxisId::kX, 0.5);
+        a.step(1e-3);
+        b.step(1e-3);
+        ASSERT_EQ(a.jr3_frame().counts, b.jr3_frame().counts);
+        ASSERT_EQ(a.encoder_counts(AxisId::kX), b.encoder_counts(AxisId::kX));
+    }
+}
+
+}  // namespace
+}  // namespace mitpar::plant
