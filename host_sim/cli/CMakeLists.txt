@@ -1,1 +1,13 @@
+# mitpar-sim, the host CLI (CLI11). One file per subcommand; the work each does lives in a
+# library so the tests can run it without a process.
+find_package(CLI11 CONFIG REQUIRED)
 
+mitpar_host_library(mitpar_sim_cli
+  plant_choice.cpp
+  probe.cpp
+  probe_command.cpp
+)
+target_link_libraries(mitpar_sim_cli PUBLIC mitpar_plant CLI11::CLI11)
+
+add_executable(mitpar-sim main.cpp)
+target_link_libraries(mitpar-sim PRIVATE mitpar_sim_cli mitpar_warnings)

@@ -1,1 +1,3 @@
-
+mitpar_add_gtest(sim_cli_probe_test
+  SOURCES probe_test.cpp
+  LIBS mitpar_sim_cli)

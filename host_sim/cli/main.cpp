@@ -1,0 +1,24 @@
+// mitpar-sim: the host simulation's command line. Subcommands live one per file.
+#include <CLI/CLI.hpp>
+#include <iostream>
+
+#include "host_sim/cli/plant_choice.hpp"
+#include "host_sim/cli/probe_command.hpp"
+#include "host_sim/plant/config_loader.hpp"
+
+int main(int argc, char** argv) {
+    CLI::App app{"MITPAR host simulation"};
+    app.require_subcommand(1);
+    mitpar::sim::PlantChoice plant;
+    plant.add_options(app);
+    mitpar::sim::add_probe_command(app, plant);
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+        return app.exit(e);
+    } catch (const mitpar::plant::ConfigError& e) {
+        std::cerr << "mitpar-sim: " << e.what() << "\n";
+        return 2;
+    }
+    return 0;
+}
