@@ -3,7 +3,8 @@
 // Every board driver is a template on its Bus so that the same driver code runs on
 // the boards (MmioBus) and on the host against register-level device models
 // (host_sim/devices), with no virtual call on the servo tick path. A Bus provides
-// read8/read16/read32 and write8/write16/write32 on 32-bit bus addresses.
+// read8/read16/read32 and write8/write16/write32 on 32-bit bus addresses, and
+// take_bus_error() (board/common/bus.hpp states the whole concept).
 #pragma once
 
 #include <cstdint>
@@ -23,6 +24,10 @@ struct MmioBus {
     static void write32(std::uint32_t address, std::uint32_t value) {
         *pointer<std::uint32_t>(address) = value;
     }
+    // On the boards a VMEbus time-out (IV-3273 bus timer) is a bus-error exception
+    // (vector 2), not a value: the access never completes normally, so a driver never
+    // sees one here. The IV-3273 status registers tell afterwards which cycle failed.
+    static constexpr bool take_bus_error() { return false; }
 
   private:
     template <typename T>

@@ -1,6 +1,7 @@
 # Drivers build for the host too (unit tests against device models); the start-up,
 # runtime and image rules only for the board.
-mitpar_firmware_library(mitpar_iv3201a_drivers duart_console.cpp)
+mitpar_firmware_library(mitpar_iv3201a_drivers duart_console.cpp location_monitor_mailbox.cpp)
+target_link_libraries(mitpar_iv3201a_drivers PUBLIC mitpar_hal)
 
 if(NOT MITPAR_BOARD_BUILD)
   return()

@@ -24,6 +24,10 @@
 #if !defined(MITPAR_LINKER_SCRIPT) && !defined(__ASSEMBLER__)
 #include <cstdint>
 
+#include "board/common/byte_lane.hpp"
+#include "board/common/vme.hpp"
+#include "hal/board_id.hpp"
+
 namespace mitpar::board::iv3201a {
 
 inline constexpr std::uint32_t kRamBase = IV3201A_RAM_BASE;
@@ -42,6 +46,80 @@ inline constexpr std::uint32_t kDuartBase = IV3201A_DUART_BASE;
 inline constexpr std::uint32_t kDuartRegisterStride = 2;
 inline constexpr std::uint32_t kDuartRegisterOffset = 1;
 inline constexpr std::uint32_t kConsoleBaud = 9600;
+
+// MC68681 register numbers (channel A) and the bits the console uses.
+namespace duart {
+inline constexpr ByteLane kLane{kDuartRegisterStride, kDuartRegisterOffset};
+namespace reg {
+inline constexpr unsigned kModeA = 0;          // MR1A, then MR2A after a pointer access
+inline constexpr unsigned kStatusA = 1;        // read: SRA; write: CSRA (clock select)
+inline constexpr unsigned kCommandA = 2;       // write: CRA
+inline constexpr unsigned kDataA = 3;          // read: RBA; write: TBA
+inline constexpr unsigned kAuxControl = 4;     // write: ACR
+inline constexpr unsigned kInterruptMask = 5;  // write: IMR
+}  // namespace reg
+inline constexpr std::uint8_t kStatusRxReady = 0x01;
+inline constexpr std::uint8_t kStatusTxReady = 0x04;
+inline constexpr std::uint8_t kStatusTxEmpty = 0x08;
+inline constexpr std::uint8_t kCommandEnableRx = 0x01;
+inline constexpr std::uint8_t kCommandEnableTx = 0x04;
+inline constexpr std::uint8_t kCommandResetModePointer = 0x10;
+inline constexpr std::uint8_t kCommandResetReceiver = 0x20;
+inline constexpr std::uint8_t kCommandResetTransmitter = 0x30;
+inline constexpr std::uint8_t kCommandResetErrors = 0x40;
+inline constexpr std::uint8_t kCommandMiscMask = 0x70;
+inline constexpr std::uint8_t kMode1EightBitsNoParity = 0x13;
+inline constexpr std::uint8_t kMode2OneStopBit = 0x07;
+inline constexpr std::uint8_t kAuxBaudSet2 = 0x80;
+inline constexpr std::uint8_t kClock9600Set2 = 0xBB;
+}  // namespace duart
+
+// The VMEbus as the 68020 sees it: each space through a local window (modelled on
+// the Force CPU-20 local map, which puts A24 and A16 high in the 32-bit space).
+inline constexpr std::uint32_t kVmeA24LocalBase = 0xFD000000;  // AM 0x3D, D16/D32
+inline constexpr std::uint32_t kVmeA16LocalBase = 0xFFFF0000;  // AM 0x2D short I/O, D16
+inline constexpr std::uint8_t kVmeA24Modifier = vme::kAmA24SupervisorData;
+inline constexpr std::uint8_t kVmeA16Modifier = vme::kAmA16Supervisor;
+
+constexpr std::uint32_t a16_local(std::uint32_t vme_address) {
+    return kVmeA16LocalBase + (vme_address & (vme::kA16Size - 1));
+}
+constexpr std::uint32_t a24_local(std::uint32_t vme_address) {
+    return kVmeA24LocalBase + (vme_address & (vme::kA24Size - 1));
+}
+
+// Location-monitor mailbox, modelled on the MVME136 MPCSR interrupt and the MVME147
+// GCSR SIGLP (RTEMS shmsupp): a byte write by any master to a board's A16 mailbox
+// address raises a local interrupt; a local write of 1 to the status bit clears it.
+namespace mailbox {
+inline constexpr std::uint32_t kLocalBase = 0xFFFB0000;  // local registers (MPCSR-like)
+inline constexpr ByteLane kLane{2, 1};
+namespace reg {
+inline constexpr unsigned kControl = 0;  // bit 7 interrupt enable, bits 2-0 IRQ level
+inline constexpr unsigned kStatus = 1;   // bit 0 doorbell pending, bit 1 rung again (W1C)
+inline constexpr unsigned kVector = 2;   // vector supplied at interrupt acknowledge
+inline constexpr unsigned kCount = 3;
+}  // namespace reg
+inline constexpr std::uint8_t kControlEnable = 0x80;
+inline constexpr std::uint8_t kControlLevelMask = 0x07;
+inline constexpr std::uint8_t kStatusPending = 0x01;
+inline constexpr std::uint8_t kStatusRungAgain = 0x02;
+inline constexpr std::uint8_t kRingValue = 0x80;  // what MVME136 nodes write
+
+// Jumpered A16 mailbox address of each board (index: hal::BoardId), one byte each.
+inline constexpr std::uint32_t kA16Address[hal::kBoardCount] = {0xFC01, 0xFC11, 0xFC21};
+inline constexpr std::uint32_t kA16WindowSize = 0x10;
+inline constexpr std::uint8_t kVector = 0x40;  // user vector 64
+}  // namespace mailbox
+
+// The DPRAM window (the top of each board's DRAM, see kDpramWindowBase) answers over
+// VMEbus A24 for AM 0x39 and 0x3D alike (as the ENP-10 maps its RAM, boards-research
+// §2.2), at this jumpered base per board (index: hal::BoardId).
+namespace dpram {
+inline constexpr std::uint32_t kA24Base[hal::kBoardCount] = {0x800000, 0x810000, 0x820000};
+inline constexpr std::uint8_t kAddressModifiers[] = {vme::kAmA24UserData,
+                                                     vme::kAmA24SupervisorData};
+}  // namespace dpram
 
 // 68020 vector numbers (vector address = VBR + 4 * number).
 namespace vector {

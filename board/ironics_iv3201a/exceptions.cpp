@@ -16,7 +16,8 @@ struct [[gnu::packed]] ExceptionFrame {
     std::uint16_t format_vector;
 };
 
-constinit DuartConsole board_console{kDuartBase};
+constinit MmioBus board_bus;
+constinit BoardConsole board_console{board_bus, kDuartBase};
 constinit SafeStateHook safe_state_hook = nullptr;
 
 void write_hex(std::uint32_t value, unsigned digits) {
@@ -78,7 +79,7 @@ const char* vector_name(unsigned number) {
 
 }  // namespace
 
-DuartConsole& console() {
+BoardConsole& console() {
     return board_console;
 }
 

@@ -2,11 +2,13 @@
 // runtime prints on, and the entry points written in start.S.
 #pragma once
 
+#include "board/common/mmio_bus.hpp"
 #include "board/ironics_iv3201a/duart_console.hpp"
 
 namespace mitpar::board::iv3201a {
 
-DuartConsole& console();
+using BoardConsole = DuartConsole<MmioBus>;
+BoardConsole& console();
 
 // Called, with interrupts masked, before an unhandled exception or a fatal stop
 // prints and returns to the monitor: an image sets this to reach a safe state

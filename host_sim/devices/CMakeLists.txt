@@ -1,0 +1,8 @@
+# Register-level device models for host tests and a later full emulator. They know
+# the board tables (register maps), never the drivers.
+mitpar_host_library(mitpar_devices
+  model_bus.cpp
+  recording_bus.cpp
+  byte_register_model.cpp
+  mc68681_model.cpp
+  iv3201a_mailbox_model.cpp)

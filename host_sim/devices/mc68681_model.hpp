@@ -1,0 +1,47 @@
+// MC68681 DUART, channel A only, as far as a polled console uses it: mode registers
+// behind the MR pointer, the clock select, commands, a transmitter that is always
+// ready and records what it sends, a receiver fed from a queue.
+#pragma once
+
+#include <cstdint>
+#include <deque>
+#include <string>
+
+#include "host_sim/devices/byte_register_model.hpp"
+
+namespace mitpar::devices {
+
+class Mc68681Model final : public ByteRegisterModel {
+  public:
+    Mc68681Model();
+
+    void push_input(const std::string& text);
+    const std::string& transmitted() const { return transmitted_; }
+    std::uint8_t mode1() const { return mode1_; }
+    std::uint8_t mode2() const { return mode2_; }
+    std::uint8_t clock_select() const { return clock_select_; }
+    std::uint8_t aux_control() const { return aux_control_; }
+    std::uint8_t interrupt_mask() const { return interrupt_mask_; }
+    bool receiver_enabled() const { return rx_enabled_; }
+    bool transmitter_enabled() const { return tx_enabled_; }
+
+  protected:
+    std::uint8_t read_register(unsigned reg) override;
+    void write_register(unsigned reg, std::uint8_t value) override;
+
+  private:
+    void command(std::uint8_t value);
+
+    std::deque<char> input_;
+    std::string transmitted_;
+    bool mode_pointer_at_mr2_ = false;
+    std::uint8_t mode1_ = 0;
+    std::uint8_t mode2_ = 0;
+    std::uint8_t clock_select_ = 0;
+    std::uint8_t aux_control_ = 0;
+    std::uint8_t interrupt_mask_ = 0;
+    bool rx_enabled_ = false;
+    bool tx_enabled_ = false;
+};
+
+}  // namespace mitpar::devices

@@ -1,0 +1,114 @@
+#include "host_sim/devices/model_bus.hpp"
+
+#include <stdexcept>
+#include <string>
+
+namespace mitpar::devices {
+namespace {
+
+std::uint64_t end_of(std::uint32_t base, std::uint32_t size) {
+    return std::uint64_t{base} + size;
+}
+
+std::string hex(std::uint32_t value) {
+    static constexpr char kDigits[] = "0123456789ABCDEF";
+    std::string text = "0x";
+    for (int shift = 28; shift >= 0; shift -= 4) {
+        text += kDigits[(value >> shift) & 0xF];
+    }
+    return text;
+}
+
+}  // namespace
+
+void ModelBus::map(std::uint32_t base, std::uint32_t size, DeviceModel& device) {
+    if (size == 0 || end_of(base, size) > (std::uint64_t{1} << 32)) {
+        throw std::invalid_argument("ModelBus::map: bad window at " + hex(base) + " size " +
+                                    hex(size));
+    }
+    for (const Window& w : windows_) {
+        if (base < end_of(w.base, w.size) && w.base < end_of(base, size)) {
+            throw std::invalid_argument("ModelBus::map: window at " + hex(base) +
+                                        " overlaps the one at " + hex(w.base));
+        }
+    }
+    windows_.push_back({base, size, &device});
+}
+
+void ModelBus::advance(std::uint64_t ticks) {
+    for (const Window& w : windows_) {
+        w.device->advance(ticks);
+    }
+}
+
+const ModelBus::Window* ModelBus::find(std::uint32_t address, AccessSize size) const {
+    const auto bytes = static_cast<std::uint32_t>(size);
+    for (const Window& w : windows_) {
+        if (address >= w.base && end_of(address, bytes) <= end_of(w.base, w.size)) {
+            return &w;
+        }
+    }
+    return nullptr;
+}
+
+std::uint32_t ModelBus::read(std::uint32_t address, AccessSize size) {
+    std::uint32_t value = kOpenBus;
+    if (const Window* w = find(address, size)) {
+        value = w->device->read(address - w->base, size);
+    } else {
+        fault(address, size, false);
+    }
+    after_access();
+    return value;
+}
+
+void ModelBus::write(std::uint32_t address, AccessSize size, std::uint32_t value) {
+    if (const Window* w = find(address, size)) {
+        w->device->write(address - w->base, size, value);
+    } else {
+        fault(address, size, true);
+    }
+    after_access();
+}
+
+void ModelBus::fault(std::uint32_t address, AccessSize size, bool write) {
+    bus_error_ = true;
+    ++bus_error_count_;
+    last_fault_ = {address, size, write};
+    if (listener_ != nullptr) {
+        listener_->on_bus_fault(last_fault_);
+    }
+}
+
+void ModelBus::after_access() {
+    if (ticks_per_access_ != 0) {
+        advance(ticks_per_access_);
+    }
+}
+
+std::uint8_t ModelBus::read8(std::uint32_t address) {
+    return static_cast<std::uint8_t>(read(address, AccessSize::kByte));
+}
+std::uint16_t ModelBus::read16(std::uint32_t address) {
+    return static_cast<std::uint16_t>(read(address, AccessSize::kWord));
+}
+std::uint32_t ModelBus::read32(std::uint32_t address) {
+    return read(address, AccessSize::kLong);
+}
+void ModelBus::write8(std::uint32_t address, std::uint8_t value) {
+    write(address, AccessSize::kByte, value);
+}
+void ModelBus::write16(std::uint32_t address, std::uint16_t value) {
+    write(address, AccessSize::kWord, value);
+}
+void ModelBus::write32(std::uint32_t address, std::uint32_t value) {
+    write(address, AccessSize::kLong, value);
+}
+
+bool ModelBus::take_bus_error() {
+    const bool error = bus_error_;
+    bus_error_ = false;
+    return error;
+}
+
+}  // namespace mitpar::devices

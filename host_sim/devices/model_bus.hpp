@@ -1,0 +1,73 @@
+// The CPU's view of its bus on the host: decodes 32-bit addresses to mapped device
+// models. An access nobody answers is a bus error (flag + count), as the IV-3273 bus
+// timer would make it; a listener (the IV-3273 model) may latch it.
+// Satisfies the board/common/bus.hpp Bus concept, so the real drivers run on it.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "host_sim/devices/device_model.hpp"
+
+namespace mitpar::devices {
+
+struct BusFault {
+    std::uint32_t address;
+    AccessSize size;
+    bool write;
+};
+
+class BusFaultListener {
+  public:
+    virtual void on_bus_fault(const BusFault& fault) = 0;
+
+  protected:
+    ~BusFaultListener() = default;
+};
+
+class ModelBus {
+  public:
+    // Throws std::invalid_argument if the window is empty, wraps, or overlaps another.
+    void map(std::uint32_t base, std::uint32_t size, DeviceModel& device);
+    void set_fault_listener(BusFaultListener* listener) { listener_ = listener; }
+    // Every access also advances every mapped model by this many ticks (0: only
+    // advance() moves time), so a polling driver sees a conversion finish.
+    void set_ticks_per_access(std::uint64_t ticks) { ticks_per_access_ = ticks; }
+    void advance(std::uint64_t ticks);
+
+    std::uint8_t read8(std::uint32_t address);
+    std::uint16_t read16(std::uint32_t address);
+    std::uint32_t read32(std::uint32_t address);
+    void write8(std::uint32_t address, std::uint8_t value);
+    void write16(std::uint32_t address, std::uint16_t value);
+    void write32(std::uint32_t address, std::uint32_t value);
+
+    bool take_bus_error();
+    std::uint64_t bus_error_count() const { return bus_error_count_; }
+    const BusFault& last_fault() const { return last_fault_; }
+
+  private:
+    struct Window {
+        std::uint32_t base;
+        std::uint32_t size;
+        DeviceModel* device;
+    };
+
+    const Window* find(std::uint32_t address, AccessSize size) const;
+    std::uint32_t read(std::uint32_t address, AccessSize size);
+    void write(std::uint32_t address, AccessSize size, std::uint32_t value);
+    void fault(std::uint32_t address, AccessSize size, bool write);
+    void after_access();
+
+    std::vector<Window> windows_;
+    BusFaultListener* listener_ = nullptr;
+    std::uint64_t ticks_per_access_ = 0;
+    bool bus_error_ = false;
+    std::uint64_t bus_error_count_ = 0;
+    BusFault last_fault_{};
+};
+
+// An open bus: unmapped reads return all ones, as the 68020 sees a floating D bus.
+inline constexpr std::uint32_t kOpenBus = 0xFFFFFFFF;
+
+}  // namespace mitpar::devices

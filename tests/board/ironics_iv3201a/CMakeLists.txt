@@ -1,0 +1,3 @@
+mitpar_add_gtest(iv3201a_drivers_test
+  SOURCES duart_console_test.cpp location_monitor_mailbox_test.cpp dpram_window_test.cpp
+  LIBS mitpar_iv3201a_drivers mitpar_devices)
