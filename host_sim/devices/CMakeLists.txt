@@ -5,4 +5,5 @@ mitpar_host_library(mitpar_devices
   recording_bus.cpp
   byte_register_model.cpp
   mc68681_model.cpp
-  iv3201a_mailbox_model.cpp)
+  iv3201a_mailbox_model.cpp
+  iv3273_model.cpp)

@@ -1,0 +1,35 @@
+// The IV-3273 VMEbus timer and bus-error status (board_table.hpp): listens to the
+// model bus for cycles nobody answered and, when its timer is enabled, latches the
+// first one's address and direction until the CPU clears the status.
+#pragma once
+
+#include <cstdint>
+
+#include "host_sim/devices/byte_register_model.hpp"
+#include "host_sim/devices/model_bus.hpp"
+
+namespace mitpar::devices {
+
+class Iv3273Model final : public ByteRegisterModel, public BusFaultListener {
+  public:
+    Iv3273Model();
+
+    void on_bus_fault(const BusFault& fault) override;
+
+    bool timer_enabled() const { return (timer_control_ & 0x80) != 0; }
+    std::uint32_t timeout_period_us() const;
+    std::uint64_t timeout_count() const { return timeouts_; }
+
+  protected:
+    std::uint8_t read_register(unsigned reg) override;
+    void write_register(unsigned reg, std::uint8_t value) override;
+
+  private:
+    std::uint8_t timer_control_ = 0;
+    std::uint8_t status_ = 0;
+    std::uint32_t address_ = 0;
+    bool write_ = false;
+    std::uint64_t timeouts_ = 0;
+};
+
+}  // namespace mitpar::devices
