@@ -6,4 +6,6 @@ mitpar_host_library(mitpar_devices
   byte_register_model.cpp
   mc68681_model.cpp
   iv3201a_mailbox_model.cpp
-  iv3273_model.cpp)
+  iv3273_model.cpp
+  word_register_model.cpp
+  dt1401_model.cpp)

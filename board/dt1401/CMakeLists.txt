@@ -1,0 +1,2 @@
+mitpar_firmware_library(mitpar_dt1401_drivers dt1401.cpp)
+target_link_libraries(mitpar_dt1401_drivers PUBLIC mitpar_hal)
