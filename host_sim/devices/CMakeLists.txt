@@ -8,4 +8,5 @@ mitpar_host_library(mitpar_devices
   iv3201a_mailbox_model.cpp
   iv3273_model.cpp
   word_register_model.cpp
-  dt1401_model.cpp)
+  dt1401_model.cpp
+  dt1406_model.cpp)

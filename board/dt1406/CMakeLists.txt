@@ -1,0 +1,2 @@
+mitpar_firmware_library(mitpar_dt1406_drivers dt1406.cpp)
+target_link_libraries(mitpar_dt1406_drivers PUBLIC mitpar_hal)
