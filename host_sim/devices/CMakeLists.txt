@@ -9,4 +9,5 @@ mitpar_host_library(mitpar_devices
   iv3273_model.cpp
   word_register_model.cpp
   dt1401_model.cpp
-  dt1406_model.cpp)
+  dt1406_model.cpp
+  whedco_encoder_model.cpp)

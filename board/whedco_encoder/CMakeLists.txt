@@ -1,0 +1,2 @@
+mitpar_firmware_library(mitpar_whedco_encoder_drivers whedco_encoder.cpp)
+target_link_libraries(mitpar_whedco_encoder_drivers PUBLIC mitpar_hal)
