@@ -10,4 +10,5 @@ mitpar_host_library(mitpar_devices
   word_register_model.cpp
   dt1401_model.cpp
   dt1406_model.cpp
-  whedco_encoder_model.cpp)
+  whedco_encoder_model.cpp
+  mc68230_model.cpp)

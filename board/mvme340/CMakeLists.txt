@@ -1,0 +1,2 @@
+mitpar_firmware_library(mitpar_mvme340_drivers mvme340.cpp)
+target_link_libraries(mitpar_mvme340_drivers PUBLIC mitpar_hal)

@@ -1,0 +1,195 @@
+#include "host_sim/devices/mc68230_model.hpp"
+
+#include "board/mvme340/board_table.hpp"
+
+namespace mitpar::devices {
+
+namespace pit = board::mvme340;
+
+Mc68230Model::Mc68230Model()
+    : ByteRegisterModel(pit::kLane), tivr_(pit::kResetVector), pivr_(pit::kResetVector) {}
+
+bool Mc68230Model::timer_irq_asserted() const {
+    const std::uint8_t tout = tcr_ & pit::kTcrToutMask;
+    const bool irq_enabled = tout == pit::kTcrToutVectored || tout == pit::kTcrToutAutovectored;
+    return irq_enabled && (tsr_ & pit::kTsrZeroDetect) != 0;
+}
+
+bool Mc68230Model::timer_vectored() const {
+    return (tcr_ & pit::kTcrToutMask) == pit::kTcrToutVectored;
+}
+
+bool Mc68230Model::handshake_running() const {
+    return (pgcr_ & pit::kPgcrModeMask) == pit::kPgcrMode16Bit &&
+           (pgcr_ & pit::kPgcrH12Enable) != 0 &&
+           (pacr_ & pit::kPcrH2Mask) == pit::kPcrH2Interlocked;
+}
+
+bool Mc68230Model::port_irq_asserted() const {
+    return h1s_ && (pacr_ & pit::kPcrH1ServiceRequest) != 0 &&
+           (psrr_ & pit::kPsrrPirqPiack) == pit::kPsrrPirqPiack;
+}
+
+void Mc68230Model::advance(std::uint64_t clk_cycles) {
+    const std::uint8_t clock = tcr_ & pit::kTcrClockMask;
+    const bool prescaled = clock == pit::kTcrClockPrescaled || clock == pit::kTcrClockGated;
+    if ((tcr_ & pit::kTcrEnable) != 0 && prescaled) {
+        for (std::uint64_t i = 0; i < clk_cycles; ++i) {
+            if (++prescaler_ == pit::kPrescaler) {
+                prescaler_ = 0;
+                timer_clock();
+            }
+        }
+    }
+    port_clocks(clk_cycles);
+}
+
+void Mc68230Model::timer_clock() {
+    if (reload_pending_) {
+        counter_ = cpr_;
+        reload_pending_ = false;
+        return;
+    }
+    counter_ = (counter_ - 1) & pit::kCounterMax;
+    if (counter_ == 0) {
+        tsr_ |= pit::kTsrZeroDetect;
+        ++zero_detects_;
+        reload_pending_ = (tcr_ & pit::kTcrRollOver) == 0;
+    }
+}
+
+void Mc68230Model::port_clocks(std::uint64_t cycles) {
+    if (cycles == 0 || !handshake_running() || latch_full_ || sender_.empty()) {
+        return;
+    }
+    if (until_strobe_ > cycles) {
+        until_strobe_ -= cycles;
+        return;
+    }
+    latch_ = sender_.front();
+    sender_.pop_front();
+    latch_full_ = true;
+    h1s_ = true;
+    until_strobe_ = word_interval_;
+}
+
+void Mc68230Model::write_tcr(std::uint8_t value) {
+    const bool starting = (tcr_ & pit::kTcrEnable) == 0 && (value & pit::kTcrEnable) != 0;
+    tcr_ = value & static_cast<std::uint8_t>(~0x08);  // bit 3 is unused and reads 0
+    if (starting) {
+        prescaler_ = 0;
+        reload_pending_ = true;
+    }
+}
+
+std::uint8_t Mc68230Model::read_register(unsigned reg) {
+    switch (reg) {
+        case pit::reg::kPgcr:
+            return pgcr_;
+        case pit::reg::kPsrr:
+            return psrr_ & 0x7F;
+        case pit::reg::kPaddr:
+            return paddr_;
+        case pit::reg::kPbddr:
+            return pbddr_;
+        case pit::reg::kPcddr:
+            return pcddr_;
+        case pit::reg::kPivr:
+            return pivr_;
+        case pit::reg::kPacr:
+            return pacr_;
+        case pit::reg::kPbcr:
+            return pbcr_;
+        case pit::reg::kPadr:
+        case pit::reg::kPaar:
+            return static_cast<std::uint8_t>(latch_ >> 8);
+        case pit::reg::kPbdr:
+            if (h1s_) {  // the second half of a word read completes the transfer
+                h1s_ = false;
+                latch_full_ = false;
+                ++words_taken_;
+            }
+            return static_cast<std::uint8_t>(latch_);
+        case pit::reg::kPbar:
+            return static_cast<std::uint8_t>(latch_);
+        case pit::reg::kPcdr:
+            return pcdr_;
+        case pit::reg::kPsr:
+            return static_cast<std::uint8_t>((h1s_ ? pit::kPsrH1s : 0) |
+                                             (latch_full_ ? 0 : pit::kPsrH2l));
+        case pit::reg::kTcr:
+            return tcr_;
+        case pit::reg::kTivr:
+            return tivr_;
+        case pit::reg::kCprh:
+            return static_cast<std::uint8_t>(cpr_ >> 16);
+        case pit::reg::kCprm:
+            return static_cast<std::uint8_t>(cpr_ >> 8);
+        case pit::reg::kCprl:
+            return static_cast<std::uint8_t>(cpr_);
+        case pit::reg::kCntrh:
+            return static_cast<std::uint8_t>(counter_ >> 16);
+        case pit::reg::kCntrm:
+            return static_cast<std::uint8_t>(counter_ >> 8);
+        case pit::reg::kCntrl:
+            return static_cast<std::uint8_t>(counter_);
+        case pit::reg::kTsr:
+            return tsr_;
+        default:
+            return 0x00;  // unused register numbers read as zero
+    }
+}
+
+void Mc68230Model::write_register(unsigned reg, std::uint8_t value) {
+    switch (reg) {
+        case pit::reg::kPgcr:
+            pgcr_ = value;
+            break;
+        case pit::reg::kPsrr:
+            psrr_ = value & 0x7F;
+            break;
+        case pit::reg::kPaddr:
+            paddr_ = value;
+            break;
+        case pit::reg::kPbddr:
+            pbddr_ = value;
+            break;
+        case pit::reg::kPcddr:
+            pcddr_ = value;
+            break;
+        case pit::reg::kPivr:
+            pivr_ = value & 0xFC;  // the low two bits carry the source at PIACK
+            break;
+        case pit::reg::kPacr:
+            pacr_ = value;
+            break;
+        case pit::reg::kPbcr:
+            pbcr_ = value;
+            break;
+        case pit::reg::kPcdr:
+            pcdr_ = value;
+            break;
+        case pit::reg::kTcr:
+            write_tcr(value);
+            break;
+        case pit::reg::kTivr:
+            tivr_ = value;
+            break;
+        case pit::reg::kCprh:
+            cpr_ = (cpr_ & 0x00FFFF) | std::uint32_t{value} << 16;
+            break;
+        case pit::reg::kCprm:
+            cpr_ = (cpr_ & 0xFF00FF) | std::uint32_t{value} << 8;
+            break;
+        case pit::reg::kCprl:
+            cpr_ = (cpr_ & 0xFFFF00) | value;
+            break;
+        case pit::reg::kTsr:
+            tsr_ &= static_cast<std::uint8_t>(~(value & pit::kTsrZeroDetect));
+            break;
+        default:
+            break;  // data registers of input ports, PSR levels, counters: read-only here
+    }
+}
+
+}  // namespace mitpar::devices

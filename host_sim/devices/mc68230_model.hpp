@@ -1,0 +1,89 @@
+// MC68230 PI/T (register map and bits in board/mvme340/board_table.hpp, behaviour
+// after boards-research §1 and MAME 68230pit.cpp, with the handshake MAME lacks).
+//
+// Timer: counts the CLK input given to advance() through the /32 prescaler; the
+// first prescaled clock after enable and the one after each zero detect load CPR,
+// the others decrement; reaching zero sets TSR bit 0, which (with TOUT as an enabled
+// interrupt in TCR) is the timer's interrupt request until a 1 is written to TSR.
+//
+// Ports: mode 1 (16-bit, port A high), input only, H1 strobe / H2 interlocked. The
+// sending device's words wait in a queue (the plant pushes the JR3 stream there);
+// while the input latch is empty and H12 is enabled the next word is strobed in
+// word_interval clocks later, setting H1S (and the port interrupt request if H1
+// service requests are enabled and PSRR routes PIRQ). Reading PBDR (after PADR)
+// empties the latch and clears H1S. The sender never overruns the latch: it waits
+// for H2, as an interlocked handshake makes it. Not modelled: mode 0/2/3 data paths,
+// output handshakes, port C, TIN clock modes, DMA.
+#pragma once
+
+#include <cstdint>
+#include <deque>
+
+#include "host_sim/devices/byte_register_model.hpp"
+
+namespace mitpar::devices {
+
+class Mc68230Model final : public ByteRegisterModel {
+  public:
+    Mc68230Model();
+
+    void advance(std::uint64_t clk_cycles) override;
+
+    // Timer side.
+    bool timer_irq_asserted() const;
+    bool timer_vectored() const;  // TIVR answers the acknowledge (else autovector)
+    std::uint8_t timer_vector() const { return tivr_; }
+    std::uint32_t counter() const { return counter_; }
+    std::uint32_t preload() const { return cpr_; }
+    std::uint64_t zero_detects() const { return zero_detects_; }
+
+    // Port side.
+    void push_word(std::uint16_t word) { sender_.push_back(word); }
+    void set_word_interval(std::uint64_t clk_cycles) { word_interval_ = clk_cycles; }
+    bool port_irq_asserted() const;
+    // PIVR with the source (0: H1) in the low two bits, as the PI/T answers PIACK.
+    std::uint8_t port_vector() const { return pivr_; }
+    bool h2_ready() const { return !latch_full_; }
+    std::size_t words_waiting() const { return sender_.size(); }
+    std::uint64_t words_taken() const { return words_taken_; }
+
+  protected:
+    std::uint8_t read_register(unsigned reg) override;
+    void write_register(unsigned reg, std::uint8_t value) override;
+
+  private:
+    void write_tcr(std::uint8_t value);
+    void timer_clock();
+    void port_clocks(std::uint64_t cycles);
+    bool handshake_running() const;
+
+    // Timer.
+    std::uint8_t tcr_ = 0;
+    std::uint8_t tivr_;
+    std::uint32_t cpr_ = 0;
+    std::uint32_t counter_ = 0;
+    std::uint8_t tsr_ = 0;
+    std::uint32_t prescaler_ = 0;
+    bool reload_pending_ = false;
+    std::uint64_t zero_detects_ = 0;
+
+    // Ports.
+    std::uint8_t pgcr_ = 0;
+    std::uint8_t psrr_ = 0;
+    std::uint8_t paddr_ = 0;
+    std::uint8_t pbddr_ = 0;
+    std::uint8_t pcddr_ = 0;
+    std::uint8_t pivr_;
+    std::uint8_t pacr_ = 0;
+    std::uint8_t pbcr_ = 0;
+    std::uint8_t pcdr_ = 0;
+    std::deque<std::uint16_t> sender_;
+    std::uint64_t word_interval_ = 1;
+    std::uint64_t until_strobe_ = 0;
+    bool latch_full_ = false;
+    std::uint16_t latch_ = 0;
+    bool h1s_ = false;
+    std::uint64_t words_taken_ = 0;
+};
+
+}  // namespace mitpar::devices
