@@ -4,6 +4,7 @@
 #include <cstdint>
 
 #include "board/common/bus.hpp"
+#include "board/common/word_dac.hpp"
 #include "board/dt1406/board_table.hpp"
 #include "hal/analog.hpp"
 
@@ -27,11 +28,8 @@ class Dt1406AnalogOutput final : public hal::AnalogOutput {
     }
 
     hal::Status write(unsigned channel, std::int16_t counts) override {
-        if (channel >= kChannels || !fits_signed12(counts)) {
-            return hal::Status::kInvalidArgument;
-        }
-        bus_.write16(config_.base + reg::kDac0 + 2 * channel, from_signed12(counts, kCoding));
-        return bus_status(bus_);
+        return write_word_dac(bus_, config_.base, {reg::kDac0, kChannels, kCoding}, channel,
+                              counts);
     }
 
     unsigned channel_count() const override { return kChannels; }

@@ -6,6 +6,7 @@
 #include <cstdint>
 
 #include "board/common/bus.hpp"
+#include "board/common/byte_registers.hpp"
 #include "board/ironics_iv3201a/board_table.hpp"
 #include "hal/console.hpp"
 
@@ -14,7 +15,7 @@ namespace mitpar::board::iv3201a {
 template <Bus B>
 class DuartConsole final : public hal::Console {
   public:
-    constexpr DuartConsole(B& bus, std::uint32_t base) : bus_(bus), base_(base) {}
+    constexpr DuartConsole(B& bus, std::uint32_t base) : regs_(bus, base, duart::kLane) {}
 
     // 8 data bits, no parity, 1 stop bit at 9600 baud, receiver and transmitter on.
     void init() {
@@ -69,12 +70,10 @@ class DuartConsole final : public hal::Console {
         }
         put(c);
     }
-    std::uint32_t address(unsigned reg) const { return base_ + duart::kLane.offset_of(reg); }
-    std::uint8_t get(unsigned reg) { return bus_.read8(address(reg)); }
-    void set(unsigned reg, std::uint8_t value) { bus_.write8(address(reg), value); }
+    std::uint8_t get(unsigned reg) { return regs_.get(reg); }
+    void set(unsigned reg, std::uint8_t value) { regs_.set(reg, value); }
 
-    B& bus_;
-    std::uint32_t base_;
+    ByteRegisters<B> regs_;
 };
 
 }  // namespace mitpar::board::iv3201a

@@ -7,6 +7,7 @@
 #include <cstdint>
 
 #include "board/common/bus.hpp"
+#include "board/common/byte_registers.hpp"
 #include "board/ironics_iv3201a/board_table.hpp"
 #include "hal/mailbox.hpp"
 
@@ -32,7 +33,7 @@ template <Bus B>
 class LocationMonitorMailbox final : public hal::Mailbox {
   public:
     explicit LocationMonitorMailbox(B& bus, const MailboxConfig& config = default_mailbox_config())
-        : bus_(bus), config_(config) {}
+        : bus_(bus), config_(config), regs_(bus, config.local_base, mailbox::kLane) {}
 
     // Vector, a clear of any stale doorbell, then the enable at the tabled level.
     hal::Status init() {
@@ -68,12 +69,11 @@ class LocationMonitorMailbox final : public hal::Mailbox {
     }
 
   private:
-    void set(unsigned reg, std::uint8_t value) {
-        bus_.write8(config_.local_base + mailbox::kLane.offset_of(reg), value);
-    }
+    void set(unsigned reg, std::uint8_t value) { regs_.set(reg, value); }
 
     B& bus_;
     MailboxConfig config_;
+    ByteRegisters<B> regs_;
     hal::DoorbellHandler handler_ = nullptr;
     void* context_ = nullptr;
 };

@@ -6,6 +6,7 @@
 #include <cstdint>
 
 #include "board/common/bus.hpp"
+#include "board/common/byte_registers.hpp"
 #include "board/ironics_iv3273/board_table.hpp"
 
 namespace mitpar::board::iv3273 {
@@ -21,14 +22,14 @@ template <Bus B>
 class SystemController {
   public:
     explicit SystemController(B& bus, const Config& config = kConfig)
-        : bus_(bus), config_(config) {}
+        : bus_(bus), regs_(bus, config.base, kLane) {}
 
     // Enables the time-out with the shortest tabled period of at least min_period_us.
     hal::Status enable_bus_timeout(std::uint32_t min_period_us, std::uint32_t& chosen_us) {
         for (unsigned code = 0; code < sizeof kTimeoutPeriodUs / sizeof kTimeoutPeriodUs[0];
              ++code) {
             if (kTimeoutPeriodUs[code] >= min_period_us) {
-                set(reg::kTimerControl, static_cast<std::uint8_t>(kTimerEnable | code));
+                regs_.set(reg::kTimerControl, static_cast<std::uint8_t>(kTimerEnable | code));
                 chosen_us = kTimeoutPeriodUs[code];
                 return bus_status(bus_);
             }
@@ -37,36 +38,32 @@ class SystemController {
     }
 
     hal::Status disable_bus_timeout() {
-        set(reg::kTimerControl, 0);
+        regs_.set(reg::kTimerControl, 0);
         return bus_status(bus_);
     }
 
     hal::Status read_bus_error(BusErrorReport& report) {
-        const std::uint8_t status = get(reg::kErrorStatus);
+        const std::uint8_t status = regs_.get(reg::kErrorStatus);
         report = {};
         report.timed_out = (status & kStatusTimedOut) != 0;
         report.more_than_one = (status & kStatusAnother) != 0;
         if (report.timed_out) {
             for (unsigned i = 0; i < kErrorAddressBytes; ++i) {
-                report.address = report.address << 8 | get(reg::kErrorAddress + i);
+                report.address = report.address << 8 | regs_.get(reg::kErrorAddress + i);
             }
-            report.write = (get(reg::kErrorCycle) & kCycleWrite) != 0;
+            report.write = (regs_.get(reg::kErrorCycle) & kCycleWrite) != 0;
         }
         return bus_status(bus_);
     }
 
     hal::Status clear_bus_error() {
-        set(reg::kErrorStatus, kStatusTimedOut | kStatusAnother);
+        regs_.set(reg::kErrorStatus, kStatusTimedOut | kStatusAnother);
         return bus_status(bus_);
     }
 
   private:
-    std::uint32_t address(unsigned reg) const { return config_.base + kLane.offset_of(reg); }
-    std::uint8_t get(unsigned reg) { return bus_.read8(address(reg)); }
-    void set(unsigned reg, std::uint8_t value) { bus_.write8(address(reg), value); }
-
     B& bus_;
-    Config config_;
+    ByteRegisters<B> regs_;
 };
 
 }  // namespace mitpar::board::iv3273

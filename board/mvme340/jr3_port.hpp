@@ -7,6 +7,7 @@
 #include <cstdint>
 
 #include "board/common/bus.hpp"
+#include "board/common/byte_registers.hpp"
 #include "board/mvme340/board_table.hpp"
 #include "hal/parallel_port.hpp"
 
@@ -16,7 +17,7 @@ template <Bus B>
 class Mc68230Jr3Port final : public hal::ParallelInput {
   public:
     explicit Mc68230Jr3Port(B& bus, const PortConfig& config = kJr3PortConfig)
-        : bus_(bus), config_(config) {}
+        : bus_(bus), config_(config), regs_(bus, config.base, kLane) {}
 
     // Handshakes off while the ports are set up, then on.
     hal::Status init() {
@@ -70,12 +71,12 @@ class Mc68230Jr3Port final : public hal::ParallelInput {
     std::uint64_t dropped() const { return dropped_; }
 
   private:
-    std::uint32_t address(unsigned reg) const { return config_.base + kLane.offset_of(reg); }
-    std::uint8_t get(unsigned reg) { return bus_.read8(address(reg)); }
-    void set(unsigned reg, std::uint8_t value) { bus_.write8(address(reg), value); }
+    std::uint8_t get(unsigned reg) { return regs_.get(reg); }
+    void set(unsigned reg, std::uint8_t value) { regs_.set(reg, value); }
 
     B& bus_;
     PortConfig config_;
+    ByteRegisters<B> regs_;
     void (*handler_)(void*) = nullptr;
     void* context_ = nullptr;
     std::uint64_t dropped_ = 0;

@@ -11,6 +11,7 @@
 #include <cstdint>
 
 #include "board/common/bus.hpp"
+#include "board/common/byte_registers.hpp"
 #include "board/mvme340/board_table.hpp"
 #include "hal/time.hpp"
 
@@ -20,7 +21,7 @@ template <Bus B>
 class Mc68230Tick final : public hal::PeriodicTick {
   public:
     explicit Mc68230Tick(B& bus, const TickConfig& config = kTickConfig)
-        : bus_(bus), config_(config) {}
+        : bus_(bus), config_(config), regs_(bus, config.base, kLane) {}
 
     hal::Status start(hal::Microseconds period, hal::TickHandler handler, void* context) override {
         const std::uint64_t clocks = prescaled_clocks(period);
@@ -73,12 +74,11 @@ class Mc68230Tick final : public hal::PeriodicTick {
         const std::uint64_t per_second = std::uint64_t{1'000'000} * kPrescaler;
         return (period * config_.clock_hz + per_second / 2) / per_second;
     }
-    void set(unsigned reg, std::uint8_t value) {
-        bus_.write8(config_.base + kLane.offset_of(reg), value);
-    }
+    void set(unsigned reg, std::uint8_t value) { regs_.set(reg, value); }
 
     B& bus_;
     TickConfig config_;
+    ByteRegisters<B> regs_;
     hal::TickHandler handler_ = nullptr;
     void* context_ = nullptr;
     hal::Microseconds period_ = 0;

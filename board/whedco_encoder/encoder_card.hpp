@@ -5,6 +5,7 @@
 #include <cstdint>
 
 #include "board/common/bus.hpp"
+#include "board/common/byte_registers.hpp"
 #include "board/whedco_encoder/board_table.hpp"
 #include "hal/encoder.hpp"
 
@@ -13,7 +14,8 @@ namespace mitpar::board::whedco {
 template <Bus B>
 class WhedcoEncoderCard final : public hal::EncoderBank {
   public:
-    WhedcoEncoderCard(B& bus, const Config& config) : bus_(bus), config_(config) {}
+    WhedcoEncoderCard(B& bus, const Config& config)
+        : bus_(bus), config_(config), regs_(bus, config.base, kLane) {}
 
     // Per channel: master reset (counter 0), inputs on, the tabled quadrature mode.
     hal::Status init() {
@@ -33,7 +35,7 @@ class WhedcoEncoderCard final : public hal::EncoderBank {
         control(channel, kSelectMcr | kMcrResetPointer | kMcrLatchCounter);
         std::uint32_t value = 0;
         for (unsigned i = 0; i < kCounterBytes; ++i) {
-            value |= std::uint32_t{bus_.read8(address(channel, reg::kData))} << (8 * i);
+            value |= std::uint32_t{regs_.get(register_of(channel, reg::kData))} << (8 * i);
         }
         if (bus_.take_bus_error()) {
             return hal::Status::kBusError;
@@ -49,7 +51,8 @@ class WhedcoEncoderCard final : public hal::EncoderBank {
         control(channel, kSelectMcr | kMcrResetPointer);
         const auto value = static_cast<std::uint32_t>(counts);
         for (unsigned i = 0; i < kCounterBytes; ++i) {
-            bus_.write8(address(channel, reg::kData), static_cast<std::uint8_t>(value >> (8 * i)));
+            regs_.set(register_of(channel, reg::kData),
+                      static_cast<std::uint8_t>(value >> (8 * i)));
         }
         control(channel, kSelectMcr | kMcrLoadPreset);
         return bus_status(bus_);
@@ -58,15 +61,16 @@ class WhedcoEncoderCard final : public hal::EncoderBank {
     unsigned channel_count() const override { return kChannelsPerCard; }
 
   private:
-    std::uint32_t address(unsigned channel, unsigned reg) const {
-        return config_.base + kLane.offset_of(channel * reg::kPerChannel + reg);
+    static unsigned register_of(unsigned channel, unsigned reg) {
+        return channel * reg::kPerChannel + reg;
     }
     void control(unsigned channel, std::uint8_t value) {
-        bus_.write8(address(channel, reg::kControl), value);
+        regs_.set(register_of(channel, reg::kControl), value);
     }
 
     B& bus_;
     Config config_;
+    ByteRegisters<B> regs_;
 };
 
 }  // namespace mitpar::board::whedco
