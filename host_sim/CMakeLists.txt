@@ -1,6 +1,7 @@
-# Host simulation: the plant (peg and hole, robot axes, JR3) and the mitpar-sim CLI.
-# Host-only code; nothing here is built for the boards.
+# host_sim/: host-only simulation: register-level device models, the plant (peg and
+# hole, robot axes, JR3) and the mitpar-sim CLI. Nothing here is built for the boards.
 if(NOT MITPAR_BOARD_BUILD)
+  add_subdirectory(devices)
   add_subdirectory(plant)
   add_subdirectory(cli)
 endif()

@@ -1,2 +1,3 @@
+add_subdirectory(devices)
 add_subdirectory(plant)
 add_subdirectory(cli)
