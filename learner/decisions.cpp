@@ -1,6 +1,8 @@
 #include "learner/decisions.hpp"
 
-#include <cmath>
+// <math.h>, not <cmath>: with newlib on m68k, libstdc++ leaves the C99 additions
+// (lround, round, hypot, ...) out of std::, so firmware calls the C functions.
+#include <math.h>
 
 namespace mitpar::learner {
 
@@ -31,10 +33,10 @@ MoveAdvice best_move(const StateTable& table, const StateKey& key, Random& rando
 
 BoldCorrection bold_correction(double mean, const LearnerConfig& config) {
     BoldCorrection c;
-    c.x_increments = static_cast<std::int32_t>(std::lround(mean));
+    c.x_increments = static_cast<std::int32_t>(::lround(mean));
     const double theta =
         static_cast<double>(c.x_increments) * config.increment_x * config.bold_theta_per_x;
-    c.theta_increments = static_cast<std::int32_t>(std::lround(theta / config.increment_theta));
+    c.theta_increments = static_cast<std::int32_t>(::lround(theta / config.increment_theta));
     return c;
 }
 

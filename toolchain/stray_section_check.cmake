@@ -12,7 +12,7 @@ file(MAKE_DIRECTORY ${WORK})
 function(try_link name source result_var output_var)
   file(WRITE ${WORK}/${name}.cpp "${source}")
   execute_process(
-    COMMAND ${CXX} ${flags} -nostartfiles -nostdlib -T${SCRIPT} -Wl,--orphan-handling=error
+    COMMAND ${CXX} ${flags} -nostartfiles -nostdlib -T${SCRIPT} -Wl,--orphan-handling=error -Wl,--no-warn-rwx-segments
             -Wl,-e,_start ${WORK}/${name}.cpp -o ${WORK}/${name}.elf
     RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
   set(${result_var} ${rc} PARENT_SCOPE)

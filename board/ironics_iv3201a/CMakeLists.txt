@@ -46,7 +46,8 @@ function(mitpar_add_image name)
   add_dependencies(${name} ${name}_linker_script)
   target_link_libraries(${name} PRIVATE ${arg_LIBS} mitpar_iv3201a_startup mitpar_iv3201a_drivers
                                         mitpar_hal mitpar_freestanding)
-  target_link_options(${name} PRIVATE -T${script} -Wl,--orphan-handling=error
+  # A RAM image on an MMU-less 68020 is writable and executable by nature: no RWX warning.
+  target_link_options(${name} PRIVATE -T${script} -Wl,--orphan-handling=error -Wl,--no-warn-rwx-segments
                       -Wl,-Map=$<TARGET_FILE_DIR:${name}>/${name}.map)
   add_custom_command(TARGET ${name} POST_BUILD
     COMMAND ${CMAKE_OBJCOPY} -O srec --srec-len=32 $<TARGET_FILE:${name}>

@@ -1,6 +1,8 @@
 // newlib's system calls, retargeted to the board: stdout/stderr/stdin on the console,
 // a bounded heap for newlib's own start-up allocations, exit back to the monitor.
+#include <signal.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include <cerrno>
 #include <cstddef>
@@ -30,9 +32,11 @@ unsigned heap_refusals() {
 
 }  // namespace mitpar::board::iv3201a
 
+// newlib is configured for m68k-elf with MISSING_SYSCALL_NAMES: its reentrant wrappers
+// call the plain POSIX names (write, sbrk, ...), so those are what the board supplies.
 extern "C" {
 
-void* _sbrk(std::ptrdiff_t increment) {
+void* sbrk(std::ptrdiff_t increment) {
     using namespace mitpar::board::iv3201a;
     if (heap_sealed || increment > __heap_end - heap_top || heap_top + increment < __heap_start) {
         ++refused_allocations;
@@ -44,58 +48,61 @@ void* _sbrk(std::ptrdiff_t increment) {
     return previous;
 }
 
-int _write(int fd, const char* data, int length) {
+_ssize_t write(int fd, const void* buffer, std::size_t length) {
     if (fd != 1 && fd != 2) {
         errno = EBADF;
         return -1;
     }
+    const auto* data = static_cast<const char*>(buffer);
     auto& console = mitpar::board::iv3201a::console();
-    for (int i = 0; i < length; ++i) {
+    for (std::size_t i = 0; i < length; ++i) {
         if (data[i] == '\n') {
             console.put('\r');
         }
         console.put(data[i]);
     }
-    return length;
+    return static_cast<_ssize_t>(length);
 }
 
-int _read(int fd, char* data, int length) {
+_ssize_t read(int fd, void* buffer, std::size_t length) {
     if (fd != 0) {
         errno = EBADF;
         return -1;
     }
-    if (length <= 0) {
+    if (length == 0) {
         return 0;
     }
     // Blocking, one character at a time: stdin is the operator's terminal.
     auto& console = mitpar::board::iv3201a::console();
+    char* data = static_cast<char*>(buffer);
     while (!console.try_get(data[0])) {
     }
     return 1;
 }
 
-int _close(int) {
+int close(int) {
+    errno = EBADF;
     return -1;
 }
 
-int _fstat(int, struct stat* status) {
+int fstat(int, struct stat* status) {
     status->st_mode = S_IFCHR;
     return 0;
 }
 
-int _isatty(int fd) {
+int isatty(int fd) {
     return fd >= 0 && fd <= 2 ? 1 : 0;
 }
 
-int _lseek(int, int, int) {
+off_t lseek(int, off_t, int) {
     return 0;
 }
 
-int _getpid() {
+pid_t getpid() {
     return 1;
 }
 
-int _kill(int, int) {
+int kill(pid_t, int) {
     mitpar::board::iv3201a::fatal_stop("abort() called");
 }
 
