@@ -1,0 +1,37 @@
+#include "firmware/force_io/jr3_port_capture.hpp"
+
+namespace mitpar::firmware::force_io {
+
+void Jr3PortCapture::on_word(void* context) {
+    auto& self = *static_cast<Jr3PortCapture*>(context);
+    std::uint16_t word = 0;
+    // Bounded: the latch empties after each read; the ring bounds the rest.
+    for (std::size_t i = 0; i < kCaptureWords && self.port_.read_word(word) == hal::Status::kOk;
+         ++i) {
+        self.ring_.push(word);
+    }
+}
+
+StepResult Jr3PortCapture::drain(ForceIoService& service, hal::Microseconds now,
+                                 std::size_t max_words) {
+    StepResult merged{};
+    std::uint16_t word = 0;
+    for (std::size_t i = 0; i < max_words && ring_.pop(word); ++i) {
+        const StepResult step = service.push_word(word, now);
+        merged.sample = merged.sample || step.sample;
+        if (step.event != ForceEvent::kNone) {
+            merged.event = step.event;
+            merged.settled = step.settled;
+        }
+        if (step.abort) {
+            merged.abort = step.abort;
+        }
+    }
+    const StepResult liveness = service.poll(now);
+    if (liveness.abort) {
+        merged.abort = liveness.abort;
+    }
+    return merged;
+}
+
+}  // namespace mitpar::firmware::force_io
