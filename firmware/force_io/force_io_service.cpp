@@ -42,6 +42,17 @@ const char* to_string(ForceEvent event) {
     return "?";
 }
 
+void merge(StepResult& into, const StepResult& later) {
+    into.sample = into.sample || later.sample;
+    if (later.event != ForceEvent::kNone) {
+        into.event = later.event;
+        into.settled = later.settled;
+    }
+    if (later.abort) {
+        into.abort = later.abort;
+    }
+}
+
 ForceIoService::ForceIoService() {
     configure(ForceIoConfig{});
 }

@@ -69,6 +69,10 @@ struct StepResult {
     AbortEvent abort{};                    // raised by this step: tell servo and learner
 };
 
+// Folds a later step into an earlier one (a batch of words). Each kind of event happens at
+// most once between two begin_*() / acknowledge_abort() calls, so nothing is lost.
+void merge(StepResult& into, const StepResult& later);
+
 struct ForceIoStatus {
     Wrench forces{};  // filtered, offsets removed
     Wrench offsets{};

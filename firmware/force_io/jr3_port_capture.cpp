@@ -17,20 +17,9 @@ StepResult Jr3PortCapture::drain(ForceIoService& service, hal::Microseconds now,
     StepResult merged{};
     std::uint16_t word = 0;
     for (std::size_t i = 0; i < max_words && ring_.pop(word); ++i) {
-        const StepResult step = service.push_word(word, now);
-        merged.sample = merged.sample || step.sample;
-        if (step.event != ForceEvent::kNone) {
-            merged.event = step.event;
-            merged.settled = step.settled;
-        }
-        if (step.abort) {
-            merged.abort = step.abort;
-        }
+        merge(merged, service.push_word(word, now));
     }
-    const StepResult liveness = service.poll(now);
-    if (liveness.abort) {
-        merged.abort = liveness.abort;
-    }
+    merge(merged, service.poll(now));
     return merged;
 }
 

@@ -67,9 +67,8 @@ class Jr3PortCapture {
     // The interrupt handler (also usable from a polling loop).
     static void on_word(void* context);
 
-    // Background: up to max_words words into the service. Each kind of event can happen
-    // at most once between two begin_*() / acknowledge_abort() calls, so merging the
-    // steps into one result loses nothing.
+    // Background: up to max_words words into the service, then its liveness check; the
+    // steps merged into one result.
     StepResult drain(ForceIoService& service, hal::Microseconds now, std::size_t max_words);
 
     std::uint32_t overruns() const { return ring_.overruns(); }

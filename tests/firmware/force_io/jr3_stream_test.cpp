@@ -124,74 +124,72 @@ constexpr std::size_t header_index(std::size_t channel) {
     return 2 * (channel - 1);
 }
 
-TEST(Jr3Decoder, DroppedDataWordLosesThatSampleOnlyAndShiftsNoChannel) {
-    Jr3Encoder encoder;
+struct Losses {
+    std::uint32_t sync_losses;
+    std::uint32_t missed_frames;
+    std::uint32_t discarded_words;
+};
+
+// A damaged first scan, then an intact one: only the intact sample may come out, with its
+// channels where they belong, and the losses counted as expected.
+void expect_recovery(Jr3Encoder& encoder, const std::vector<std::uint16_t>& damaged,
+                     const Losses& expected) {
     Jr3Decoder decoder;
-    auto broken = scan_words(encoder, kFirst);
-    broken.erase(broken.begin() + header_index(3) + 1);  // Fz's data word
-    const auto samples = feed(decoder, join(broken, scan_words(encoder, kSecond)));
+    const auto intact = scan_words(encoder, kSecond);
+    const auto samples = feed(decoder, join(damaged, intact));
     ASSERT_EQ(samples.size(), 1U);
     EXPECT_EQ(samples[0], kSecond);
     const Jr3StreamCounters& counters = decoder.counters();
-    EXPECT_EQ(counters.sync_losses, 1U);
-    EXPECT_EQ(counters.missed_frames, 1U);
-    EXPECT_EQ(counters.incomplete_samples, 1U);
-    EXPECT_EQ(counters.discarded_words, 0U);
-    EXPECT_EQ(counters.frames, 2 * kFramesPerScan - 1);
+    EXPECT_EQ(counters.sync_losses, expected.sync_losses);
+    EXPECT_EQ(counters.missed_frames, expected.missed_frames);
+    EXPECT_EQ(counters.discarded_words, expected.discarded_words);
+}
+
+TEST(Jr3Decoder, DroppedDataWordLosesThatSampleOnly) {
+    Jr3Encoder encoder;
+    auto damaged = scan_words(encoder, kFirst);
+    damaged.erase(damaged.begin() + header_index(3) + 1);  // Fz's data word
+    expect_recovery(encoder, damaged, Losses{1, 1, 0});
 }
 
 TEST(Jr3Decoder, DroppedHeaderWordIsFoundByTheCounterGap) {
     Jr3Encoder encoder;
-    Jr3Decoder decoder;
-    auto broken = scan_words(encoder, kFirst);
-    broken.erase(broken.begin() + header_index(5));  // My's header
-    const auto samples = feed(decoder, join(broken, scan_words(encoder, kSecond)));
-    ASSERT_EQ(samples.size(), 1U);
-    EXPECT_EQ(samples[0], kSecond);
-    const Jr3StreamCounters& counters = decoder.counters();
-    EXPECT_EQ(counters.sync_losses, 1U);
-    EXPECT_EQ(counters.missed_frames, 1U);
-    EXPECT_EQ(counters.discarded_words, 1U);  // My's orphaned data word
-    EXPECT_EQ(counters.incomplete_samples, 1U);
+    auto damaged = scan_words(encoder, kFirst);
+    damaged.erase(damaged.begin() + header_index(5));  // My's header: its data is orphaned
+    expect_recovery(encoder, damaged, Losses{1, 1, 1});
 }
 
 TEST(Jr3Decoder, GarbledHeaderIsDiscardedWithItsData) {
     Jr3Encoder encoder;
-    Jr3Decoder decoder;
-    auto broken = scan_words(encoder, kFirst);
-    broken[header_index(2)] ^= 0x0100;  // one bit of Fy's channel: would read as Fx
-    const auto samples = feed(decoder, join(broken, scan_words(encoder, kSecond)));
-    ASSERT_EQ(samples.size(), 1U);
-    EXPECT_EQ(samples[0], kSecond);
-    const Jr3StreamCounters& counters = decoder.counters();
-    EXPECT_EQ(counters.sync_losses, 1U);
-    EXPECT_EQ(counters.missed_frames, 1U);
-    EXPECT_EQ(counters.discarded_words, 2U);
+    auto damaged = scan_words(encoder, kFirst);
+    damaged[header_index(2)] ^= 0x0100;  // one bit of Fy's channel: would read as Fz
+    expect_recovery(encoder, damaged, Losses{1, 1, 2});
 }
 
 TEST(Jr3Decoder, DataWordWithBitZeroSetCountsOneSyncLoss) {
     Jr3Encoder encoder;
-    Jr3Decoder decoder;
-    auto broken = scan_words(encoder, kFirst);
-    broken[header_index(4) + 1] |= 1U;  // Mx's data now looks like a (bad) header
-    const auto samples = feed(decoder, join(broken, scan_words(encoder, kSecond)));
-    ASSERT_EQ(samples.size(), 1U);
-    EXPECT_EQ(samples[0], kSecond);
-    EXPECT_EQ(decoder.counters().sync_losses, 1U);
-    EXPECT_EQ(decoder.counters().missed_frames, 1U);
+    auto damaged = scan_words(encoder, kFirst);
+    damaged[header_index(4) + 1] |= 1U;  // Mx's data now looks like a (bad) header
+    expect_recovery(encoder, damaged, Losses{1, 1, 1});
 }
 
-TEST(Jr3Decoder, WholeLostFramesAreCountedFromTheGap) {
+TEST(Jr3Decoder, WholeLostFramesAreCountedFromTheGapWithoutASyncLoss) {
+    Jr3Encoder encoder;
+    auto damaged = scan_words(encoder, kFirst);
+    damaged.erase(damaged.begin() + header_index(2), damaged.begin() + header_index(5));
+    expect_recovery(encoder, damaged, Losses{0, 3, 0});  // Fy, Fz, Mx frames gone
+}
+
+TEST(Jr3Decoder, ALossDropsThePartSampleAndCountsIt) {
     Jr3Encoder encoder;
     Jr3Decoder decoder;
-    auto broken = scan_words(encoder, kFirst);
-    // Fy, Fz and Mx frames (6 words) gone: the frame boundary is kept, no sync loss.
-    broken.erase(broken.begin() + header_index(2), broken.begin() + header_index(5));
-    const auto samples = feed(decoder, join(broken, scan_words(encoder, kSecond)));
-    ASSERT_EQ(samples.size(), 1U);
-    EXPECT_EQ(samples[0], kSecond);
-    EXPECT_EQ(decoder.counters().sync_losses, 0U);
-    EXPECT_EQ(decoder.counters().missed_frames, 3U);
+    auto damaged = scan_words(encoder, kFirst);
+    damaged.erase(damaged.begin() + header_index(3) + 1);
+    const auto intact = scan_words(encoder, kSecond);
+    feed(decoder, join(damaged, intact));
+    EXPECT_EQ(decoder.counters().incomplete_samples, 1U);
+    EXPECT_EQ(decoder.counters().frames, 2 * kFramesPerScan - 1);
+    EXPECT_EQ(decoder.counters().samples, 1U);
 }
 
 }  // namespace

@@ -34,20 +34,9 @@ class SimulatedJr3 {
             if (i % kWordsPerFrame == 0) {
                 now_ += service_.config().frame_period;
             }
-            const StepResult step = service_.push_word(words[i], now_);
-            merged.sample = merged.sample || step.sample;
-            if (step.event != ForceEvent::kNone) {
-                merged.event = step.event;
-                merged.settled = step.settled;
-            }
-            if (step.abort) {
-                merged.abort = step.abort;
-            }
+            merge(merged, service_.push_word(words[i], now_));
         }
-        const StepResult live = service_.poll(now_);
-        if (live.abort) {
-            merged.abort = live.abort;
-        }
+        merge(merged, service_.poll(now_));
         return merged;
     }
 
