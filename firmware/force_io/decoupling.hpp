@@ -14,19 +14,19 @@ namespace mitpar::firmware::force_io {
 
 using DecouplingMatrix = std::array<std::array<float, kRawChannels>, kAxisCount>;
 
+constexpr DecouplingMatrix identity_matrix() {
+    DecouplingMatrix m{};
+    for (std::size_t i = 0; i < kAxisCount; ++i) {
+        m[i][i] = 1.0F;
+    }
+    return m;
+}
+
 struct Jr3Calibration {
     // decoupled counts[i] = sum over j of matrix[i][j] * raw counts[j]
     DecouplingMatrix matrix = identity_matrix();
     // lb (Fx Fy Fz) and in·lb (Mx My Mz) at 16384 decoupled counts: the thesis' sensor.
     Wrench full_scale{25.0F, 25.0F, 50.0F, 50.0F, 50.0F, 50.0F};
-
-    static constexpr DecouplingMatrix identity_matrix() {
-        DecouplingMatrix m{};
-        for (std::size_t i = 0; i < kAxisCount; ++i) {
-            m[i][i] = 1.0F;
-        }
-        return m;
-    }
 };
 
 // kInvalidArgument when a full scale is not positive.

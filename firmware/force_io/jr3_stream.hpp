@@ -6,8 +6,7 @@
 // channel 0 excitation, 1-6 raw coupled Fx Fy Fz Mx My Mz, 7 calibration). A user with
 // the real manual changes this file and its tests, nothing else.
 //
-// Words: 16 bits, one per port handshake, big-endian on the wire is irrelevant (the port
-// delivers whole words).
+// Words: 16 bits, one per port handshake (the port delivers whole words).
 //
 // Frame: two words, a header word then a data word.
 //   header  bits 15-12  sync pattern 1010 (kSyncPattern)
@@ -21,6 +20,8 @@
 //   data    signed 16-bit two's complement with bit 0 always 0 (the JR3 converts to
 //           15 bits, left-aligned); that bit tells data from headers after a lost word.
 //           Channels 1-6: raw coupled counts, ±16384 = full scale of the axis.
+//           One step is therefore 2 counts: 0.003 lb on Fx/Fy at ±25 lb (the
+//           thesis quotes 0.0015 lb, i.e. 1 count; its "first 2 bits noisy" hides both).
 //           Channel 0: excitation counts. Channel 7: bits 15-9 calibration address,
 //           bits 8-1 calibration byte (the firmware keeps the latest; the decoupling
 //           matrix itself is configured from the calibration sheet).
