@@ -14,11 +14,16 @@ namespace {
 const char* describe(mitpar::toolchain::BootStop stop) {
     using mitpar::toolchain::BootStop;
     switch (stop) {
-        case BootStop::kReturnedToMonitor: return "returned to the monitor";
-        case BootStop::kMonitorCaughtVector: return "the monitor caught a vector";
-        case BootStop::kInstructionLimit: return "instruction limit reached";
-        case BootStop::kCpuStopped: return "CPU stopped";
-        case BootStop::kEmulationError: return "emulation error";
+        case BootStop::kReturnedToMonitor:
+            return "returned to the monitor";
+        case BootStop::kMonitorCaughtVector:
+            return "the monitor caught a vector";
+        case BootStop::kInstructionLimit:
+            return "instruction limit reached";
+        case BootStop::kCpuStopped:
+            return "CPU stopped";
+        case BootStop::kEmulationError:
+            return "emulation error";
     }
     return "unknown";
 }
