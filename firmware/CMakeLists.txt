@@ -4,6 +4,8 @@ mitpar_firmware_library(mitpar_firmware_common common/banner.cpp)
 target_link_libraries(mitpar_firmware_common PUBLIC mitpar_hal)
 target_compile_definitions(mitpar_firmware_common PRIVATE MITPAR_VERSION="${MITPAR_VERSION_STRING}")
 
+add_subdirectory(servo)
+
 if(MITPAR_BOARD_BUILD)
   foreach(image servo force_io learner)
     mitpar_add_image(${image} SOURCES ${image}/main.cpp LIBS mitpar_firmware_common)

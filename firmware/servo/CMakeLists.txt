@@ -1,0 +1,12 @@
+# The servo image's control services: six-axis PD with velocity estimation, set-point
+# slewing, the safety supervisor and the `status` text. Knows hal/ interfaces only.
+mitpar_firmware_library(mitpar_servo
+  axis_config.cpp
+  dac_scale.cpp
+  pd_law.cpp
+  servo_controller.cpp
+  servo_status.cpp
+  status_format.cpp
+  trip.cpp
+  velocity_estimator.cpp)
+target_link_libraries(mitpar_servo PUBLIC mitpar_hal)

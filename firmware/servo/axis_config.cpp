@@ -1,0 +1,167 @@
+#include "firmware/servo/axis_config.hpp"
+
+namespace mitpar::firmware::servo {
+
+namespace {
+
+constexpr float kPi = 3.14159265f;
+
+// Every motor carries a 4000 count/rev encoder: the thesis gives it for Tilt (4000
+// counts/rev through 15:1 = 60,000 counts/rev) and its "0.0005 inch = 2 counts" on the
+// ball-screw axes agrees with 4000 counts per 1 in lead.
+constexpr float kMotorCountsPerRev = 4000.0f;
+constexpr float kCountsPerRadPerRatio = kMotorCountsPerRev / (2.0f * kPi);
+
+// Travel: the thesis's workspace (12 x 22 x 16 in) centred on the encoder zero, which
+// assumes homing presets the counters at mid-travel. Rotary travel is a placeholder.
+constexpr AxisLimits linear_limits(float travel) {
+    return {.max_rate = 2.0f,
+            .following_error = 0.10f,
+            .travel_min = -travel / 2.0f,
+            .travel_max = travel / 2.0f,
+            .dac_volts = 10.0f,
+            .in_position = 0.002f};
+}
+
+constexpr AxisLimits rotary_limits(float travel) {
+    return {.max_rate = 1.0f,
+            .following_error = 0.05f,
+            .travel_min = -travel / 2.0f,
+            .travel_max = travel / 2.0f,
+            .dac_volts = 10.0f,
+            .in_position = 0.002f};
+}
+
+constexpr FrozenEncoderLimit kFrozen{.drive_volts = 3.0f, .ticks = 25};
+
+}  // namespace
+
+ServoConfig default_servo_config() {
+    // Gains are starting values for a current-mode amplifier giving ~80 units/s^2 per
+    // volt (X, Y: 2 G at 10 V): about 9 Hz closed loop, damping ~0.9. Tilt keeps the
+    // thesis's 0.5 in-lb/count at an assumed 100 in-lb/V at the table: 48 V/rad.
+    // All six drives on the DT1406, which the thesis says sends the amplifier signals.
+    return ServoConfig{
+        .axes = {{
+            {"X",
+             "in",
+             kMotorCountsPerRev / 1.0f,
+             {40.0f, 1.2f},
+             {DacDevice::kDt1406, 0},
+             0,
+             0,
+             linear_limits(12.0f),
+             kFrozen},
+            {"Y",
+             "in",
+             kMotorCountsPerRev / 1.0f,
+             {40.0f, 1.2f},
+             {DacDevice::kDt1406, 1},
+             1,
+             1,
+             linear_limits(22.0f),
+             kFrozen},
+            // Rack and pinion, 1 in pitch diameter: pi inches per motor revolution.
+            {"Z",
+             "in",
+             kMotorCountsPerRev / (kPi * 1.0f),
+             {40.0f, 1.0f},
+             {DacDevice::kDt1406, 2},
+             2,
+             2,
+             linear_limits(16.0f),
+             kFrozen},
+            {"Spin",
+             "rad",
+             kCountsPerRadPerRatio * 1.0f,
+             {20.0f, 0.6f},
+             {DacDevice::kDt1406, 3},
+             3,
+             3,
+             rotary_limits(20.0f * 2.0f * kPi),
+             kFrozen},
+            {"Pan",
+             "rad",
+             kCountsPerRadPerRatio * 10.0f,
+             {40.0f, 1.2f},
+             {DacDevice::kDt1406, 4},
+             4,
+             4,
+             rotary_limits(2.0f * kPi),
+             kFrozen},
+            {"Tilt",
+             "rad",
+             kCountsPerRadPerRatio * 15.0f,
+             {48.0f, 1.2f},
+             {DacDevice::kDt1406, 5},
+             5,
+             5,
+             rotary_limits(kPi / 2.0f),
+             kFrozen},
+        }},
+        .tick_period_us = 1000,
+        .heartbeat_timeout_us = 50'000,
+        .estimator_bandwidth_hz = 100.0f,
+    };
+}
+
+namespace {
+
+// A float holds integers exactly up to 2^24; keeping set points below 2^22 counts
+// leaves them a resolution of 1/2 count or better.
+constexpr float kMaxSetPointCounts = 4194304.0f;
+
+bool axis_valid(const AxisConfig& axis, float tick_hz) {
+    const AxisLimits& l = axis.limits;
+    const bool positive = axis.counts_per_unit > 0.0f && axis.gains.kp > 0.0f &&
+                          axis.gains.kd >= 0.0f && l.max_rate > 0.0f && l.following_error > 0.0f &&
+                          l.dac_volts > 0.0f && l.in_position > 0.0f &&
+                          axis.frozen.drive_volts > 0.0f && axis.frozen.ticks > 0;
+    const float max_counts = kMaxSetPointCounts / axis.counts_per_unit;
+    const bool travel =
+        l.travel_min < l.travel_max && l.travel_min >= -max_counts && l.travel_max <= max_counts;
+    const bool wiring =
+        axis.amp_enable_bit < 16 && static_cast<unsigned>(axis.dac.device) < kDacDeviceCount;
+    // A frozen-encoder threshold above the saturation could never be reached, and a
+    // set-point step per tick beyond the following-error limit would trip every move.
+    const bool consistent = axis.frozen.drive_volts < l.dac_volts &&
+                            l.in_position < l.following_error &&
+                            l.max_rate / tick_hz < l.following_error;
+    return positive && travel && wiring && consistent && axis.name != nullptr &&
+           axis.unit != nullptr;
+}
+
+}  // namespace
+
+hal::Status validate(const ServoConfig& config) {
+    if (config.tick_period_us == 0 || config.tick_period_us > 1000 ||
+        config.heartbeat_timeout_us < config.tick_period_us ||
+        !(config.estimator_bandwidth_hz > 0.0f)) {
+        return hal::Status::kInvalidArgument;
+    }
+    const float tick_hz = 1.0e6f / static_cast<float>(config.tick_period_us);
+    if (config.estimator_bandwidth_hz >= tick_hz / 2.0f) {
+        return hal::Status::kInvalidArgument;
+    }
+    std::uint32_t encoders = 0;
+    std::uint32_t enables = 0;
+    std::uint32_t dacs[kDacDeviceCount] = {};
+    for (const AxisConfig& axis : config.axes) {
+        if (!axis_valid(axis, tick_hz) || axis.encoder_channel >= 32 || axis.dac.channel >= 32) {
+            return hal::Status::kInvalidArgument;
+        }
+        const std::uint32_t encoder = 1u << axis.encoder_channel;
+        const std::uint32_t enable = 1u << axis.amp_enable_bit;
+        const std::uint32_t dac = 1u << axis.dac.channel;
+        std::uint32_t& used_dacs = dacs[static_cast<unsigned>(axis.dac.device)];
+        if ((encoders & encoder) || (enables & enable) || (used_dacs & dac)) {
+            return hal::Status::kInvalidArgument;
+        }
+        encoders |= encoder;
+        enables |= enable;
+        used_dacs |= dac;
+    }
+    return hal::Status::kOk;
+}
+
+}  // namespace mitpar::firmware::servo

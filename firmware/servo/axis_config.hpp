@@ -1,0 +1,78 @@
+// The six axes of MITPAR and everything the servo needs to know about each: scaling,
+// gains, wiring (DAC, encoder, amplifier-enable bit) and limits. Data only; the
+// controller turns it into per-tick coefficients once, at init.
+#pragma once
+
+#include <array>
+#include <cstdint>
+
+#include "hal/status.hpp"
+#include "hal/time.hpp"
+
+namespace mitpar::firmware::servo {
+
+enum class AxisId : std::uint8_t { kX, kY, kZ, kSpin, kPan, kTilt };
+inline constexpr unsigned kAxisCount = 6;
+
+// Positions of all axes in engineering units (in for X, Y, Z; rad for Spin, Pan, Tilt).
+using AxisPositions = std::array<float, kAxisCount>;
+
+// The two converter boards with DACs: the DT1401 (2 channels) and the DT1406 (8).
+enum class DacDevice : std::uint8_t { kDt1401 = 0, kDt1406 = 1 };
+inline constexpr unsigned kDacDeviceCount = 2;
+
+struct DacChannel {
+    DacDevice device;
+    unsigned channel;
+};
+
+struct PdGains {
+    float kp;  // volts per unit of position error
+    float kd;  // volts per unit/s of velocity error
+};
+
+struct AxisLimits {
+    float max_rate;         // set-point slew, units/s
+    float following_error;  // |set point - position| above this trips, units
+    float travel_min;       // targets outside [travel_min, travel_max] are refused, units
+    float travel_max;
+    float dac_volts;    // drive saturation, volts (at most the converter's range)
+    float in_position;  // |following error| at or below this counts as arrived, units
+};
+
+// The encoder is taken as frozen when it does not change for `ticks` ticks in a row
+// while the previous tick's drive was at least `drive_volts`.
+struct FrozenEncoderLimit {
+    float drive_volts;
+    std::uint16_t ticks;
+};
+
+struct AxisConfig {
+    const char* name;
+    const char* unit;
+    float counts_per_unit;
+    PdGains gains;
+    DacChannel dac;
+    unsigned encoder_channel;
+    unsigned amp_enable_bit;  // output line on the digital I/O, active high
+    AxisLimits limits;
+    FrozenEncoderLimit frozen;
+};
+
+struct ServoConfig {
+    std::array<AxisConfig, kAxisCount> axes;
+    hal::Microseconds tick_period_us;
+    hal::Microseconds heartbeat_timeout_us;  // learner heartbeat older than this trips
+    float estimator_bandwidth_hz;            // both alpha-beta poles at this frequency
+};
+
+// The robot as Appendix A of the thesis describes it (see axis_config.cpp for which
+// numbers are the thesis's and which are starting values to tune on the robot).
+ServoConfig default_servo_config();
+
+// kInvalidArgument when a value cannot work: non-positive scale, gains or limits, a
+// tick slower than 1 kHz, shared encoder channels or enable bits, travel beyond what a
+// float set point resolves to a fraction of a count.
+hal::Status validate(const ServoConfig& config);
+
+}  // namespace mitpar::firmware::servo
