@@ -114,8 +114,9 @@ constexpr float kMaxSetPointCounts = 4194304.0f;
 bool axis_valid(const AxisConfig& axis, float tick_hz) {
     const AxisLimits& l = axis.limits;
     const bool positive = axis.counts_per_unit > 0.0f && axis.gains.kp > 0.0f &&
-                          axis.gains.kd >= 0.0f && l.max_rate > 0.0f && l.following_error > 0.0f &&
-                          l.dac_volts > 0.0f && l.in_position > 0.0f &&
+                          axis.gains.kd >= 0.0f && axis.gains.rate_weight >= 0.0f &&
+                          axis.gains.rate_weight <= 1.0f && l.max_rate > 0.0f &&
+                          l.following_error > 0.0f && l.dac_volts > 0.0f && l.in_position > 0.0f &&
                           axis.frozen.drive_volts > 0.0f && axis.frozen.ticks > 0;
     const float max_counts = kMaxSetPointCounts / axis.counts_per_unit;
     const bool travel =

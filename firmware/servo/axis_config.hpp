@@ -26,9 +26,14 @@ struct DacChannel {
     unsigned channel;
 };
 
+// Drive = kp (set point - position) + kd (rate_weight * set-point rate - velocity).
+// A rate weight of 1 is PD on the error, whose zero at -kp/kd overshoots short moves
+// (15 % on a 0.010 in move with the defaults); 0 is D on the measurement alone, which
+// lags a 2 in/s ramp by 0.06 in. 0.5 keeps both small (< 1 %, 0.03 in).
 struct PdGains {
-    float kp;  // volts per unit of position error
-    float kd;  // volts per unit/s of velocity error
+    float kp;                  // volts per unit of position error
+    float kd;                  // volts per unit/s of velocity error
+    float rate_weight = 0.5f;  // share of the set point's rate in the D term, 0..1
 };
 
 struct AxisLimits {

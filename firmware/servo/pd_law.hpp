@@ -9,6 +9,7 @@ namespace mitpar::firmware::servo {
 struct PdCoefficients {
     float kp;           // volts per count
     float kd;           // volts per (count/tick)
+    float rate_weight;  // share of the set point's rate in the D term
     float limit_volts;  // |drive| never exceeds this
 };
 
@@ -25,8 +26,10 @@ inline float saturate(float volts, float limit) {
     return volts == volts ? volts : 0.0f;
 }
 
-inline float pd_volts(const PdCoefficients& c, float error_counts, float error_rate) {
-    return saturate(c.kp * error_counts + c.kd * error_rate, c.limit_volts);
+// error in counts; rates in counts per tick.
+inline float pd_volts(const PdCoefficients& c, float error, float set_point_rate, float velocity) {
+    return saturate(c.kp * error + c.kd * (c.rate_weight * set_point_rate - velocity),
+                    c.limit_volts);
 }
 
 }  // namespace mitpar::firmware::servo

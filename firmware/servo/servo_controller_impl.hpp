@@ -193,8 +193,8 @@ void BasicServoController<E, D, I>::servo_axes() {
 template <class E, class D, class I>
 void BasicServoController<E, D, I>::write_drives() {
     for (Axis& axis : axes_) {
-        const float rate_error = axis.limiter.rate() - axis.estimator.velocity();
-        axis.drive = pd_volts(axis.pd, axis.following_error, rate_error);
+        axis.drive =
+            pd_volts(axis.pd, axis.following_error, axis.limiter.rate(), axis.estimator.velocity());
         axis.dac_counts = axis.scale.to_counts(axis.drive);
         const hal::Status s = axis.dac.device->write(axis.dac.channel, axis.dac_counts);
         if (s != hal::Status::kOk) {
