@@ -14,22 +14,22 @@ constexpr float kCountsPerRadPerRatio = kMotorCountsPerRev / (2.0f * kPi);
 
 // Travel: the thesis's workspace (12 x 22 x 16 in) centred on the encoder zero, which
 // assumes homing presets the counters at mid-travel. Rotary travel is a placeholder.
-constexpr AxisLimits linear_limits(float travel) {
-    return {.max_rate = 2.0f,
-            .following_error = 0.10f,
+// Rates and following-error limits are starting values: 2 in/s and 0.10 in on the
+// linear axes, 1 rad/s and 0.05 rad on the rotary ones; 0.002 (in or rad) is the
+// thesis's acceptable servo error.
+constexpr AxisLimits limits(float max_rate, float following_error, float travel) {
+    return {.max_rate = max_rate,
+            .following_error = following_error,
             .travel_min = -travel / 2.0f,
             .travel_max = travel / 2.0f,
             .dac_volts = 10.0f,
             .in_position = 0.002f};
 }
-
+constexpr AxisLimits linear_limits(float travel) {
+    return limits(2.0f, 0.10f, travel);
+}
 constexpr AxisLimits rotary_limits(float travel) {
-    return {.max_rate = 1.0f,
-            .following_error = 0.05f,
-            .travel_min = -travel / 2.0f,
-            .travel_max = travel / 2.0f,
-            .dac_volts = 10.0f,
-            .in_position = 0.002f};
+    return limits(1.0f, 0.05f, travel);
 }
 
 constexpr FrozenEncoderLimit kFrozen{.drive_volts = 3.0f, .ticks = 25};

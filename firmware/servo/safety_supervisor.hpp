@@ -41,7 +41,12 @@ class SafetySupervisor {
         if (overload_) {
             trip(TripCause::kForceOverload, kNoAxis, hal::Status::kOk, tick);
         }
-        if (armed_ && now >= last_beat_ && now - last_beat_ >= heartbeat_timeout_) {
+        // A beat stamped ahead of the tick's clock counts from this tick, so a bad
+        // stamp cannot hold the watchdog off for longer than one timeout.
+        if (last_beat_ > now) {
+            last_beat_ = now;
+        }
+        if (armed_ && now - last_beat_ >= heartbeat_timeout_) {
             trip(TripCause::kHeartbeatLost, kNoAxis, hal::Status::kOk, tick);
         }
     }

@@ -229,7 +229,7 @@ ServoStatus BasicServoController<E, D, I>::status() const {
     out.trip = supervisor_.trip_record();
     out.move_id = move_id_;
     out.heartbeat_age_us = supervisor_.heartbeat_age(now_);
-    bool done = state_ == ServoState::kRunning;
+    bool done = true;
     for (const Axis& axis : axes_) {
         const AxisConfig& c = config_.axes[axis.index];
         AxisStatus& a = out.axes[axis.index];
@@ -241,11 +241,13 @@ ServoStatus BasicServoController<E, D, I>::status() const {
         a.velocity = axis.estimator.velocity() * tick_hz_ * per_count;
         a.set_point = axis.limiter.set_point() * per_count;
         a.target = axis.limiter.target() * per_count;
-        a.following_error = axis.following_error * per_count;
+        // From the latest reading, so a tripped axis shows how far it has drifted.
+        const float error = axis.limiter.set_point() - static_cast<float>(axis.counts);
+        a.following_error = error * per_count;
         a.drive_volts = axis.drive;
         a.dac_counts = axis.dac_counts;
-        a.in_position = axis.limiter.at_target() && axis.following_error <= axis.in_position &&
-                        axis.following_error >= -axis.in_position;
+        a.in_position = state_ == ServoState::kRunning && axis.limiter.at_target() &&
+                        error <= axis.in_position && error >= -axis.in_position;
         done = done && a.in_position;
     }
     out.move_done = done;

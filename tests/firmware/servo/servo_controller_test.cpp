@@ -163,6 +163,7 @@ TEST_F(ServoControllerTest, StatusTextNamesAxesErrorsAndAmplifierState) {
     r = format_status(rig_.controller().status(), text, sizeof text);
     s = text;
     EXPECT_NE(s.find("servo tripped, amplifiers off"), std::string::npos) << s;
+    EXPECT_EQ(s.find("in position"), std::string::npos) << "a tripped axis is not in position";
     EXPECT_NE(
         s.find("trip: force overload at tick " + std::to_string(rig_.controller().tick_count())),
         std::string::npos)

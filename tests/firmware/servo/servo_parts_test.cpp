@@ -152,6 +152,16 @@ TEST(SafetySupervisor, HeartbeatTimesOutExactlyAtTheTimeout) {
     EXPECT_EQ(s.trip_record().cause, TripCause::kHeartbeatLost);
 }
 
+TEST(SafetySupervisor, ABeatStampedInTheFutureBuysOneTimeoutAtMost) {
+    SafetySupervisor s(10'000);
+    s.arm(0);
+    s.note_heartbeat(1, 1'000'000);  // a clock far ahead of the servo's
+    s.check(2'000, 2);
+    EXPECT_FALSE(s.tripped());
+    s.check(12'000, 12);
+    EXPECT_EQ(s.trip_record().cause, TripCause::kHeartbeatLost);
+}
+
 TEST(ServoConfig, DefaultsFollowTheThesis) {
     const ServoConfig c = default_servo_config();
     EXPECT_EQ(validate(c), hal::Status::kOk);

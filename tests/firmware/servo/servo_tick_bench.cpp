@@ -65,14 +65,21 @@ void BM_ServoTickDevirtualised(benchmark::State& state) {
 }
 BENCHMARK(BM_ServoTickDevirtualised);
 
-// The console report, then the ratio of the two.
+// The console report, then the ratio of the two (medians when repeated).
 class RatioReporter : public benchmark::ConsoleReporter {
   public:
     void ReportRuns(const std::vector<Run>& runs) override {
         ConsoleReporter::ReportRuns(runs);
         for (const Run& run : runs) {
-            if (run.run_type == Run::RT_Iteration && !run.error_occurred) {
-                ns_[run.benchmark_name()] = run.GetAdjustedRealTime();
+            const std::string& name = run.run_name.function_name;
+            if (run.error_occurred) {
+                continue;
+            }
+            if (run.run_type == Run::RT_Aggregate && run.aggregate_name == "median") {
+                ns_[name] = run.GetAdjustedRealTime();
+                median_[name] = true;
+            } else if (run.run_type == Run::RT_Iteration && !median_[name]) {
+                ns_[name] = run.GetAdjustedRealTime();
             }
         }
     }
@@ -90,6 +97,7 @@ class RatioReporter : public benchmark::ConsoleReporter {
 
   private:
     std::map<std::string, double> ns_;
+    std::map<std::string, bool> median_;
 };
 
 }  // namespace
