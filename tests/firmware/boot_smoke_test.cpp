@@ -55,8 +55,10 @@ TEST_P(ProductImage, BootsPrintsItsBannerAndReturnsToTheMonitor) {
 
 INSTANTIATE_TEST_SUITE_P(Images, ProductImage, ::testing::Values("servo", "force_io", "learner"));
 
-TEST(BootCheckImage, NewlibMathsAndFloatPrintfRunOnThe68881) {
+TEST(BootCheckImage, StaticConstructorsNewlibMathsAndFloatPrintfRunOnThe68881) {
     const toolchain::BootResult result = boot("boot_check");
+    EXPECT_NE(result.console.find("static constructor ran: 42"), std::string::npos)
+        << result.console;
     EXPECT_NE(result.console.find("boot_check on Ironics IV-3201A, 68881 present"),
               std::string::npos)
         << result.console;
