@@ -5,6 +5,7 @@ target_link_libraries(mitpar_firmware_common PUBLIC mitpar_hal)
 target_compile_definitions(mitpar_firmware_common PRIVATE MITPAR_VERSION="${MITPAR_VERSION_STRING}")
 
 add_subdirectory(force_io)
+add_subdirectory(learner)
 
 if(MITPAR_BOARD_BUILD)
   foreach(image servo force_io learner)

@@ -15,6 +15,7 @@ class WordWriter {
     explicit WordWriter(Message& out) : out_(out) {}
     void u32(std::uint32_t value) { out_.payload[at_++] = value; }
     void f32(float value) { u32(std::bit_cast<std::uint32_t>(value)); }
+    void i32(std::int32_t value) { u32(static_cast<std::uint32_t>(value)); }
     void u64(std::uint64_t value) {
         u32(static_cast<std::uint32_t>(value >> 32));
         u32(static_cast<std::uint32_t>(value));
@@ -44,6 +45,7 @@ class WordReader {
     explicit WordReader(const Message& in) : in_(in) {}
     void u32(std::uint32_t& value) { value = in_.payload[at_++]; }
     void f32(float& value) { value = std::bit_cast<float>(in_.payload[at_++]); }
+    void i32(std::int32_t& value) { value = static_cast<std::int32_t>(in_.payload[at_++]); }
     void u64(std::uint64_t& value) {
         const std::uint64_t high = in_.payload[at_++];
         value = (high << 32) | in_.payload[at_++];
@@ -148,8 +150,8 @@ void fields(Io& io, M& m) requires std::is_same_v<std::remove_const_t<M>, Heartb
 template <typename Io, typename M>
 void fields(Io& io, M& m) requires std::is_same_v<std::remove_const_t<M>, AssemblyRecord> {
     io.u32(m.number);
-    io.enumeration(m.outcome, 1, 3);
-    io.enumeration(m.reason, 0, static_cast<std::uint32_t>(AssemblyReason::kLinkLost));
+    io.enumeration(m.outcome, 1, static_cast<std::uint32_t>(AssemblyOutcome::kStarted));
+    io.enumeration(m.reason, 0, static_cast<std::uint32_t>(AssemblyReason::kOffsetResetFailed));
     io.u32(m.necessary_x_moves);
     io.u32(m.total_x_moves);
     io.u32(m.new_states);
@@ -166,6 +168,23 @@ void fields(Io& io, M& m) requires std::is_same_v<std::remove_const_t<M>, TableC
     io.u32(m.bytes);
     io.u32(m.crc);
     io.bytes(m.data);
+}
+
+template <typename Io, typename M>
+void fields(Io& io, M& m) requires std::is_same_v<std::remove_const_t<M>, BranchPointRecord> {
+    io.u32(m.assembly);
+    io.u32(m.index);
+    io.u32(m.key_count);
+    for (auto& value : m.key) {
+        io.i32(value);
+    }
+    io.i32(m.net_x);
+    io.i32(m.net_theta);
+    io.i32(m.distance);
+    io.i32(m.first_x_direction);
+    io.i32(m.theta_direction_first_x);
+    io.i32(m.theta_direction_second_x);
+    io.u32(m.flags);
 }
 
 template <typename M>
@@ -222,6 +241,9 @@ void encode(const AssemblyRecord& in, Message& out) {
 void encode(const TableChunk& in, Message& out) {
     encode_fields(in, out);
 }
+void encode(const BranchPointRecord& in, Message& out) {
+    encode_fields(in, out);
+}
 
 Status decode(const Message& in, SetPoint& out) {
     return decode_fields(in, out);
@@ -243,6 +265,12 @@ Status decode(const Message& in, Heartbeat& out) {
 }
 Status decode(const Message& in, AssemblyRecord& out) {
     return decode_fields(in, out);
+}
+Status decode(const Message& in, BranchPointRecord& out) {
+    if (const Status status = decode_fields(in, out); status != Status::kOk) {
+        return status;
+    }
+    return out.key_count <= kBranchKeySlots ? Status::kOk : Status::kCorrupt;
 }
 
 Status decode(const Message& in, TableChunk& out) {

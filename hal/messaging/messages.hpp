@@ -15,14 +15,15 @@
 namespace mitpar::hal::messaging {
 
 enum class MessageType : std::uint16_t {
-    kSetPoint = 0x0101,        // learner -> servo (ring)
-    kServoStatus = 0x0102,     // servo -> learner (topic)
-    kForceSample = 0x0201,     // force_io -> learner (ring)
-    kSettled = 0x0202,         // force_io -> learner (ring)
-    kAbort = 0x0203,           // force_io -> servo and learner (ring)
-    kHeartbeat = 0x0301,       // every board (topic)
-    kAssemblyRecord = 0x0401,  // learner -> memory board, for the host (ring)
-    kTableChunk = 0x0402,      // learner <-> memory board (rings, one per direction)
+    kSetPoint = 0x0101,           // learner -> servo (ring)
+    kServoStatus = 0x0102,        // servo -> learner (topic)
+    kForceSample = 0x0201,        // force_io -> learner (ring)
+    kSettled = 0x0202,            // force_io -> learner (ring)
+    kAbort = 0x0203,              // force_io -> servo and learner (ring)
+    kHeartbeat = 0x0301,          // every board (topic)
+    kAssemblyRecord = 0x0401,     // learner -> memory board, for the host (ring)
+    kTableChunk = 0x0402,         // learner <-> memory board (rings, one per direction)
+    kBranchPointRecord = 0x0403,  // learner -> memory board, for the host (ring)
 };
 
 inline constexpr std::size_t kAxisCount = 6;
@@ -135,7 +136,14 @@ struct Heartbeat {
     bool operator==(const Heartbeat&) const = default;
 };
 
-enum class AssemblyOutcome : std::uint32_t { kInserted = 1, kFailed = 2, kAborted = 3 };
+// kStarted announces an assembly before its first move (its counts are zero): the host
+// simulation presents a new peg and hole with new initial errors when it sees it.
+enum class AssemblyOutcome : std::uint32_t {
+    kInserted = 1,
+    kFailed = 2,
+    kAborted = 3,
+    kStarted = 4,
+};
 enum class AssemblyReason : std::uint32_t {
     kNone = 0,
     kMoveLimit = 1,  // gave up after the allowed number of moves
@@ -143,6 +151,11 @@ enum class AssemblyReason : std::uint32_t {
     kNoMoveLeft = 3,  // backtracking exhausted every saved move
     kOperator = 4,
     kLinkLost = 5,
+    kSensorFault = 6,         // JR3 disconnected or saturated
+    kServoFault = 7,          // the servo tripped
+    kInvalidMeasurement = 8,  // a non-finite settled measurement
+    kInvalidConfig = 9,       // the learner configuration failed validation
+    kOffsetResetFailed = 10,  // force_io could not zero the sensor before the assembly
 };
 
 struct AssemblyRecord {
@@ -158,6 +171,30 @@ struct AssemblyRecord {
     std::uint32_t branch_points = 0;
     std::uint64_t sim_duration_us = 0;
     bool operator==(const AssemblyRecord&) const = default;
+};
+
+// One branch point of an assembly (learner::BranchPoint), sent after the assembly's
+// AssemblyRecord in chronological order, so the host can write branch_points.csv.
+// distance is what backtracking stores for it (0 unless the assembly was inserted).
+inline constexpr std::size_t kBranchKeySlots = 7;
+inline constexpr std::uint32_t kBranchKnown = 1u << 0;  // the state was in the table
+inline constexpr std::uint32_t kBranchBold = 1u << 1;   // a bold move was made there
+
+struct BranchPointRecord {
+    static constexpr MessageType kType = MessageType::kBranchPointRecord;
+    static constexpr std::uint16_t kWords = 10 + kBranchKeySlots;
+    std::uint32_t assembly = 0;
+    std::uint32_t index = 0;  // 0-based, chronological
+    std::uint32_t key_count = 0;
+    std::int32_t key[kBranchKeySlots] = {};
+    std::int32_t net_x = 0;
+    std::int32_t net_theta = 0;
+    std::int32_t distance = 0;
+    std::int32_t first_x_direction = 0;
+    std::int32_t theta_direction_first_x = 0;
+    std::int32_t theta_direction_second_x = 0;
+    std::uint32_t flags = 0;
+    bool operator==(const BranchPointRecord&) const = default;
 };
 
 enum class TableOp : std::uint32_t {
@@ -193,6 +230,7 @@ void encode(const Abort& in, Message& out);
 void encode(const Heartbeat& in, Message& out);
 void encode(const AssemblyRecord& in, Message& out);
 void encode(const TableChunk& in, Message& out);
+void encode(const BranchPointRecord& in, Message& out);
 Status decode(const Message& in, SetPoint& out);
 Status decode(const Message& in, ServoStatus& out);
 Status decode(const Message& in, ForceSample& out);
@@ -201,5 +239,6 @@ Status decode(const Message& in, Abort& out);
 Status decode(const Message& in, Heartbeat& out);
 Status decode(const Message& in, AssemblyRecord& out);
 Status decode(const Message& in, TableChunk& out);
+Status decode(const Message& in, BranchPointRecord& out);
 
 }  // namespace mitpar::hal::messaging

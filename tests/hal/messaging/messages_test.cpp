@@ -71,6 +71,38 @@ TEST(Messages, EveryMessageRoundTrips) {
     EXPECT_EQ(round_trip(chunk), chunk);
 }
 
+TEST(Messages, BranchPointRecordRoundTripsWithSignedFields) {
+    BranchPointRecord point;
+    point.assembly = 12;
+    point.index = 3;
+    point.key_count = 5;
+    const std::int32_t key[] = {0, 5, -1, 2, 32767};
+    for (std::size_t i = 0; i < 5; ++i) {
+        point.key[i] = key[i];
+    }
+    point.net_x = -7;
+    point.net_theta = 2;
+    point.distance = -12;
+    point.first_x_direction = -1;
+    point.theta_direction_first_x = 1;
+    point.theta_direction_second_x = -1;
+    point.flags = kBranchKnown | kBranchBold;
+    EXPECT_EQ(round_trip(point), point);
+
+    Message wire;
+    encode(point, wire);
+    EXPECT_EQ(wire.payload[3 + 2], 0xFFFFFFFFu);  // key[2] == -1, two's complement
+    wire.payload[2] = kBranchKeySlots + 1;        // more indices than a key holds
+    BranchPointRecord out;
+    EXPECT_EQ(decode(wire, out), Status::kCorrupt);
+
+    AssemblyRecord started;
+    started.number = 5;
+    started.outcome = AssemblyOutcome::kStarted;
+    started.reason = AssemblyReason::kOffsetResetFailed;
+    EXPECT_EQ(round_trip(started), started);
+}
+
 TEST(Messages, WireLayoutIsFixedWordByWord) {
     // The layout is the contract between boards and host: field order, float bits,
     // 64-bit values high word first, bytes first-in-the-top.

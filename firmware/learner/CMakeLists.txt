@@ -1,0 +1,13 @@
+# The learner image's services: the series machine around the logic-branching library,
+# the A/B table store on the memory board, the operator console. The image (main.cpp) is
+# added by firmware/CMakeLists.txt with the others.
+mitpar_firmware_library(mitpar_learner_image
+  names.cpp
+  series_window.cpp
+  table_store.cpp
+  learner_service.cpp
+  config_keys.cpp
+  line_reader.cpp
+  table_loader.cpp
+  learner_console.cpp)
+target_link_libraries(mitpar_learner_image PUBLIC mitpar_learner mitpar_messaging mitpar_hal)

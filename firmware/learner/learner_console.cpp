@@ -1,0 +1,365 @@
+#include "firmware/learner/learner_console.hpp"
+
+#include <cstdarg>
+#include <cstdio>
+#include <cstring>
+
+#include "firmware/learner/config_keys.hpp"
+#include "learner/state_space.hpp"
+#include "learner/table_text_format.hpp"
+
+namespace mitpar::firmware::learner {
+
+namespace lrn = mitpar::learner;
+
+namespace {
+
+bool is(const char* text, std::size_t length, const char* word) {
+    return std::strlen(word) == length && std::strncmp(text, word, length) == 0;
+}
+
+bool blank(char c) {
+    return c == ' ' || c == '\t';
+}
+
+// A decimal count of at most five digits (N <= kMaxSeriesLength needs no more).
+bool parse_count(const char* text, std::size_t length, std::uint32_t* out) {
+    if (length == 0 || length > 5) {
+        return false;
+    }
+    std::uint32_t value = 0;
+    for (std::size_t i = 0; i < length; ++i) {
+        if (text[i] < '0' || text[i] > '9') {
+            return false;
+        }
+        value = value * 10 + static_cast<std::uint32_t>(text[i] - '0');
+    }
+    *out = value;
+    return true;
+}
+
+}  // namespace
+
+LearnerConsole::LearnerConsole(hal::Console& console, LearnerService& service,
+                               lrn::StateTable& staging)
+    : console_(console), service_(service), staging_(staging) {}
+
+void LearnerConsole::print(const char* format, ...) {
+    char buffer[256];
+    std::va_list args;
+    va_start(args, format);
+    const int written = std::vsnprintf(buffer, sizeof(buffer), format, args);
+    va_end(args);
+    if (written > 0) {
+        const auto n = static_cast<std::size_t>(written);
+        console_.write(buffer, n < sizeof(buffer) ? n : sizeof(buffer) - 1);
+    }
+}
+
+void LearnerConsole::prompt() {
+    const char* p = loading_ ? kTablePrompt : kPrompt;
+    console_.write(p, std::strlen(p));
+}
+
+void LearnerConsole::begin() {
+    prompt();
+}
+
+void LearnerConsole::poll(std::size_t budget) {
+    char c = 0;
+    for (std::size_t i = 0; i < budget && console_.read_char(c); ++i) {
+        switch (reader_.push(c)) {
+            case LineReader::Event::kNone:
+                break;
+            case LineReader::Event::kLine:
+                on_line(reader_.text(), reader_.length());
+                break;
+            case LineReader::Event::kOverlong:
+                on_overlong();
+                break;
+        }
+    }
+}
+
+void LearnerConsole::on_overlong() {
+    if (loading_) {
+        loader_.overlong_line();
+        print("error: line %u: longer than %u characters\n",
+              static_cast<unsigned>(loader_.error_line()),
+              static_cast<unsigned>(LineReader::kCapacity));
+    } else {
+        print("error: line longer than %u characters ignored\n",
+              static_cast<unsigned>(LineReader::kCapacity));
+    }
+    prompt();
+}
+
+void LearnerConsole::on_line(const char* text, std::size_t length) {
+    Token tokens[kMaxTokens + 1];
+    std::size_t count = 0;
+    for (std::size_t i = 0; i < length && count <= kMaxTokens;) {
+        if (blank(text[i])) {
+            ++i;
+            continue;
+        }
+        tokens[count].text = text + i;
+        while (i < length && !blank(text[i])) {
+            ++i;
+        }
+        tokens[count].length = static_cast<std::size_t>(text + i - tokens[count].text);
+        ++count;
+    }
+    if (loading_) {
+        if (count == 1 && is(tokens[0].text, tokens[0].length, "end")) {
+            finish_load();
+        } else {
+            load_line(text, length);
+        }
+    } else if (count > kMaxTokens) {
+        print("error: too many words (at most %u)\n", static_cast<unsigned>(kMaxTokens));
+    } else if (count > 0) {
+        execute(tokens, count);
+    }
+    prompt();
+}
+
+void LearnerConsole::execute(const Token* t, std::size_t count) {
+    const Token& verb = t[0];
+    const bool table = is(verb.text, verb.length, "table");
+    if (is(verb.text, verb.length, "status") && count == 1) {
+        status();
+    } else if (is(verb.text, verb.length, "start")) {
+        start(t, count);
+    } else if (is(verb.text, verb.length, "stop") && count == 1) {
+        stop();
+    } else if (is(verb.text, verb.length, "set")) {
+        set(t, count);
+    } else if (table && count == 2 && is(t[1].text, t[1].length, "dump")) {
+        dump();
+    } else if (table && count == 2 && is(t[1].text, t[1].length, "load")) {
+        begin_load();
+    } else if (is(verb.text, verb.length, "help") && count == 1) {
+        help();
+    } else {
+        print(
+            "error: unknown command '%.*s'; commands: status, start N, stop, set KEY VALUE, "
+            "table dump, table load, help\n",
+            static_cast<int>(verb.length), verb.text);
+    }
+}
+
+void LearnerConsole::help() {
+    print("status          series state, assembly, branch, table, last outcome, PI1/PI2\n");
+    print("start N         run N assemblies (1..%u)\n", static_cast<unsigned>(kMaxSeriesLength));
+    print("stop            end the running assembly and the series\n");
+    print("set             list the keys, their values and allowed ranges\n");
+    print("set KEY VALUE   change one key\n");
+    print("table dump      the table as Figure 2.5 rows, then 'end'\n");
+    print(
+        "table load      Figure 2.5 rows up to a line 'end'; replaces the table if all are good\n");
+}
+
+void LearnerConsole::status() {
+    const LearnerStatus s = service_.status();
+    print("state: %s\n", s.state == SeriesState::kIdle ? "idle" : "running");
+    if (s.state != SeriesState::kIdle) {
+        print("series: assembly %u of %u (%s), %u done, %u inserted\n",
+              static_cast<unsigned>(s.assembly), static_cast<unsigned>(s.series_length),
+              to_string(s.state), static_cast<unsigned>(s.completed),
+              static_cast<unsigned>(s.inserted));
+    } else {
+        print("series: %u of %u done, %u inserted\n", static_cast<unsigned>(s.completed),
+              static_cast<unsigned>(s.series_length), static_cast<unsigned>(s.inserted));
+    }
+    print("branch: %s (move %u)\n", to_string(s.branch), static_cast<unsigned>(s.move_id));
+    print("table: %u of %u states, stored generation %u\n", static_cast<unsigned>(s.table_size),
+          static_cast<unsigned>(s.table_capacity), static_cast<unsigned>(s.table_generation));
+    if (s.have_last) {
+        print("last: %s (%s)\n", to_string(s.last_outcome), to_string(s.last_reason));
+    } else {
+        print("last: none\n");
+    }
+    if (s.have_window) {
+        char pi1[16] = "n/a";
+        char pi2[16] = "n/a";
+        if (s.window.pi1_valid) {
+            std::snprintf(pi1, sizeof(pi1), "%.3f", s.window.pi1);
+        }
+        if (s.window.pi2_valid) {
+            std::snprintf(pi2, sizeof(pi2), "%.3f", s.window.pi2);
+        }
+        print("window: PI1 %s PI2 %s over the last %u counted assemblies\n", pi1, pi2,
+              static_cast<unsigned>(s.window_assemblies));
+    } else {
+        print("window: no counted assemblies yet\n");
+    }
+    print(
+        "counters: stale %u, ignored aborts %u, send failures %u, save failures %u, "
+        "states rejected %u, heartbeats %u\n",
+        static_cast<unsigned>(s.stale_messages), static_cast<unsigned>(s.ignored_aborts),
+        static_cast<unsigned>(s.send_failures), static_cast<unsigned>(s.save_failures),
+        static_cast<unsigned>(s.states_rejected), static_cast<unsigned>(s.heartbeats));
+}
+
+void LearnerConsole::start(const Token* t, std::size_t count) {
+    const auto most = static_cast<unsigned>(kMaxSeriesLength);
+    if (count != 2) {
+        print("error: start needs N, the number of assemblies (1..%u)\n", most);
+        return;
+    }
+    std::uint32_t n = 0;
+    if (!parse_count(t[1].text, t[1].length, &n)) {
+        print("error: bad number '%.*s': start takes an integer N in 1..%u\n",
+              static_cast<int>(t[1].length), t[1].text, most);
+        return;
+    }
+    if (service_.running()) {
+        const LearnerStatus s = service_.status();
+        print("error: a series is running (assembly %u of %u); stop it first\n",
+              static_cast<unsigned>(s.assembly), static_cast<unsigned>(s.series_length));
+        return;
+    }
+    if (service_.start(n) != hal::Status::kOk) {
+        print("error: start %u is out of range: N must be in 1..%u\n", static_cast<unsigned>(n),
+              most);
+        return;
+    }
+    print("started a series of %u assemblies\n", static_cast<unsigned>(n));
+}
+
+void LearnerConsole::stop() {
+    if (!service_.running()) {
+        print("error: no series is running\n");
+        return;
+    }
+    const std::uint32_t assembly = service_.status().assembly;
+    service_.stop();
+    print("stopped during assembly %u\n", static_cast<unsigned>(assembly));
+}
+
+void LearnerConsole::list_keys() {
+    Parameters p{service_.config(), service_.settings()};
+    for (const ConfigKey& key : config_keys()) {
+        char value[32];
+        char range[64];
+        format_value(key, key.get(p), value, sizeof(value));
+        describe_range(key, range, sizeof(range));
+        print("%s = %s (%s%s)\n", key.name, value, range, key.live ? ", live" : "");
+    }
+}
+
+void LearnerConsole::set(const Token* t, std::size_t count) {
+    if (count == 1) {
+        list_keys();
+        return;
+    }
+    if (count != 3) {
+        print("error: set needs KEY VALUE ('set' alone lists the keys)\n");
+        return;
+    }
+    const ConfigKey* key = find_key(t[1].text, t[1].length);
+    if (key == nullptr) {
+        print("error: unknown key '%.*s' ('set' alone lists the keys)\n",
+              static_cast<int>(t[1].length), t[1].text);
+        return;
+    }
+    char range[64];
+    describe_range(*key, range, sizeof(range));
+    double value = 0.0;
+    const ValueError error = parse_value(*key, t[2].text, t[2].length, &value);
+    if (error != ValueError::kOk) {
+        print("error: %s = %.*s %s: expected %s\n", key->name, static_cast<int>(t[2].length),
+              t[2].text, error == ValueError::kOutOfRange ? "is out of range" : "is not valid",
+              range);
+        return;
+    }
+    if (service_.running() && !key->live) {
+        print("error: %s cannot change while a series runs (stop first)\n", key->name);
+        return;
+    }
+    Parameters p{service_.config(), service_.settings()};
+    key->set(p, value);
+    const lrn::StateTable& table = service_.table();
+    const std::uint8_t needs = lrn::layout_of(p.config.state_set).count;
+    if (key->kind == KeyKind::kStateSet && table.size() != 0 && table.at(0).key.count != needs) {
+        print(
+            "error: state_set %.*s has %u-index states but the table holds %u-index ones; "
+            "load a matching (or empty) table first\n",
+            static_cast<int>(t[2].length), t[2].text, static_cast<unsigned>(needs),
+            static_cast<unsigned>(table.at(0).key.count));
+        return;
+    }
+    lrn::ConfigField bad = lrn::ConfigField::kNone;
+    if (service_.configure(p.config, &bad) != hal::Status::kOk) {
+        print(
+            "error: %s = %.*s refused: %s would be invalid (check min < max, "
+            "lower_force_limit < force_limit); nothing changed\n",
+            key->name, static_cast<int>(t[2].length), t[2].text, lrn::field_name(bad));
+        return;
+    }
+    service_.set_settings(p.settings);
+    char shown[32];
+    format_value(*key, key->get(p), shown, sizeof(shown));
+    print("%s = %s\n", key->name, shown);
+}
+
+void LearnerConsole::dump() {
+    const lrn::StateTable& table = service_.table();
+    char row[LineReader::kCapacity + 1];
+    for (std::size_t i = 0; i < table.size(); ++i) {
+        const std::size_t n = lrn::format_row(table.at(i), row, sizeof(row));
+        console_.write(row, n);
+    }
+    print("end\n");
+}
+
+void LearnerConsole::begin_load() {
+    if (service_.running()) {
+        print("error: table load refused while a series runs (stop first)\n");
+        return;
+    }
+    const std::uint8_t indices = lrn::layout_of(service_.config().state_set).count;
+    loader_.begin(staging_, indices);
+    loading_ = true;
+    print("send Figure 2.5 rows of %u indices, 10 distances and the visits, then 'end'\n",
+          static_cast<unsigned>(indices));
+}
+
+void LearnerConsole::load_line(const char* text, std::size_t length) {
+    const bool was_failed = loader_.failed();
+    loader_.line(text, length);
+    if (was_failed || !loader_.failed()) {
+        return;
+    }
+    const auto line = static_cast<unsigned>(loader_.error_line());
+    if (loader_.error() == LoadError::kDimension) {
+        print("error: line %u: %u indices, the state set needs %u\n", line,
+              static_cast<unsigned>(loader_.found_indices()),
+              static_cast<unsigned>(loader_.expected_indices()));
+    } else {
+        print("error: line %u: %s\n", line, lrn::text_status_name(loader_.text_status()));
+    }
+}
+
+void LearnerConsole::finish_load() {
+    loading_ = false;
+    if (loader_.failed()) {
+        print(
+            "error: table load refused (first bad line %u); the table is unchanged (%u "
+            "states)\n",
+            static_cast<unsigned>(loader_.error_line()),
+            static_cast<unsigned>(service_.table().size()));
+        return;
+    }
+    bool saved = false;
+    if (service_.replace_table(staging_, &saved) != hal::Status::kOk) {
+        print("error: %u rows do not fit the table (%u states); the table is unchanged\n",
+              static_cast<unsigned>(loader_.rows()),
+              static_cast<unsigned>(service_.table().capacity()));
+        return;
+    }
+    print("table loaded: %u states, %s\n", static_cast<unsigned>(service_.table().size()),
+          saved ? "saved" : "NOT saved (no store, or it does not fit)");
+}
+
+}  // namespace mitpar::firmware::learner

@@ -1,0 +1,75 @@
+// The learner's operator terminal, like the original pseudo-terminals: one command per
+// line, every reply ends with the prompt, so a host program (mitpar-sim) drives it exactly
+// as a user at the board's terminal does. Characters are not echoed (the terminal does).
+//
+//   status              series state, assembly, branch, table, last outcome, PI1/PI2
+//   start N             run N assemblies (1..10000)
+//   stop                end the running assembly (aborted, operator) and the series
+//   set                 list every key with its value and allowed range
+//   set KEY VALUE       change one key (config_keys.hpp); refused while a series runs
+//                       unless the key is live
+//   table dump          the table as Figure 2.5 rows, then a line `end`
+//   table load          Figure 2.5 rows up to a line `end` (prompt "table> "); the table
+//                       is replaced only if every row is good, and saved
+//   help                the list above
+//
+// Every refusal starts with "error: " and leaves the learner's state as it was.
+#pragma once
+
+#include <cstddef>
+
+#include "firmware/learner/learner_service.hpp"
+#include "firmware/learner/line_reader.hpp"
+#include "firmware/learner/table_loader.hpp"
+#include "hal/console.hpp"
+#include "learner/state_table.hpp"
+
+namespace mitpar::firmware::learner {
+
+inline constexpr const char* kPrompt = "learner> ";
+inline constexpr const char* kTablePrompt = "table> ";
+
+class LearnerConsole {
+  public:
+    // staging: where `table load` collects rows (the learned table's capacity or more).
+    LearnerConsole(hal::Console& console, LearnerService& service,
+                   mitpar::learner::StateTable& staging);
+
+    // The first prompt.
+    void begin();
+    // Reads up to `budget` waiting characters and answers every line they complete.
+    void poll(std::size_t budget = 256);
+
+  private:
+    struct Token {
+        const char* text = nullptr;
+        std::size_t length = 0;
+    };
+    static constexpr std::size_t kMaxTokens = 4;
+
+    void on_line(const char* text, std::size_t length);
+    void on_overlong();
+    void execute(const Token* tokens, std::size_t count);
+    void status();
+    void start(const Token* tokens, std::size_t count);
+    void stop();
+    void set(const Token* tokens, std::size_t count);
+    void list_keys();
+    void dump();
+    void begin_load();
+    void load_line(const char* text, std::size_t length);
+    void finish_load();
+    void help();
+    void prompt();
+
+    __attribute__((format(printf, 2, 3))) void print(const char* format, ...);
+
+    hal::Console& console_;
+    LearnerService& service_;
+    mitpar::learner::StateTable& staging_;
+    LineReader reader_{};
+    TableLoader loader_{};
+    bool loading_ = false;
+};
+
+}  // namespace mitpar::firmware::learner

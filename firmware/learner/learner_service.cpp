@@ -1,0 +1,343 @@
+#include "firmware/learner/learner_service.hpp"
+
+#include "learner/backtracking.hpp"
+
+namespace mitpar::firmware::learner {
+
+namespace lrn = mitpar::learner;
+namespace msg = hal::messaging;
+
+namespace {
+
+msg::AssemblyReason wire_reason(lrn::Reason reason) {
+    switch (reason) {
+        case lrn::Reason::kNone:
+        case lrn::Reason::kReachedBottom:
+            return msg::AssemblyReason::kNone;
+        case lrn::Reason::kSearchExhausted:
+            return msg::AssemblyReason::kNoMoveLeft;
+        case lrn::Reason::kMoveLimit:
+            return msg::AssemblyReason::kMoveLimit;
+        case lrn::Reason::kInvalidMeasurement:
+            return msg::AssemblyReason::kInvalidMeasurement;
+        case lrn::Reason::kInvalidConfig:
+            return msg::AssemblyReason::kInvalidConfig;
+        case lrn::Reason::kAborted:
+            return msg::AssemblyReason::kOperator;
+    }
+    return msg::AssemblyReason::kNone;
+}
+
+msg::AssemblyReason wire_reason(msg::AbortReason reason) {
+    switch (reason) {
+        case msg::AbortReason::kForceOverload:
+            return msg::AssemblyReason::kForceOverload;
+        case msg::AbortReason::kSensorFault:
+            return msg::AssemblyReason::kSensorFault;
+        case msg::AbortReason::kServoFault:
+            return msg::AssemblyReason::kServoFault;
+        case msg::AbortReason::kHeartbeatLost:
+            return msg::AssemblyReason::kLinkLost;
+        case msg::AbortReason::kOperator:
+            return msg::AssemblyReason::kOperator;
+    }
+    return msg::AssemblyReason::kOperator;
+}
+
+}  // namespace
+
+std::uint64_t seed_for(std::uint64_t seed, std::uint32_t assembly) {
+    return seed * 0x9E3779B97F4A7C15ull + assembly;
+}
+
+LearnerService::LearnerService(lrn::StateTable& table, TableStore* store, LearnerOutputs& out)
+    : table_(table), store_(store), out_(out), driver_(config_, table, 0) {}
+
+hal::Status LearnerService::restore() {
+    return store_ == nullptr ? hal::Status::kNotReady : store_->load(table_);
+}
+
+hal::Status LearnerService::configure(const lrn::LearnerConfig& config, lrn::ConfigField* bad) {
+    const lrn::ConfigField field = lrn::validate(config);
+    if (bad != nullptr) {
+        *bad = field;
+    }
+    if (field != lrn::ConfigField::kNone) {
+        return hal::Status::kInvalidArgument;
+    }
+    config_ = config;
+    return hal::Status::kOk;
+}
+
+hal::Status LearnerService::start(std::uint32_t assemblies) {
+    if (running()) {
+        return hal::Status::kNotReady;
+    }
+    if (assemblies == 0 || assemblies > kMaxSeriesLength) {
+        return hal::Status::kInvalidArgument;
+    }
+    series_length_ = assemblies;
+    assembly_ = 0;
+    completed_ = 0;
+    inserted_ = 0;
+    faulted_ = false;
+    begin_assembly();
+    return hal::Status::kOk;
+}
+
+bool LearnerService::stop() {
+    if (!running()) {
+        return false;
+    }
+    end_assembly(msg::AssemblyOutcome::kAborted, msg::AssemblyReason::kOperator,
+                 state_ == SeriesState::kMoving, true);
+    return true;
+}
+
+void LearnerService::count(hal::Status status) {
+    if (status != hal::Status::kOk) {
+        ++send_failures_;
+    }
+}
+
+void LearnerService::begin_assembly() {
+    ++assembly_;
+    driver_ = lrn::MoveDriver(config_, table_, seed_for(settings_.seed, assembly_));
+    branch_ = lrn::SearchBranch::kNone;
+    assembly_started_ = now_;
+    move_id_ = 0;
+    msg::AssemblyRecord started;
+    started.number = assembly_;
+    started.outcome = msg::AssemblyOutcome::kStarted;
+    count(out_.send_assembly_record(started));
+    state_ = SeriesState::kResetting;
+    if (out_.request_offset_reset(assembly_) != hal::Status::kOk) {
+        ++send_failures_;
+        end_assembly(msg::AssemblyOutcome::kAborted, msg::AssemblyReason::kLinkLost, false, true);
+    }
+}
+
+void LearnerService::send_move(const lrn::GripCommand& command) {
+    // 0 marks "no move in flight"; skip it when the counter wraps.
+    move_id_ = ++next_move_id_ == 0 ? ++next_move_id_ : next_move_id_;
+    commanded_ = command;
+    reported_fresh_ = false;
+    msg::SetPoint set_point;
+    set_point.move_id = move_id_;
+    set_point.frame = msg::SetPointFrame::kGrip;
+    set_point.grip_x_in = static_cast<float>(command.x);
+    set_point.grip_z_in = static_cast<float>(command.z);
+    set_point.grip_theta_rad = static_cast<float>(command.theta);
+    if (out_.send_set_point(set_point) != hal::Status::kOk) {
+        // The servo will never settle a move it did not get: stop rather than wait.
+        ++send_failures_;
+        end_assembly(msg::AssemblyOutcome::kAborted, msg::AssemblyReason::kLinkLost, false, true);
+    }
+}
+
+void LearnerService::on_offsets_reset(bool ok) {
+    if (state_ != SeriesState::kResetting) {
+        ++stale_;
+        return;
+    }
+    if (!ok) {
+        end_assembly(msg::AssemblyOutcome::kFailed, msg::AssemblyReason::kOffsetResetFailed, false,
+                     false);
+        return;
+    }
+    state_ = SeriesState::kMoving;
+    send_move({settings_.start_x, settings_.start_z, settings_.start_theta});
+}
+
+void LearnerService::on_servo_status(const msg::ServoStatus& status) {
+    if (move_id_ == 0 || status.move_id != move_id_) {
+        return;
+    }
+    reported_ = {status.position[static_cast<std::size_t>(msg::Axis::kX)],
+                 status.position[static_cast<std::size_t>(msg::Axis::kZ)],
+                 status.position[static_cast<std::size_t>(msg::Axis::kTilt)]};
+    reported_fresh_ = true;
+}
+
+void LearnerService::on_settled(const msg::Settled& settled) {
+    if (state_ != SeriesState::kMoving || settled.move_id != move_id_) {
+        ++stale_;
+        return;
+    }
+    const lrn::GripCommand& grip = reported_fresh_ ? reported_ : commanded_;
+    lrn::Measurement m;
+    m.fx = settled.mean.fx;
+    m.fz = settled.mean.fz;
+    m.ftheta = settled.mean.my;
+    m.x = grip.x;
+    m.z = grip.z;
+    m.theta = grip.theta;
+    const lrn::StepResult step = driver_.step(m);
+    branch_ = step.branch;
+    switch (step.outcome) {
+        case lrn::Outcome::kInProgress:
+            send_move(step.command);
+            return;
+        case lrn::Outcome::kSuccess:
+            end_assembly(msg::AssemblyOutcome::kInserted, msg::AssemblyReason::kNone, false, false);
+            return;
+        case lrn::Outcome::kFailure:
+            end_assembly(msg::AssemblyOutcome::kFailed, wire_reason(step.reason), true, false);
+            return;
+    }
+}
+
+void LearnerService::on_abort(const msg::Abort& abort) {
+    if (!running()) {
+        ++ignored_aborts_;
+        return;
+    }
+    // Only an overload leaves the cell fit for the next assembly.
+    const bool fault = abort.reason != msg::AbortReason::kForceOverload;
+    faulted_ = faulted_ || fault;
+    end_assembly(msg::AssemblyOutcome::kAborted, wire_reason(abort.reason),
+                 state_ == SeriesState::kMoving, fault);
+}
+
+void LearnerService::tick(hal::Microseconds now) {
+    now_ = now;
+    if (ticked_ && now - last_heartbeat_ < settings_.heartbeat_period) {
+        return;
+    }
+    ticked_ = true;
+    last_heartbeat_ = now;
+    msg::Heartbeat heartbeat;
+    heartbeat.board = hal::BoardId::kLearner;
+    heartbeat.counter = ++heartbeat_counter_;
+    heartbeat.flags =
+        (running() ? msg::kHeartbeatRunning : 0u) | (faulted_ ? msg::kHeartbeatFaulted : 0u);
+    count(out_.send_heartbeat(heartbeat));
+}
+
+void LearnerService::learn() {
+    const lrn::BacktrackResult result = lrn::backtrack(driver_.record(), table_);
+    states_rejected_ += result.rejected;
+    if (store_ != nullptr && store_->save(table_) != hal::Status::kOk) {
+        ++save_failures_;
+    }
+}
+
+void LearnerService::report(msg::AssemblyOutcome outcome, msg::AssemblyReason reason) {
+    const lrn::AssemblyRecord& record = driver_.record();
+    const lrn::AssemblyMetrics& metrics = record.metrics;
+    msg::AssemblyRecord out;
+    out.number = assembly_;
+    out.outcome = outcome;
+    out.reason = reason;
+    out.necessary_x_moves = metrics.necessary_x_moves;
+    out.total_x_moves = metrics.total_x_moves;
+    out.new_states = metrics.new_states;
+    out.states_visited = metrics.states_visited;
+    out.branch_points = metrics.branch_points;
+    out.sim_duration_us = now_ - assembly_started_;
+    count(out_.send_assembly_record(out));
+
+    // The distance backtracking stored for each point (learner/backtracking.cpp).
+    std::int32_t remaining = record.total_net_x;
+    const bool inserted = outcome == msg::AssemblyOutcome::kInserted;
+    for (std::uint32_t i = 0; i < record.count; ++i) {
+        const lrn::BranchPoint& p = record.points[i];
+        msg::BranchPointRecord point;
+        point.assembly = assembly_;
+        point.index = i;
+        point.key_count = p.key.count;
+        for (std::size_t k = 0; k < msg::kBranchKeySlots; ++k) {
+            point.key[k] = p.key.index[k];
+        }
+        point.net_x = p.net_x;
+        point.net_theta = p.net_theta;
+        point.distance = inserted ? remaining : 0;
+        point.first_x_direction = p.first_x_direction;
+        point.theta_direction_first_x = p.theta_direction_first_x;
+        point.theta_direction_second_x = p.theta_direction_second_x;
+        point.flags = (p.known ? msg::kBranchKnown : 0u) | (p.bold ? msg::kBranchBold : 0u);
+        count(out_.send_branch_point(point));
+        remaining -= p.net_x;
+    }
+}
+
+void LearnerService::end_assembly(msg::AssemblyOutcome outcome, msg::AssemblyReason reason,
+                                  bool withdraw, bool end_series) {
+    if (!driver_.done()) {
+        driver_.abort();
+    }
+    if (outcome == msg::AssemblyOutcome::kInserted) {
+        ++inserted_;
+        learn();
+    }
+    if (withdraw) {
+        msg::SetPoint retract;
+        move_id_ = ++next_move_id_ == 0 ? ++next_move_id_ : next_move_id_;
+        retract.move_id = move_id_;
+        retract.frame = msg::SetPointFrame::kGrip;
+        retract.grip_x_in = static_cast<float>(commanded_.x);
+        retract.grip_z_in = static_cast<float>(settings_.retract_z);
+        retract.grip_theta_rad = static_cast<float>(commanded_.theta);
+        count(out_.send_set_point(retract));
+    }
+    move_id_ = 0;  // nothing in flight the learner waits for: its Settled is stale
+    ++completed_;
+    window_.add(driver_.record().metrics);
+    have_last_ = true;
+    last_outcome_ = outcome;
+    last_reason_ = reason;
+    report(outcome, reason);
+    state_ = SeriesState::kIdle;
+    if (!end_series && completed_ < series_length_) {
+        begin_assembly();
+    }
+}
+
+hal::Status LearnerService::replace_table(const lrn::StateTable& staged, bool* saved) {
+    if (running()) {
+        return hal::Status::kNotReady;
+    }
+    if (staged.size() > table_.capacity()) {
+        return hal::Status::kOverflow;
+    }
+    table_.clear();
+    for (std::size_t i = 0; i < staged.size(); ++i) {
+        table_.insert_entry(staged.at(i));
+    }
+    const bool ok = store_ != nullptr && store_->save(table_) == hal::Status::kOk;
+    if (store_ != nullptr && !ok) {
+        ++save_failures_;
+    }
+    if (saved != nullptr) {
+        *saved = ok;
+    }
+    return hal::Status::kOk;
+}
+
+LearnerStatus LearnerService::status() const {
+    LearnerStatus s;
+    s.state = state_;
+    s.series_length = series_length_;
+    s.assembly = assembly_;
+    s.completed = completed_;
+    s.inserted = inserted_;
+    s.branch = branch_;
+    s.move_id = move_id_;
+    s.table_size = table_.size();
+    s.table_capacity = table_.capacity();
+    s.table_generation = store_ != nullptr ? store_->generation() : 0;
+    s.have_last = have_last_;
+    s.last_outcome = last_outcome_;
+    s.last_reason = last_reason_;
+    s.have_window = window_.window(&s.window);
+    s.window_assemblies = window_.counted();
+    s.stale_messages = stale_;
+    s.ignored_aborts = ignored_aborts_;
+    s.send_failures = send_failures_;
+    s.save_failures = save_failures_;
+    s.states_rejected = states_rejected_;
+    s.heartbeats = heartbeat_counter_;
+    return s;
+}
+
+}  // namespace mitpar::firmware::learner

@@ -1,0 +1,150 @@
+// The learner image's series machine: runs learner::MoveDriver against the set-point and
+// force channels, one step per Settled message, and learns after every inserted peg.
+//
+//   idle --start(N)--> per assembly:
+//     AssemblyRecord{kStarted}  (the host simulation presents a new peg and hole now)
+//     request_offset_reset      -> on_offsets_reset(ok)
+//     SetPoint(start pose)      -> on_settled(move id) -> MoveDriver::step -> SetPoint ...
+//     end: inserted  -> backtrack into the table, save it (TableStore)
+//          failed / Abort / stop -> withdraw (SetPoint straight up to retract_z)
+//     AssemblyRecord{result} + one BranchPointRecord per branch point
+//   then the next assembly, until N are done, stop() or a fault Abort (sensor, servo,
+//   heartbeat: the cell needs the operator; an overload only ends its assembly).
+//
+// A Settled (or offset answer) for anything but the move in flight is counted and ignored.
+// The grip pose of a measurement is the servo's report for that move (ServoStatus with
+// its id: axes X, Z, Tilt) when one came, else the commanded grip. The forces are the
+// Settled mean in the task frame (Fx, Fz, Fθ = My), as force_io publishes them; the driver
+// forms its own ΔF/ΔZ from consecutive measurements, so Settled::d_dz is not used.
+// Time only enters through tick(now); durations use the latest tick.
+#pragma once
+
+#include <cstdint>
+
+#include "firmware/learner/learner_outputs.hpp"
+#include "firmware/learner/names.hpp"
+#include "firmware/learner/series_window.hpp"
+#include "firmware/learner/service_settings.hpp"
+#include "firmware/learner/table_store.hpp"
+#include "hal/messaging/messages.hpp"
+#include "hal/status.hpp"
+#include "hal/time.hpp"
+#include "learner/config.hpp"
+#include "learner/move_driver.hpp"
+#include "learner/state_table.hpp"
+
+namespace mitpar::firmware::learner {
+
+std::uint64_t seed_for(std::uint64_t seed, std::uint32_t assembly);
+
+struct LearnerStatus {
+    SeriesState state = SeriesState::kIdle;
+    std::uint32_t series_length = 0;
+    std::uint32_t assembly = 0;  // current (running) or last (idle), 1-based; 0: none yet
+    std::uint32_t completed = 0;
+    std::uint32_t inserted = 0;
+    mitpar::learner::SearchBranch branch = mitpar::learner::SearchBranch::kNone;
+    std::uint32_t move_id = 0;
+    std::size_t table_size = 0;
+    std::size_t table_capacity = 0;
+    std::uint32_t table_generation = 0;  // of the stored copy; 0: never stored
+    bool have_last = false;
+    hal::messaging::AssemblyOutcome last_outcome = hal::messaging::AssemblyOutcome::kInserted;
+    hal::messaging::AssemblyReason last_reason = hal::messaging::AssemblyReason::kNone;
+    bool have_window = false;
+    mitpar::learner::PerformanceWindow window{};
+    std::size_t window_assemblies = 0;
+    std::uint32_t stale_messages = 0;
+    std::uint32_t ignored_aborts = 0;
+    std::uint32_t send_failures = 0;
+    std::uint32_t save_failures = 0;
+    std::uint32_t states_rejected = 0;  // new states that did not fit the table
+    std::uint32_t heartbeats = 0;
+};
+
+class LearnerService {
+  public:
+    // store may be null (no memory board): nothing is persisted.
+    LearnerService(mitpar::learner::StateTable& table, TableStore* store, LearnerOutputs& out);
+
+    // Boot: the stored table into the (empty) table; TableStore::load's verdict.
+    hal::Status restore();
+
+    // kInvalidArgument (and *bad set) if the configuration fails validation; it then is
+    // not taken. A running series keeps its assembly's copy; the next assembly uses this.
+    hal::Status configure(const mitpar::learner::LearnerConfig& config,
+                          mitpar::learner::ConfigField* bad = nullptr);
+    void set_settings(const ServiceSettings& settings) { settings_ = settings; }
+    const mitpar::learner::LearnerConfig& config() const { return config_; }
+    const ServiceSettings& settings() const { return settings_; }
+
+    // kNotReady while a series runs, kInvalidArgument for N outside 1..kMaxSeriesLength.
+    hal::Status start(std::uint32_t assemblies);
+    // Ends the running assembly (aborted, operator) and the series. False when idle.
+    bool stop();
+    bool running() const { return state_ != SeriesState::kIdle; }
+
+    void on_offsets_reset(bool ok);
+    void on_settled(const hal::messaging::Settled& settled);
+    void on_servo_status(const hal::messaging::ServoStatus& status);
+    void on_abort(const hal::messaging::Abort& abort);
+    // Heartbeat every settings().heartbeat_period, starting with the first tick.
+    void tick(hal::Microseconds now);
+
+    // Replaces the table with `staged` and saves it (*saved: the store took it);
+    // kNotReady while a series runs, kOverflow if it does not fit: the table is then
+    // unchanged.
+    hal::Status replace_table(const mitpar::learner::StateTable& staged, bool* saved = nullptr);
+
+    const mitpar::learner::StateTable& table() const { return table_; }
+    LearnerStatus status() const;
+
+  private:
+    void begin_assembly();
+    void send_move(const mitpar::learner::GripCommand& command);
+    void end_assembly(hal::messaging::AssemblyOutcome outcome,
+                      hal::messaging::AssemblyReason reason, bool withdraw, bool end_series);
+    void learn();
+    void report(hal::messaging::AssemblyOutcome outcome, hal::messaging::AssemblyReason reason);
+    void count(hal::Status status);
+
+    mitpar::learner::StateTable& table_;
+    TableStore* store_;
+    LearnerOutputs& out_;
+    mitpar::learner::LearnerConfig config_{};
+    ServiceSettings settings_{};
+    mitpar::learner::MoveDriver driver_;
+
+    SeriesState state_ = SeriesState::kIdle;
+    std::uint32_t series_length_ = 0;
+    std::uint32_t assembly_ = 0;
+    std::uint32_t completed_ = 0;
+    std::uint32_t inserted_ = 0;
+    mitpar::learner::SearchBranch branch_ = mitpar::learner::SearchBranch::kNone;
+
+    std::uint32_t next_move_id_ = 0;
+    std::uint32_t move_id_ = 0;  // the move in flight; 0: none
+    mitpar::learner::GripCommand commanded_{};
+    bool reported_fresh_ = false;  // a ServoStatus for move_id_ arrived
+    mitpar::learner::GripCommand reported_{};
+
+    hal::Microseconds now_ = 0;
+    hal::Microseconds assembly_started_ = 0;
+    bool ticked_ = false;
+    hal::Microseconds last_heartbeat_ = 0;
+    std::uint32_t heartbeat_counter_ = 0;
+    bool faulted_ = false;
+
+    bool have_last_ = false;
+    hal::messaging::AssemblyOutcome last_outcome_ = hal::messaging::AssemblyOutcome::kInserted;
+    hal::messaging::AssemblyReason last_reason_ = hal::messaging::AssemblyReason::kNone;
+    SeriesWindow window_{};
+
+    std::uint32_t stale_ = 0;
+    std::uint32_t ignored_aborts_ = 0;
+    std::uint32_t send_failures_ = 0;
+    std::uint32_t save_failures_ = 0;
+    std::uint32_t states_rejected_ = 0;
+};
+
+}  // namespace mitpar::firmware::learner

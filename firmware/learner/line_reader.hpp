@@ -1,0 +1,30 @@
+// A console line, one character at a time, in a bounded buffer. A line longer than the
+// buffer is not cut into pieces that could each look like a command: the rest of it is
+// dropped up to its end, and the caller is told once.
+#pragma once
+
+#include <cstddef>
+
+namespace mitpar::firmware::learner {
+
+class LineReader {
+  public:
+    // A Figure 2.5 row of 7 indices is about 130 characters.
+    static constexpr std::size_t kCapacity = 160;
+
+    enum class Event : unsigned char { kNone, kLine, kOverlong };
+
+    // '\n', '\r' or "\r\n" ends a line. kLine: text()/length() hold it until the next push.
+    Event push(char c);
+    const char* text() const { return buffer_; }
+    std::size_t length() const { return length_; }
+
+  private:
+    char buffer_[kCapacity + 1] = {};
+    std::size_t length_ = 0;
+    bool overlong_ = false;
+    bool after_cr_ = false;
+    bool delivered_ = false;
+};
+
+}  // namespace mitpar::firmware::learner

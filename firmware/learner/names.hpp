@@ -1,0 +1,18 @@
+// Names the console and the logs print for the service's states and the wire's results.
+#pragma once
+
+#include <cstdint>
+
+#include "hal/messaging/messages.hpp"
+#include "learner/move_driver.hpp"
+
+namespace mitpar::firmware::learner {
+
+enum class SeriesState : std::uint8_t { kIdle, kResetting, kMoving };
+
+const char* to_string(SeriesState state);
+const char* to_string(hal::messaging::AssemblyOutcome outcome);
+const char* to_string(hal::messaging::AssemblyReason reason);
+const char* to_string(mitpar::learner::SearchBranch branch);
+
+}  // namespace mitpar::firmware::learner

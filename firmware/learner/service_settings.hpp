@@ -1,0 +1,25 @@
+// The learner service's own settings (the algorithm's are learner::LearnerConfig).
+#pragma once
+
+#include <cstdint>
+
+#include "hal/time.hpp"
+
+namespace mitpar::firmware::learner {
+
+struct ServiceSettings {
+    // First set point of every assembly: the peg above the hole, clear of contact (grip
+    // frame, in and rad). The driver starts from where this move settles.
+    double start_x = 0.0;
+    double start_z = 1.0;
+    double start_theta = 0.0;
+    // The withdraw move after a failed or aborted assembly goes straight up to here.
+    double retract_z = 1.0;
+    // Assembly k of a series draws with seed_for(seed, k): same seed, same series.
+    std::uint64_t seed = 1;
+    hal::Microseconds heartbeat_period = 100000;
+};
+
+inline constexpr std::uint32_t kMaxSeriesLength = 10000;
+
+}  // namespace mitpar::firmware::learner
