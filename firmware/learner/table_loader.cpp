@@ -4,6 +4,21 @@ namespace mitpar::firmware::learner {
 
 namespace lrn = mitpar::learner;
 
+namespace {
+
+std::size_t fields(const char* text, std::size_t length) {
+    std::size_t n = 0;
+    bool in_field = false;
+    for (std::size_t i = 0; i < length; ++i) {
+        const bool blank = text[i] == ' ' || text[i] == '\t' || text[i] == '\r';
+        n += !blank && !in_field ? 1 : 0;
+        in_field = !blank;
+    }
+    return n;
+}
+
+}  // namespace
+
 void TableLoader::begin(lrn::StateTable& staging, std::uint8_t indices) {
     staging_ = &staging;
     staging_->clear();
@@ -27,6 +42,12 @@ void TableLoader::line(const char* text, std::size_t length) {
     }
     const std::size_t before = staging_->size();
     const lrn::TextResult result = lrn::parse_table_text(text, length, *staging_);
+    if (result.status == lrn::TextStatus::kMixedDimension) {
+        // Unlike its predecessors, but a whole row: say how many indices it has.
+        found_indices_ = static_cast<std::uint8_t>(fields(text, length) - lrn::kSavedMoves - 1);
+        fail(LoadError::kDimension);
+        return;
+    }
     if (result.status != lrn::TextStatus::kOk) {
         text_status_ = result.status;
         fail(LoadError::kText);

@@ -1,0 +1,399 @@
+#include "firmware/learner/learner_service.hpp"
+
+#include <gtest/gtest.h>
+
+#include "learner/backtracking.hpp"
+#include "learner/move_driver.hpp"
+#include "tests/firmware/learner/learner_rig.hpp"
+
+namespace mitpar::firmware::learner {
+namespace {
+
+namespace lrn = mitpar::learner;
+namespace msg = hal::messaging;
+using fixture::Rig;
+using fixture::TestTable;
+
+std::size_t count_outcome(const std::vector<msg::AssemblyRecord>& records,
+                          msg::AssemblyOutcome outcome) {
+    std::size_t n = 0;
+    for (const auto& r : records) {
+        n += r.outcome == outcome ? 1 : 0;
+    }
+    return n;
+}
+
+TEST(LearnerService, SeriesRunsToCompletionAndTheTableGrows) {
+    Rig rig;
+    std::vector<std::size_t> table_sizes;
+    rig.out.on_started = [&](std::uint32_t) {
+        table_sizes.push_back(rig.table->size());
+        rig.goal = fixture::draw_goal(rig.errors);
+    };
+    ASSERT_EQ(rig.service.start(40), hal::Status::kOk);
+    rig.pump();
+    EXPECT_FALSE(rig.service.running());
+
+    const auto results = rig.out.results();
+    ASSERT_EQ(results.size(), 40u);
+    ASSERT_EQ(table_sizes.size(), 40u);
+    std::uint32_t branch_points = 0;
+    for (std::size_t i = 0; i < results.size(); ++i) {
+        EXPECT_EQ(results[i].number, i + 1);
+        branch_points += results[i].branch_points;
+    }
+    EXPECT_GE(count_outcome(results, msg::AssemblyOutcome::kInserted), 36u);
+    EXPECT_EQ(rig.out.branch_points.size(), branch_points);
+    // Learning only adds states; it had something to learn.
+    for (std::size_t i = 1; i < table_sizes.size(); ++i) {
+        EXPECT_GE(table_sizes[i], table_sizes[i - 1]);
+    }
+    EXPECT_GT(rig.table->size(), table_sizes[5]);
+
+    const LearnerStatus s = rig.service.status();
+    EXPECT_EQ(s.completed, 40u);
+    EXPECT_EQ(s.assembly, 40u);
+    EXPECT_EQ(s.table_generation, s.inserted);  // one save per inserted peg
+    EXPECT_TRUE(s.have_window);
+
+    // What is on the memory board is the table, exactly.
+    TestTable loaded;
+    ASSERT_EQ(rig.store.load(loaded), hal::Status::kOk);
+    std::string a(64 * 1024, '\0');
+    a.resize(lrn::dump_table_text(loaded, a.data(), a.size()).bytes);
+    EXPECT_EQ(a, rig.table_text());
+}
+
+// The service adds nothing to the algorithm: the same seeds through MoveDriver and
+// backtrack() directly, with the same float rounding the messages impose, learn the
+// same table.
+TEST(LearnerService, LearnsExactlyWhatTheLibraryLearns) {
+    Rig rig(11);
+    ServiceSettings settings;
+    settings.seed = 5;
+    rig.service.set_settings(settings);
+    ASSERT_EQ(rig.service.start(25), hal::Status::kOk);
+    rig.pump();
+
+    TestTable reference;
+    lrn::Random errors(11);
+    for (std::uint32_t k = 1; k <= 25; ++k) {
+        const double goal = fixture::draw_goal(errors);
+        lrn::MoveDriver driver(fixture::toy_config(), reference, seed_for(5, k));
+        lrn::GripCommand c{settings.start_x, settings.start_z, settings.start_theta};
+        for (int step = 0; step < 5000 && !driver.done(); ++step) {
+            msg::SetPoint sp;
+            sp.grip_x_in = static_cast<float>(c.x);
+            sp.grip_z_in = static_cast<float>(c.z);
+            sp.grip_theta_rad = static_cast<float>(c.theta);
+            const msg::Settled s = fixture::toy_settled(sp, goal);
+            lrn::Measurement m{s.mean.fx, s.mean.fz, s.mean.my, c.x, c.z, c.theta};
+            c = driver.step(m).command;
+        }
+        ASSERT_TRUE(driver.done());
+        lrn::backtrack(driver.record(), reference);
+    }
+    std::string expected(64 * 1024, '\0');
+    expected.resize(lrn::dump_table_text(reference, expected.data(), expected.size()).bytes);
+    EXPECT_FALSE(expected.empty());
+    EXPECT_EQ(rig.table_text(), expected);
+}
+
+TEST(LearnerService, BranchPointRecordsCarryTheStoredDistances) {
+    Rig rig;
+    ASSERT_EQ(rig.service.start(15), hal::Status::kOk);
+    rig.pump();
+    std::size_t at = 0;
+    bool saw_inserted_with_points = false;
+    for (const auto& r : rig.out.results()) {
+        std::int32_t net = 0;
+        for (std::uint32_t i = 0; i < r.branch_points; ++i) {
+            const msg::BranchPointRecord& p = rig.out.branch_points[at + i];
+            EXPECT_EQ(p.assembly, r.number);
+            EXPECT_EQ(p.index, i);
+            net += p.net_x;
+        }
+        // Backtracking: point i's distance is the net X from it to the end.
+        std::int32_t remaining = net;
+        for (std::uint32_t i = 0; i < r.branch_points; ++i) {
+            const msg::BranchPointRecord& p = rig.out.branch_points[at + i];
+            if (r.outcome == msg::AssemblyOutcome::kInserted) {
+                saw_inserted_with_points = true;
+                EXPECT_EQ(p.distance, remaining);
+                lrn::StateKey key;
+                key.count = static_cast<std::uint8_t>(p.key_count);
+                for (std::size_t k = 0; k < msg::kBranchKeySlots; ++k) {
+                    key.index[k] = static_cast<std::int16_t>(p.key[k]);
+                }
+                EXPECT_NE(rig.table->find(key), nullptr);
+            }
+            remaining -= p.net_x;
+        }
+        at += r.branch_points;
+    }
+    EXPECT_EQ(at, rig.out.branch_points.size());
+    EXPECT_TRUE(saw_inserted_with_points);
+}
+
+TEST(LearnerService, EachAssemblyIsAnnouncedThenResetThenStartsAtTheStartPose) {
+    Rig rig;
+    ServiceSettings settings;
+    settings.start_x = 0.01;
+    settings.start_z = 0.9;
+    rig.service.set_settings(settings);
+    ASSERT_EQ(rig.service.start(2), hal::Status::kOk);
+    ASSERT_EQ(rig.out.records.size(), 1u);
+    EXPECT_EQ(rig.out.records[0].outcome, msg::AssemblyOutcome::kStarted);
+    EXPECT_EQ(rig.out.records[0].number, 1u);
+    EXPECT_EQ(rig.out.offset_requests, std::vector<std::uint32_t>{1});
+    EXPECT_TRUE(rig.out.set_points.empty());  // nothing moves before the sensor is zeroed
+    EXPECT_EQ(rig.service.status().state, SeriesState::kResetting);
+
+    rig.pump(1);
+    ASSERT_EQ(rig.out.set_points.size(), 1u);
+    EXPECT_FLOAT_EQ(rig.out.set_points[0].grip_x_in, 0.01F);
+    EXPECT_FLOAT_EQ(rig.out.set_points[0].grip_z_in, 0.9F);
+    EXPECT_EQ(rig.out.set_points[0].frame, msg::SetPointFrame::kGrip);
+    EXPECT_EQ(rig.service.status().state, SeriesState::kMoving);
+}
+
+TEST(LearnerService, SettledForAStaleMoveIdIsCountedAndIgnored) {
+    Rig rig;
+    ASSERT_EQ(rig.service.start(1), hal::Status::kOk);
+    rig.pump(3);  // offsets, start move, first NAP step
+    const std::size_t sent = rig.out.set_points.size();
+    ASSERT_GE(sent, 2u);
+    const msg::SetPoint old = rig.out.set_points[sent - 2];
+    const msg::SetPoint current = rig.out.set_points[sent - 1];
+
+    rig.service.on_settled(fixture::toy_settled(old, rig.goal));
+    msg::SetPoint future = current;
+    future.move_id = current.move_id + 5;
+    rig.service.on_settled(fixture::toy_settled(future, rig.goal));
+    EXPECT_EQ(rig.out.set_points.size(), sent);  // no step was taken
+    EXPECT_EQ(rig.service.status().stale_messages, 2u);
+    EXPECT_EQ(rig.service.status().move_id, current.move_id);
+
+    rig.pump();  // the real answer still drives the assembly to its end
+    ASSERT_EQ(rig.out.results().size(), 1u);
+    EXPECT_EQ(rig.service.status().stale_messages, 2u);
+}
+
+TEST(LearnerService, OffsetAnswerOutsideAResetIsStale) {
+    Rig rig;
+    rig.service.on_offsets_reset(true);
+    EXPECT_TRUE(rig.out.set_points.empty());
+    EXPECT_EQ(rig.service.status().stale_messages, 1u);
+}
+
+TEST(LearnerService, OverloadAbortEndsTheAssemblyWithARetractAndTheSeriesGoesOn) {
+    Rig rig;
+    ServiceSettings settings;
+    settings.retract_z = 1.5;
+    rig.service.set_settings(settings);
+    ASSERT_EQ(rig.service.start(3), hal::Status::kOk);
+    rig.pump(6);
+    const msg::SetPoint last = rig.out.set_points.back();
+    rig.out.pending.clear();  // force_io aborted instead of settling
+
+    msg::Abort abort;
+    abort.reason = msg::AbortReason::kForceOverload;
+    abort.component = msg::Component::kFz;
+    abort.move_id = last.move_id;
+    rig.service.on_abort(abort);
+
+    ASSERT_GE(rig.out.set_points.size(), 2u);
+    const msg::SetPoint retract = rig.out.set_points.back();
+    EXPECT_GT(retract.move_id, last.move_id);
+    EXPECT_FLOAT_EQ(retract.grip_z_in, 1.5F);
+    EXPECT_FLOAT_EQ(retract.grip_x_in, last.grip_x_in);
+    EXPECT_FLOAT_EQ(retract.grip_theta_rad, last.grip_theta_rad);
+    const auto results = rig.out.results();
+    ASSERT_EQ(results.size(), 1u);
+    EXPECT_EQ(results[0].outcome, msg::AssemblyOutcome::kAborted);
+    EXPECT_EQ(results[0].reason, msg::AssemblyReason::kForceOverload);
+    EXPECT_EQ(rig.out.records.back().outcome, msg::AssemblyOutcome::kStarted);
+    EXPECT_EQ(rig.out.records.back().number, 2u);
+    EXPECT_TRUE(rig.service.running());
+
+    rig.out.pending.pop_front();  // the retract's Settled would be stale; drop it
+    rig.pump();
+    EXPECT_EQ(rig.out.results().size(), 3u);
+}
+
+TEST(LearnerService, FaultAbortsEndTheSeriesAndFlagTheHeartbeat) {
+    const std::pair<msg::AbortReason, msg::AssemblyReason> cases[] = {
+        {msg::AbortReason::kSensorFault, msg::AssemblyReason::kSensorFault},
+        {msg::AbortReason::kServoFault, msg::AssemblyReason::kServoFault},
+        {msg::AbortReason::kHeartbeatLost, msg::AssemblyReason::kLinkLost},
+        {msg::AbortReason::kOperator, msg::AssemblyReason::kOperator},
+    };
+    for (const auto& [abort_reason, expected] : cases) {
+        Rig rig;
+        ASSERT_EQ(rig.service.start(5), hal::Status::kOk);
+        rig.pump(4);
+        rig.out.pending.clear();
+        msg::Abort abort;
+        abort.reason = abort_reason;
+        rig.service.on_abort(abort);
+        EXPECT_FALSE(rig.service.running());
+        const auto results = rig.out.results();
+        ASSERT_EQ(results.size(), 1u);
+        EXPECT_EQ(results[0].reason, expected);
+        EXPECT_EQ(rig.out.records.back().outcome, msg::AssemblyOutcome::kAborted);
+        EXPECT_FLOAT_EQ(rig.out.set_points.back().grip_z_in, 1.0F);  // withdrawn
+        rig.service.tick(0);
+        EXPECT_EQ(rig.out.heartbeats.back().flags, msg::kHeartbeatFaulted);
+    }
+}
+
+TEST(LearnerService, AbortWhileIdleIsCountedAndChangesNothing) {
+    Rig rig;
+    rig.service.on_abort(msg::Abort{});
+    EXPECT_EQ(rig.service.status().ignored_aborts, 1u);
+    EXPECT_TRUE(rig.out.records.empty());
+    EXPECT_TRUE(rig.out.set_points.empty());
+}
+
+TEST(LearnerService, StopMidSeriesWithdrawsRecordsAndGoesIdle) {
+    Rig rig;
+    ASSERT_EQ(rig.service.start(10), hal::Status::kOk);
+    rig.pump(40);
+    ASSERT_TRUE(rig.service.running());
+    const std::size_t done = rig.out.results().size();
+    const std::uint32_t assembly = rig.service.status().assembly;
+    const bool moving = rig.service.status().state == SeriesState::kMoving;
+    const std::size_t sent = rig.out.set_points.size();
+
+    EXPECT_TRUE(rig.service.stop());
+    EXPECT_FALSE(rig.service.running());
+    const auto results = rig.out.results();
+    ASSERT_EQ(results.size(), done + 1);
+    EXPECT_EQ(results.back().number, assembly);
+    EXPECT_EQ(results.back().outcome, msg::AssemblyOutcome::kAborted);
+    EXPECT_EQ(results.back().reason, msg::AssemblyReason::kOperator);
+    EXPECT_EQ(rig.out.set_points.size(), sent + (moving ? 1 : 0));
+
+    // Whatever force_io still answers is stale; nothing restarts.
+    const std::size_t records = rig.out.records.size();
+    rig.pump();
+    EXPECT_EQ(rig.out.records.size(), records);
+    EXPECT_FALSE(rig.service.stop());
+    EXPECT_EQ(rig.service.start(2), hal::Status::kOk);  // a new series may begin
+}
+
+TEST(LearnerService, StartRefusesBadCountsAndASecondSeries) {
+    Rig rig;
+    EXPECT_EQ(rig.service.start(0), hal::Status::kInvalidArgument);
+    EXPECT_EQ(rig.service.start(kMaxSeriesLength + 1), hal::Status::kInvalidArgument);
+    EXPECT_TRUE(rig.out.records.empty());
+    EXPECT_EQ(rig.service.start(kMaxSeriesLength), hal::Status::kOk);
+    EXPECT_EQ(rig.service.start(1), hal::Status::kNotReady);
+    EXPECT_EQ(rig.service.status().series_length, kMaxSeriesLength);
+}
+
+TEST(LearnerService, FailedOffsetResetFailsTheAssemblyWithoutMoving) {
+    Rig rig;
+    ASSERT_EQ(rig.service.start(2), hal::Status::kOk);
+    rig.out.pending.clear();
+    rig.service.on_offsets_reset(false);
+    const auto results = rig.out.results();
+    ASSERT_EQ(results.size(), 1u);
+    EXPECT_EQ(results[0].outcome, msg::AssemblyOutcome::kFailed);
+    EXPECT_EQ(results[0].reason, msg::AssemblyReason::kOffsetResetFailed);
+    EXPECT_TRUE(rig.out.set_points.empty());
+    EXPECT_EQ(rig.out.offset_requests.size(), 2u);  // the next assembly asks again
+}
+
+TEST(LearnerService, ARejectedSetPointStopsTheSeries) {
+    Rig rig;
+    rig.out.set_point_status = hal::Status::kOverflow;
+    ASSERT_EQ(rig.service.start(3), hal::Status::kOk);
+    rig.pump();
+    EXPECT_FALSE(rig.service.running());
+    const auto results = rig.out.results();
+    ASSERT_EQ(results.size(), 1u);
+    EXPECT_EQ(results[0].reason, msg::AssemblyReason::kLinkLost);
+    EXPECT_GE(rig.service.status().send_failures, 1u);
+}
+
+TEST(LearnerService, TheServosReportedGripIsTheMeasurement) {
+    Rig rig;
+    ASSERT_EQ(rig.service.start(1), hal::Status::kOk);
+    rig.pump(1);  // offsets: the start move is out
+    const msg::SetPoint start = rig.out.set_points.back();
+    msg::ServoStatus report;
+    report.move_id = start.move_id;
+    report.position[static_cast<std::size_t>(msg::Axis::kX)] = 0.03F;
+    report.position[static_cast<std::size_t>(msg::Axis::kZ)] = start.grip_z_in;
+    report.position[static_cast<std::size_t>(msg::Axis::kTilt)] = 0.002F;
+    rig.service.on_servo_status(report);
+    msg::ServoStatus other = report;  // a report for another move changes nothing
+    other.move_id = start.move_id + 1;
+    other.position[0] = 0.5F;
+    rig.service.on_servo_status(other);
+    rig.pump(1);
+    // The driver starts from where the servo says the peg is, and steps down the NAP.
+    const msg::SetPoint next = rig.out.set_points.back();
+    EXPECT_FLOAT_EQ(next.grip_x_in, 0.03F);
+    EXPECT_FLOAT_EQ(next.grip_theta_rad, 0.002F);
+    EXPECT_LT(next.grip_z_in, start.grip_z_in);
+}
+
+TEST(LearnerService, HeartbeatsComeEveryPeriodAndSayWhetherASeriesRuns) {
+    Rig rig;
+    ServiceSettings settings;
+    settings.heartbeat_period = 100000;
+    rig.service.set_settings(settings);
+    for (const hal::Microseconds now : {0u, 50000u, 99999u, 100000u, 150000u, 260000u}) {
+        rig.service.tick(now);
+    }
+    ASSERT_EQ(rig.out.heartbeats.size(), 3u);  // at 0, 100 ms and 260 ms
+    for (std::size_t i = 0; i < 3; ++i) {
+        EXPECT_EQ(rig.out.heartbeats[i].board, hal::BoardId::kLearner);
+        EXPECT_EQ(rig.out.heartbeats[i].counter, i + 1);
+        EXPECT_EQ(rig.out.heartbeats[i].flags, 0u);
+    }
+    ASSERT_EQ(rig.service.start(1), hal::Status::kOk);
+    rig.service.tick(360000);
+    EXPECT_EQ(rig.out.heartbeats.back().flags, msg::kHeartbeatRunning);
+    EXPECT_EQ(rig.service.status().heartbeats, 4u);
+}
+
+TEST(LearnerService, AssemblyDurationComesFromTheTicks) {
+    Rig rig;
+    rig.service.tick(1000);
+    ASSERT_EQ(rig.service.start(1), hal::Status::kOk);
+    rig.pump(5);
+    rig.service.tick(2501000);
+    rig.pump();
+    const auto results = rig.out.results();
+    ASSERT_EQ(results.size(), 1u);
+    EXPECT_EQ(results[0].sim_duration_us, 2500000u);
+}
+
+TEST(LearnerService, RestoreLoadsTheStoredTableAndSameSeedSameSeries) {
+    Rig first;
+    ASSERT_EQ(first.service.start(12), hal::Status::kOk);
+    first.pump();
+
+    // A reboot: a fresh service over the same memory board finds the table.
+    Rig second;
+    second.memory = first.memory;
+    second.window = {second.memory.data(), second.memory.size()};
+    second.words = SharedWindowStore(second.window);
+    ASSERT_EQ(second.service.restore(), hal::Status::kOk);
+    EXPECT_EQ(second.table_text(), first.table_text());
+
+    Rig again;
+    ASSERT_EQ(again.service.start(12), hal::Status::kOk);
+    again.pump();
+    EXPECT_EQ(again.table_text(), first.table_text());
+    ASSERT_EQ(again.out.records.size(), first.out.records.size());
+    for (std::size_t i = 0; i < again.out.records.size(); ++i) {
+        EXPECT_EQ(again.out.records[i], first.out.records[i]);
+    }
+}
+
+}  // namespace
+}  // namespace mitpar::firmware::learner
