@@ -117,9 +117,16 @@ void LearnerService::begin_assembly() {
     }
 }
 
-void LearnerService::send_move(const lrn::GripCommand& command) {
+std::uint32_t LearnerService::take_move_id() {
     // 0 marks "no move in flight"; skip it when the counter wraps.
-    move_id_ = ++next_move_id_ == 0 ? ++next_move_id_ : next_move_id_;
+    if (++next_move_id_ == 0) {
+        ++next_move_id_;
+    }
+    return next_move_id_;
+}
+
+void LearnerService::send_move(const lrn::GripCommand& command) {
+    move_id_ = take_move_id();
     commanded_ = command;
     reported_fresh_ = false;
     msg::SetPoint set_point;
@@ -272,8 +279,7 @@ void LearnerService::end_assembly(msg::AssemblyOutcome outcome, msg::AssemblyRea
     }
     if (withdraw) {
         msg::SetPoint retract;
-        move_id_ = ++next_move_id_ == 0 ? ++next_move_id_ : next_move_id_;
-        retract.move_id = move_id_;
+        retract.move_id = take_move_id();
         retract.frame = msg::SetPointFrame::kGrip;
         retract.grip_x_in = static_cast<float>(commanded_.x);
         retract.grip_z_in = static_cast<float>(settings_.retract_z);

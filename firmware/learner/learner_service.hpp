@@ -101,6 +101,7 @@ class LearnerService {
 
   private:
     void begin_assembly();
+    std::uint32_t take_move_id();
     void send_move(const mitpar::learner::GripCommand& command);
     void end_assembly(hal::messaging::AssemblyOutcome outcome,
                       hal::messaging::AssemblyReason reason, bool withdraw, bool end_series);
