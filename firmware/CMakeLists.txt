@@ -6,6 +6,7 @@ target_compile_definitions(mitpar_firmware_common PRIVATE MITPAR_VERSION="${MITP
 
 add_subdirectory(force_io)
 add_subdirectory(servo)
+add_subdirectory(learner)
 
 if(MITPAR_BOARD_BUILD)
   foreach(image servo force_io learner)

@@ -6,3 +6,4 @@ mitpar_add_gtest(boot_smoke_test SOURCES boot_smoke_test.cpp LIBS mitpar_boot_ha
 target_compile_definitions(boot_smoke_test PRIVATE MITPAR_M68K_BUILD_DIR="${MITPAR_M68K_BUILD_DIR}")
 add_subdirectory(force_io)
 add_subdirectory(servo)
+add_subdirectory(learner)
