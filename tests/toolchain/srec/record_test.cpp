@@ -87,8 +87,9 @@ TEST(SrecRecord, MalformedStartsAndTypesAreRejected) {
     EXPECT_THAT(error_of("S4030000FC"), HasSubstr("unknown record type S4"));
     EXPECT_THAT(error_of("SX030000FC"), HasSubstr("unknown record type SX"));
     // A termination record with a payload is not a valid S9.
-    EXPECT_THAT(error_of(format_record({RecordType::kData16, 0x0800, {0x01}}).replace(1, 1, "9")),
-                HasSubstr("S9 record carries 1 unexpected data bytes"));
+    std::string s9_with_payload = format_record({RecordType::kData16, 0x0800, {0x01}});
+    s9_with_payload[1] = '9';  // (not string::replace: GCC 12 -Wrestrict false positive at -O2)
+    EXPECT_THAT(error_of(s9_with_payload), HasSubstr("S9 record carries 1 unexpected data bytes"));
 }
 
 TEST(SrecRecord, AddressTooWideForTypeIsRejectedOnWrite) {
