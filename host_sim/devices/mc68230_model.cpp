@@ -30,32 +30,60 @@ bool Mc68230Model::port_irq_asserted() const {
            (psrr_ & pit::kPsrrPirqPiack) == pit::kPsrrPirqPiack;
 }
 
-void Mc68230Model::advance(std::uint64_t clk_cycles) {
+bool Mc68230Model::timer_counting() const {
     const std::uint8_t clock = tcr_ & pit::kTcrClockMask;
     const bool prescaled = clock == pit::kTcrClockPrescaled || clock == pit::kTcrClockGated;
-    if ((tcr_ & pit::kTcrEnable) != 0 && prescaled) {
-        for (std::uint64_t i = 0; i < clk_cycles; ++i) {
-            if (++prescaler_ == pit::kPrescaler) {
-                prescaler_ = 0;
-                timer_clock();
-            }
-        }
+    return (tcr_ & pit::kTcrEnable) != 0 && prescaled;
+}
+
+void Mc68230Model::advance(std::uint64_t clk_cycles) {
+    if (timer_counting()) {
+        const std::uint64_t total = prescaler_ + clk_cycles;
+        prescaler_ = static_cast<std::uint32_t>(total % pit::kPrescaler);
+        timer_clocks(total / pit::kPrescaler);
     }
     port_clocks(clk_cycles);
 }
 
-void Mc68230Model::timer_clock() {
-    if (reload_pending_) {
-        counter_ = cpr_;
-        reload_pending_ = false;
-        return;
-    }
-    counter_ = (counter_ - 1) & pit::kCounterMax;
-    if (counter_ == 0) {
+// Prescaled clocks in closed form: a load takes one clock, then the counter needs as many
+// decrements as it holds to reach zero (from zero it wraps through the full 24 bits).
+void Mc68230Model::timer_clocks(std::uint64_t clocks) {
+    while (clocks > 0) {
+        if (reload_pending_) {
+            counter_ = cpr_;
+            reload_pending_ = false;
+            --clocks;
+            continue;
+        }
+        const std::uint64_t to_zero =
+            counter_ == 0 ? std::uint64_t{pit::kCounterMax} + 1 : counter_;
+        if (clocks < to_zero) {
+            counter_ = static_cast<std::uint32_t>((counter_ - clocks) & pit::kCounterMax);
+            return;
+        }
+        clocks -= to_zero;
+        counter_ = 0;
         tsr_ |= pit::kTsrZeroDetect;
         ++zero_detects_;
         reload_pending_ = (tcr_ & pit::kTcrRollOver) == 0;
     }
+}
+
+std::uint64_t Mc68230Model::clocks_to_zero_detect() const {
+    if (!timer_counting()) {
+        return kNever;
+    }
+    const std::uint64_t from = reload_pending_ ? cpr_ : counter_;
+    const std::uint64_t timer_clocks =
+        (reload_pending_ ? 1 : 0) + (from == 0 ? std::uint64_t{pit::kCounterMax} + 1 : from);
+    return (pit::kPrescaler - prescaler_) + pit::kPrescaler * (timer_clocks - 1);
+}
+
+std::uint64_t Mc68230Model::clocks_to_word_strobe() const {
+    if (!handshake_running() || latch_full_ || sender_.empty()) {
+        return kNever;
+    }
+    return until_strobe_ == 0 ? 1 : until_strobe_;
 }
 
 void Mc68230Model::port_clocks(std::uint64_t cycles) {

@@ -29,6 +29,13 @@ class Mc68230Model final : public ByteRegisterModel {
 
     void advance(std::uint64_t clk_cycles) override;
 
+    // What a lockstep scheduler needs to advance straight to the next thing that happens
+    // (kNever when nothing will): CLK cycles until the timer's next zero detect, and until
+    // the port strobes the next waiting word into its latch.
+    static constexpr std::uint64_t kNever = ~std::uint64_t{0};
+    std::uint64_t clocks_to_zero_detect() const;
+    std::uint64_t clocks_to_word_strobe() const;
+
     // Timer side.
     bool timer_irq_asserted() const;
     bool timer_vectored() const;  // TIVR answers the acknowledge (else autovector)
@@ -53,7 +60,8 @@ class Mc68230Model final : public ByteRegisterModel {
 
   private:
     void write_tcr(std::uint8_t value);
-    void timer_clock();
+    void timer_clocks(std::uint64_t clocks);
+    bool timer_counting() const;
     void port_clocks(std::uint64_t cycles);
     bool handshake_running() const;
 
