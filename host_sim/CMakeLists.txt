@@ -3,5 +3,6 @@
 if(NOT MITPAR_BOARD_BUILD)
   add_subdirectory(devices)
   add_subdirectory(plant)
+  add_subdirectory(engine)
   add_subdirectory(cli)
 endif()

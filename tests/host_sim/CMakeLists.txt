@@ -1,3 +1,4 @@
 add_subdirectory(devices)
 add_subdirectory(plant)
+add_subdirectory(engine)
 add_subdirectory(cli)

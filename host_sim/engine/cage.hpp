@@ -1,0 +1,140 @@
+// The host back-end of the HAL: the VMEbus cage as register-level device models, one
+// ModelBus per processor board seeing the cage's address map, the real board drivers
+// running on those buses, and the plant wired to the I/O boards. Each image gets its
+// hal/platform.hpp bundle from here, every driver in it initialised.
+//
+// Address map of every CPU (board tables + cage_table.hpp): its own DPRAM window and
+// DUART and mailbox registers locally; every board's DPRAM window and the memory board
+// through the A24 window; every board's mailbox, the DT1401, DT1406, Whedco cards,
+// MVME340 PI/Ts and the IV-3273 through the A16 window. A CPU may touch any VME board, as
+// on the real backplane; the cage table says whose drivers and interrupts each one is.
+//
+// Time: the cage holds the simulated time and advances the models to it on request
+// (advance_to); it says when the models next do something on their own
+// (next_device_event). The scheduler owns the order of everything else.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <memory>
+
+#include "board/dt1401/analog_input.hpp"
+#include "board/dt1401/analog_output.hpp"
+#include "board/dt1401/digital_io.hpp"
+#include "board/dt1406/analog_output.hpp"
+#include "board/ironics_iv3201a/duart_console.hpp"
+#include "board/ironics_iv3201a/location_monitor_mailbox.hpp"
+#include "board/mvme340/jr3_port.hpp"
+#include "board/mvme340/timer_tick.hpp"
+#include "board/whedco_encoder/encoder_card.hpp"
+#include "hal/platform.hpp"
+#include "host_sim/devices/dt1401_model.hpp"
+#include "host_sim/devices/dt1406_model.hpp"
+#include "host_sim/devices/iv3201a_mailbox_model.hpp"
+#include "host_sim/devices/iv3273_model.hpp"
+#include "host_sim/devices/mc68230_model.hpp"
+#include "host_sim/devices/mc68681_model.hpp"
+#include "host_sim/devices/model_bus.hpp"
+#include "host_sim/devices/whedco_encoder_model.hpp"
+#include "host_sim/engine/cage_table.hpp"
+#include "host_sim/engine/doorbell_gate.hpp"
+#include "host_sim/engine/host_cpu.hpp"
+#include "host_sim/engine/ram_model.hpp"
+#include "host_sim/engine/sim_time.hpp"
+#include "host_sim/plant/plant.hpp"
+
+namespace mitpar::engine {
+
+using CpuBus = devices::ModelBus;
+
+class Cage {
+  public:
+    // Throws std::runtime_error naming the driver if one fails its initialisation.
+    Cage(const plant::PlantConfig& plant_config, std::uint64_t seed);
+    Cage(const Cage&) = delete;
+    Cage& operator=(const Cage&) = delete;
+    ~Cage();
+
+    hal::ServoPlatform& servo() { return servo_; }
+    hal::ForceIoPlatform& force_io() { return force_io_; }
+    hal::LearnerPlatform& learner() { return learner_; }
+    hal::ProcessorPlatform& processor(hal::BoardId board);
+
+    // Time.
+    SimTime now() const { return now_; }
+    void advance_to(SimTime t);
+    SimTime next_device_event() const;
+
+    // The plant, stepped by dt: amplifier commands (DT1406 volts where the DT1401 enable
+    // line is on, else 0 V) in, encoder positions to the Whedco cards and one JR3 sample
+    // queued at the port out. Returns a digest of what the plant produced, for the trace.
+    std::uint64_t step_plant(SimTime dt);
+    // The JR3 interface strobes one word per interval while the port takes them.
+    void set_jr3_word_interval(SimTime interval);
+    // Faults on the plant side.
+    void freeze_encoder(unsigned axis, bool frozen);
+    void set_jr3_saturation(std::uint8_t channel_mask) { jr3_saturate_ = channel_mask; }
+    void set_jr3_connected(bool connected) { jr3_connected_ = connected; }
+
+    // Interrupts: whether a route's request is up, and its ISR (the driver's
+    // handle_interrupt, which calls the image's handler).
+    bool irq_pending(const cage::IrqRoute& route) const;
+    void service(const cage::IrqRoute& route);
+    const SimInterruptControl& interrupts(hal::BoardId board) const;
+
+    // The models, for tests, faults and tools.
+    plant::Plant& plant() { return plant_; }
+    std::uint64_t seed() const { return seed_; }
+    CpuBus& bus(hal::BoardId board);
+    devices::Dt1401Model& dt1401() { return dt1401_; }
+    devices::Dt1406Model& dt1406() { return dt1406_; }
+    devices::WhedcoEncoderModel& whedco(unsigned card) { return whedco_[card]; }
+    devices::Mc68230Model& pit(unsigned index) { return pits_[index]; }
+    devices::Iv3273Model& system_controller() { return iv3273_; }
+    devices::Iv3201aMailboxModel& mailbox(hal::BoardId board);
+    DoorbellGate& doorbell_gate(hal::BoardId board);
+    devices::Mc68681Model& console(hal::BoardId board);
+    RamModel& dpram(hal::BoardId board);
+    RamModel& memory_board() { return memory_board_; }
+    std::uint64_t jr3_words_queued() const { return jr3_words_queued_; }
+    std::uint64_t jr3_words_lost() const { return jr3_words_lost_; }
+
+  private:
+    struct Processor;  // one IV-3201A: its bus, local devices, drivers, clock, mask
+    struct ServoDrivers;
+    struct ForceIoDrivers;
+
+    Processor& cpu(hal::BoardId board) const { return *cpus_[hal::index_of(board)]; }
+    void map_cage(Processor& cpu);
+    void init_drivers();
+    hal::ProcessorPlatform processor_platform(hal::BoardId board);
+
+    std::uint64_t seed_;
+    SimTime now_ = 0;
+    std::uint64_t pit_clocks_ = 0;
+    std::uint64_t dt1401_ticks_ = 0;
+
+    // VME boards.
+    devices::Dt1401Model dt1401_{0};  // handlers run in zero time: conversions finish at once
+    devices::Dt1406Model dt1406_;
+    std::array<devices::WhedcoEncoderModel, board::whedco::kCards> whedco_;
+    std::array<devices::Mc68230Model, board::mvme340::kPits> pits_;
+    devices::Iv3273Model iv3273_;
+    RamModel memory_board_{cage::kMemoryBoardSize};
+    std::array<std::unique_ptr<Processor>, hal::kBoardCount> cpus_;
+    std::unique_ptr<ServoDrivers> servo_drivers_;
+    std::unique_ptr<ForceIoDrivers> force_io_drivers_;
+
+    plant::Plant plant_;
+    std::array<bool, hal::kServoAxes> frozen_{};
+    std::uint8_t jr3_saturate_ = 0;
+    bool jr3_connected_ = true;
+    std::uint64_t jr3_words_queued_ = 0;
+    std::uint64_t jr3_words_lost_ = 0;
+
+    hal::ServoPlatform servo_;
+    hal::ForceIoPlatform force_io_;
+    hal::LearnerPlatform learner_;
+};
+
+}  // namespace mitpar::engine

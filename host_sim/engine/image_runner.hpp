@@ -1,0 +1,116 @@
+// How the scheduler runs an image: the contract a firmware image class meets, seen from
+// the host. An image is a class built on its hal/platform.hpp bundle with
+//   hal::Status start();            its initialisation, once, before time runs
+//   hal::Microseconds tick_period() 0: the image takes no tick
+//   void on_tick();                 the PeriodicTick handler (interrupt context)
+//   void on_doorbell();             the mailbox handler (interrupt context)
+//   void run_background_once();     one pass of its background loop; must return
+// and optionally std::uint64_t progress() (anything that grows while the image does
+// useful work; without it, the adapter counts the calls it made).
+// ImageAdapter wires those to the platform's tick and mailbox drivers, so a tick is the
+// MC68230 model's interrupt through the real Mc68230Tick driver into on_tick().
+#pragma once
+
+#include <concepts>
+#include <cstdint>
+
+#include "hal/platform.hpp"
+#include "hal/status.hpp"
+#include "hal/time.hpp"
+
+namespace mitpar::engine {
+
+class ImageRunner {
+  public:
+    virtual ~ImageRunner() = default;
+    virtual const char* name() const = 0;
+    virtual hal::Status start() = 0;
+    virtual void run_background_once() = 0;
+    // The watchdog's evidence of life.
+    virtual std::uint64_t progress() const = 0;
+
+  protected:
+    virtual void on_tick() = 0;
+    virtual void on_doorbell() = 0;
+    static void tick_handler(void* runner) { static_cast<ImageRunner*>(runner)->on_tick(); }
+    static void doorbell_handler(void* runner) { static_cast<ImageRunner*>(runner)->on_doorbell(); }
+};
+
+template <typename Image>
+concept HostImage = requires(Image& image) {
+    { image.start() } -> std::same_as<hal::Status>;
+    { image.tick_period() } -> std::convertible_to<hal::Microseconds>;
+    image.on_tick();
+    image.on_doorbell();
+    image.run_background_once();
+};
+
+template <HostImage Image>
+class ImageAdapter final : public ImageRunner {
+  public:
+    // tick may be null for a board without one (the learner).
+    ImageAdapter(const char* name, Image& image, hal::ProcessorPlatform& platform,
+                 hal::PeriodicTick* tick)
+        : name_(name), image_(image), mailbox_(platform.mailbox), tick_(tick) {}
+
+    const char* name() const override { return name_; }
+
+    hal::Status start() override {
+        mailbox_.on_doorbell(&ImageRunner::doorbell_handler, this);
+        const hal::Status status = image_.start();
+        const hal::Microseconds period = image_.tick_period();
+        if (status != hal::Status::kOk || period == 0) {
+            return status;
+        }
+        if (tick_ == nullptr) {
+            return hal::Status::kInvalidArgument;  // asks for a tick its board has not got
+        }
+        return tick_->start(period, &ImageRunner::tick_handler, this);
+    }
+
+    void run_background_once() override {
+        ++calls_;
+        image_.run_background_once();
+    }
+
+    std::uint64_t progress() const override {
+        if constexpr (requires(const Image& i) { i.progress(); }) {
+            return static_cast<std::uint64_t>(image_.progress());
+        } else {
+            return calls_;
+        }
+    }
+
+    Image& image() { return image_; }
+
+  private:
+    void on_tick() override {
+        ++calls_;
+        image_.on_tick();
+    }
+    void on_doorbell() override {
+        ++calls_;
+        image_.on_doorbell();
+    }
+
+    const char* name_;
+    Image& image_;
+    hal::Mailbox& mailbox_;
+    hal::PeriodicTick* tick_;
+    std::uint64_t calls_ = 0;
+};
+
+template <HostImage Image>
+ImageAdapter<Image> make_runner(const char* name, Image& image, hal::ServoPlatform& platform) {
+    return {name, image, platform, &platform.tick};
+}
+template <HostImage Image>
+ImageAdapter<Image> make_runner(const char* name, Image& image, hal::ForceIoPlatform& platform) {
+    return {name, image, platform, &platform.tick};
+}
+template <HostImage Image>
+ImageAdapter<Image> make_runner(const char* name, Image& image, hal::LearnerPlatform& platform) {
+    return {name, image, platform, nullptr};
+}
+
+}  // namespace mitpar::engine

@@ -1,0 +1,66 @@
+// The run's event log: every event mixed into a 64-bit FNV-1a hash (cheap enough to keep
+// on always), and optionally kept in full for a test or a tool to print. Same seed, same
+// configuration -> the same hash, byte for byte.
+#pragma once
+
+#include <cstdint>
+#include <ostream>
+#include <vector>
+
+#include "host_sim/engine/sim_time.hpp"
+
+namespace mitpar::engine {
+
+enum class TraceKind : std::uint8_t {
+    kStart,       // board: image started; value: its status
+    kPlantStep,   // value: digest of encoder positions and JR3 words
+    kInterrupt,   // board; value: route index in cage::kIrqRoutes
+    kBackground,  // board; value: the image's progress after the pass
+    kFault,       // board (or target); value: fault kind
+    kCorruption,  // board of the window; value: word index << 8 | bit
+    kImage,       // board; value: whatever an image chose to log
+};
+
+struct TraceEvent {
+    SimTime time;
+    TraceKind kind;
+    std::uint8_t board;
+    std::uint64_t value;
+
+    friend bool operator==(const TraceEvent&, const TraceEvent&) = default;
+};
+
+std::ostream& operator<<(std::ostream& out, const TraceEvent& event);
+
+class Trace {
+  public:
+    void keep_events(bool keep) { keep_ = keep; }
+
+    void add(SimTime time, TraceKind kind, unsigned board, std::uint64_t value) {
+        mix(time);
+        mix(static_cast<std::uint64_t>(kind) << 8 | board);
+        mix(value);
+        ++count_;
+        if (keep_) {
+            events_.push_back({time, kind, static_cast<std::uint8_t>(board), value});
+        }
+    }
+
+    std::uint64_t hash() const { return hash_; }
+    std::uint64_t count() const { return count_; }
+    const std::vector<TraceEvent>& events() const { return events_; }
+
+  private:
+    void mix(std::uint64_t v) {
+        for (int i = 0; i < 8; ++i) {
+            hash_ = (hash_ ^ ((v >> (8 * i)) & 0xFF)) * 0x100000001B3ULL;
+        }
+    }
+
+    std::uint64_t hash_ = 0xCBF29CE484222325ULL;
+    std::uint64_t count_ = 0;
+    bool keep_ = false;
+    std::vector<TraceEvent> events_;
+};
+
+}  // namespace mitpar::engine

@@ -1,0 +1,1 @@
+mitpar_add_gtest(engine_test SOURCES cage_test.cpp scheduler_test.cpp LIBS mitpar_engine)
