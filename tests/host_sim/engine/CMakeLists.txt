@@ -1,1 +1,3 @@
-mitpar_add_gtest(engine_test SOURCES cage_test.cpp scheduler_test.cpp LIBS mitpar_engine)
+mitpar_add_gtest(engine_test
+  SOURCES cage_test.cpp scheduler_test.cpp faults_test.cpp determinism_test.cpp
+  LIBS mitpar_engine)
