@@ -19,14 +19,11 @@ struct RingEveryPass : ::testing::Test {
         sender.on_background = [](hal::ProcessorPlatform& p, std::uint64_t) {
             p.mailbox.ring(BoardId::kLearner);
         };
-        rig.scheduler.attach(BoardId::kServo, a);
-        rig.scheduler.attach(BoardId::kLearner, b);
     }
     Rig rig;
-    ScriptedImage sender{rig.cage.servo()};
-    ScriptedImage receiver{rig.cage.learner()};
-    ImageAdapter<ScriptedImage> a = make_runner("sender", sender, rig.cage.servo());
-    ImageAdapter<ScriptedImage> b = make_runner("receiver", receiver, rig.cage.learner());
+    ScriptedPair pair{rig, BoardId::kServo, BoardId::kLearner};
+    ScriptedImage& sender = pair.first;
+    ScriptedImage& receiver = pair.second;
 };
 
 TEST_F(RingEveryPass, DroppedDoorbellsNeverReachTheHandler) {
@@ -51,8 +48,9 @@ TEST_F(RingEveryPass, RandomDropsFollowTheProbabilityAndTheSeed) {
 
 TEST(Faults, CorruptionFlipsOneBitOfTheNextWriteIntoTheRange) {
     Rig rig;
-    ScriptedImage writer(rig.cage.servo());
-    ScriptedImage reader(rig.cage.learner());
+    ScriptedPair pair(rig, BoardId::kServo, BoardId::kLearner);
+    ScriptedImage& writer = pair.first;
+    ScriptedImage& reader = pair.second;
     std::uint32_t read_back = 0;
     writer.on_background = [](hal::ProcessorPlatform& p, std::uint64_t pass) {
         if (pass == 8 || pass == 12) {  // 2 ms, 3 ms
@@ -63,10 +61,6 @@ TEST(Faults, CorruptionFlipsOneBitOfTheNextWriteIntoTheRange) {
     reader.on_background = [&read_back](hal::ProcessorPlatform& p, std::uint64_t) {
         read_back = p.own_dpram.load(28);
     };
-    auto w = make_runner("writer", writer, rig.cage.servo());
-    auto r = make_runner("reader", reader, rig.cage.learner());
-    rig.scheduler.attach(BoardId::kServo, w);
-    rig.scheduler.attach(BoardId::kLearner, r);
     rig.scheduler.faults().corrupt_next_write(kMillisecond,
                                               rig.cage.dpram(BoardId::kLearner).window(), 16, 16);
     rig.scheduler.run_until(4 * kMillisecond);

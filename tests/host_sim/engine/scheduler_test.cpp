@@ -36,17 +36,14 @@ TEST(Scheduler, TickArrivesAtTheProgrammedMc68230PeriodInSimTime) {
 
 TEST(Scheduler, DoorbellFromOneImageReachesTheOthersHandlerThroughTheMailbox) {
     Rig rig;
-    ScriptedImage sender(rig.cage.servo());
-    ScriptedImage receiver(rig.cage.learner());
+    ScriptedPair pair(rig, BoardId::kServo, BoardId::kLearner);
+    ScriptedImage& sender = pair.first;
+    ScriptedImage& receiver = pair.second;
     sender.on_background = [](hal::ProcessorPlatform& p, std::uint64_t pass) {
         if (pass == 3) {
             EXPECT_EQ(p.mailbox.ring(BoardId::kLearner), hal::Status::kOk);
         }
     };
-    auto a = make_runner("sender", sender, rig.cage.servo());
-    auto b = make_runner("receiver", receiver, rig.cage.learner());
-    rig.scheduler.attach(BoardId::kServo, a);
-    rig.scheduler.attach(BoardId::kLearner, b);
     rig.scheduler.run_until(5 * kMillisecond);
     EXPECT_EQ(rig.cage.mailbox(BoardId::kLearner).ring_count(), 1u);
     ASSERT_EQ(receiver.doorbells(), 1u);
@@ -57,8 +54,9 @@ TEST(Scheduler, DoorbellFromOneImageReachesTheOthersHandlerThroughTheMailbox) {
 
 TEST(Scheduler, SharedWindowWrittenByOneImageIsReadByAnother) {
     Rig rig;
-    ScriptedImage writer(rig.cage.force_io());
-    ScriptedImage reader(rig.cage.learner());
+    ScriptedPair pair(rig, BoardId::kForceIo, BoardId::kLearner);
+    ScriptedImage& writer = pair.first;
+    ScriptedImage& reader = pair.second;
     std::uint32_t seen = 0;
     writer.on_background = [](hal::ProcessorPlatform& p, std::uint64_t pass) {
         p.own_dpram.store(100, 0x5000 + static_cast<std::uint32_t>(pass));
@@ -68,10 +66,6 @@ TEST(Scheduler, SharedWindowWrittenByOneImageIsReadByAnother) {
     reader.on_background = [&seen](hal::ProcessorPlatform& p, std::uint64_t) {
         seen = p.peer_dpram[hal::index_of(BoardId::kForceIo)].load(100);
     };
-    auto w = make_runner("writer", writer, rig.cage.force_io());
-    auto r = make_runner("reader", reader, rig.cage.learner());
-    rig.scheduler.attach(BoardId::kForceIo, w);
-    rig.scheduler.attach(BoardId::kLearner, r);
     rig.scheduler.run_until(10 * kMillisecond);
     EXPECT_EQ(seen, 0x5000u + writer.passes() - 1);
     EXPECT_EQ(rig.cage.learner().own_dpram.load(7), 0xBEEFu);
@@ -171,8 +165,9 @@ TEST(Scheduler, StopConditionEndsTheRunAtTheInstantItHolds) {
 
 TEST(Scheduler, MaskedInterruptsWaitUntilTheMaskIsLowered) {
     Rig rig;
-    ScriptedImage learner(rig.cage.learner());
-    ScriptedImage servo(rig.cage.servo());
+    ScriptedPair pair(rig, BoardId::kLearner, BoardId::kServo);
+    ScriptedImage& learner = pair.first;
+    ScriptedImage& servo = pair.second;
     std::uint32_t saved = 0;
     learner.on_background = [&saved](hal::ProcessorPlatform& p, std::uint64_t pass) {
         if (pass == 0) {
@@ -186,10 +181,6 @@ TEST(Scheduler, MaskedInterruptsWaitUntilTheMaskIsLowered) {
             p.mailbox.ring(BoardId::kLearner);
         }
     };
-    auto l = make_runner("learner", learner, rig.cage.learner());
-    auto s = make_runner("servo", servo, rig.cage.servo());
-    rig.scheduler.attach(BoardId::kLearner, l);
-    rig.scheduler.attach(BoardId::kServo, s);
     rig.scheduler.run_until(5 * kMillisecond);
     ASSERT_EQ(learner.doorbells(), 1u);
     EXPECT_EQ(learner.doorbell_times()[0], 3000u);  // the learner's fourth pass (1 ms period)
