@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "host_sim/plant/jr3_reader.hpp"
 #include "host_sim/plant/plant.hpp"
 #include "host_sim/plant/rng.hpp"
 #include "host_sim/plant/units.hpp"
@@ -16,14 +17,16 @@ struct Reading {
     double fx, fz, ft;
 };
 
-Reading read(const Plant& p, const plant::Jr3Decoder& dec) {
-    const plant::Wrench6 w = dec.decode(p.jr3_frame());
+Reading read(const plant::Jr3Reader& jr3) {
+    const plant::Wrench6 w = jr3.wrench();
     return {w[0], w[2], w[4]};
 }
 
-void move_to(Plant& p, double z) {
+// One 1 ms step; the JR3 scan it sends is read as the force/IO image reads it.
+void move_to(Plant& p, plant::Jr3Reader& jr3, double z) {
     p.axis(AxisId::kZ).set_position(z);
     p.step_with_gripper(1e-3, p.gripper_from_axes());
+    jr3.read(p.jr3_words());
 }
 
 ProbeSample one_approach(const plant::PlantConfig& config, const ProbeOptions& o, double deg,
@@ -33,17 +36,17 @@ ProbeSample one_approach(const plant::PlantConfig& config, const ProbeOptions& o
     p.set_hole_error(plant::deg_to_rad(deg), 0.0);
     double z = rng.uniform(-o.z_error, o.z_error);
     // Tare with the peg clear of the hole, as before each assembly (§3.1.3).
-    plant::Jr3Decoder dec(config.sensor);
+    plant::Jr3Reader jr3(config.sensor);
     plant::Wrench6 mean{};
     for (int i = 0; i < o.settle_steps; ++i) {
-        move_to(p, z);
-        const plant::Wrench6 w = dec.decode_untared(p.jr3_frame());
+        move_to(p, jr3, z);
+        const plant::Wrench6 w = jr3.untared();
         for (int c = 0; c < plant::kJr3Channels; ++c) {
             mean[c] += w[c] / o.settle_steps;
         }
     }
-    dec.tare(mean);
-    Reading last = read(p, dec);
+    jr3.tare(mean);
+    Reading last = read(jr3);
     ProbeSample s;
     s.angle_deg = deg;
     s.repeat = repeat;
@@ -51,13 +54,13 @@ ProbeSample one_approach(const plant::PlantConfig& config, const ProbeOptions& o
     while (start - z < o.max_travel) {
         const double from = z;
         for (int k = 1; k <= o.substeps; ++k) {
-            move_to(p, from - o.increment * k / o.substeps);
+            move_to(p, jr3, from - o.increment * k / o.substeps);
         }
         z = from - o.increment;
         for (int i = 0; i < o.settle_steps; ++i) {
-            move_to(p, z);
+            move_to(p, jr3, z);
         }
-        const Reading now = read(p, dec);
+        const Reading now = read(jr3);
         const double dz = -o.increment;
         s.z = z;
         s.fx = now.fx;

@@ -9,11 +9,14 @@ mitpar_host_library(mitpar_plant
   peg_equilibrium.cpp
   axis.cpp
   robot_axes.cpp
-  jr3_frame.cpp
   jr3_sensor.cpp
+  jr3_reader.cpp
   initial_errors.cpp
   presets.cpp
   config_loader.cpp
   plant.cpp
 )
-target_link_libraries(mitpar_plant PRIVATE tomlplusplus::tomlplusplus)
+# The JR3 stream and decoupling are the force/IO image's own (one definition of each).
+# LINK_ONLY: link its objects without taking the firmware's -fno-exceptions/-fno-rtti.
+target_link_libraries(mitpar_plant PUBLIC $<LINK_ONLY:mitpar_force_io>
+                      PRIVATE tomlplusplus::tomlplusplus)

@@ -6,17 +6,11 @@
 #include "host_sim/plant/units.hpp"
 
 namespace mitpar::plant {
+namespace {
 
-Matrix6 Jr3Params::default_decoupling() {
-    Matrix6 m{};
-    for (int i = 0; i < kJr3Channels; ++i) {
-        for (int j = 0; j < kJr3Channels; ++j) {
-            // A fixed, plausible cross-talk pattern of up to 3%.
-            m[i][j] = i == j ? 1.0 : 0.03 * std::sin(1.7 * i + 2.3 * j + 0.5);
-        }
-    }
-    return m;
-}
+namespace fio = firmware::force_io;
+
+using Matrix6 = std::array<std::array<double, kJr3Channels>, kJr3Channels>;
 
 bool invert6(const Matrix6& m, Matrix6& out) {
     double a[kJr3Channels][2 * kJr3Channels];
@@ -61,8 +55,36 @@ bool invert6(const Matrix6& m, Matrix6& out) {
     return true;
 }
 
+}  // namespace
+
+fio::DecouplingMatrix Jr3Params::default_decoupling() {
+    fio::DecouplingMatrix m{};
+    for (int i = 0; i < kJr3Channels; ++i) {
+        for (int j = 0; j < kJr3Channels; ++j) {
+            // A fixed, plausible cross-talk pattern of up to 3%.
+            m[i][j] = i == j ? 1.0F : static_cast<float>(0.03 * std::sin(1.7 * i + 2.3 * j + 0.5));
+        }
+    }
+    return m;
+}
+
+fio::Jr3Calibration Jr3Params::calibration() const {
+    fio::Jr3Calibration c;
+    c.matrix = decoupling;
+    for (int i = 0; i < kJr3Channels; ++i) {
+        c.full_scale[i] = static_cast<float>(full_scale[i]);
+    }
+    return c;
+}
+
 Jr3Sensor::Jr3Sensor(const Jr3Params& params, std::uint64_t seed) : p_(params), rng_(seed) {
-    if (!invert6(p_.decoupling, coupling_)) {
+    Matrix6 m{};
+    for (int i = 0; i < kJr3Channels; ++i) {
+        for (int j = 0; j < kJr3Channels; ++j) {
+            m[i][j] = p_.decoupling[i][j];
+        }
+    }
+    if (!invert6(m, coupling_)) {
         throw std::invalid_argument("JR3 decoupling matrix is singular");
     }
     for (int i = 0; i < kJr3Channels; ++i) {
@@ -76,49 +98,28 @@ void Jr3Sensor::step(double dt, const Wrench6& wrench) {
         alpha_dt_ = dt;
         alpha_ = 1.0 - std::exp(-2.0 * kPi * p_.cutoff_hz * dt);  // one-pole, exact for dt
     }
-    Jr3Frame next;
-    next.sequence = static_cast<std::uint16_t>((frame_.sequence + 1) & 0x0FFF);
+    constexpr double kCounts = fio::kFullScaleCounts;
+    // Decoupled counts the image should recover, mixed back into raw channels.
+    Wrench6 target{};
+    for (int j = 0; j < kJr3Channels; ++j) {
+        target[j] = wrench[j] / p_.full_scale[j] * kCounts;
+    }
     for (int i = 0; i < kJr3Channels; ++i) {
         offset_[i] += drift_[i] * dt;
-        double raw = offset_[i];
+        double raw = offset_[i] / p_.full_scale[i] * kCounts;
         for (int j = 0; j < kJr3Channels; ++j) {
-            raw += coupling_[i][j] * wrench[j];
+            raw += coupling_[i][j] * target[j];
         }
         filtered_[i] = primed_ ? filtered_[i] + alpha_ * (raw - filtered_[i]) : raw;
-        const double noisy = filtered_[i] + p_.noise_sigma[i] * rng_.gaussian();
-        const double counts = std::nearbyint(noisy / p_.full_scale[i] * kJr3CountsFullScale);
-        std::int32_t c = static_cast<std::int32_t>(
-            std::fmax(kJr3CountMin - 1.0, std::fmin(kJr3CountMax + 1.0, counts)));
-        if (c < kJr3CountMin || c > kJr3CountMax) {
-            c = c < kJr3CountMin ? kJr3CountMin : kJr3CountMax;
-            next.saturated = static_cast<std::uint8_t>(next.saturated | (1u << i));
-        }
-        next.counts[i] = static_cast<std::int16_t>(c);
+        const double noisy =
+            filtered_[i] + p_.noise_sigma[i] / p_.full_scale[i] * kCounts * rng_.gaussian();
+        // 15-bit conversion: a step of 2 counts, held at the converter's ends.
+        const double even = 2.0 * std::nearbyint(0.5 * noisy);
+        counts_[i] =
+            static_cast<std::int16_t>(std::fmax(kJr3CountMin, std::fmin(kJr3CountMax, even)));
     }
     primed_ = true;
-    frame_ = next;
-}
-
-Wrench6 Jr3Decoder::decode_untared(const Jr3Frame& frame) const {
-    Wrench6 raw{};
-    for (int i = 0; i < kJr3Channels; ++i) {
-        raw[i] = frame.counts[i] * p_.full_scale[i] / kJr3CountsFullScale;
-    }
-    Wrench6 out{};
-    for (int i = 0; i < kJr3Channels; ++i) {
-        for (int j = 0; j < kJr3Channels; ++j) {
-            out[i] += p_.decoupling[i][j] * raw[j];
-        }
-    }
-    return out;
-}
-
-Wrench6 Jr3Decoder::decode(const Jr3Frame& frame) const {
-    Wrench6 w = decode_untared(frame);
-    for (int i = 0; i < kJr3Channels; ++i) {
-        w[i] -= tare_[i];
-    }
-    return w;
+    encoder_.scan(counts_, fio::kChannelExcitation, p_.excitation_counts, words_);
 }
 
 }  // namespace mitpar::plant

@@ -49,7 +49,10 @@ class Plant {
     ContactMode contact_mode() const { return peg_.mode(); }
     const PegEquilibrium& peg() const { return peg_; }
     Wrench6 true_sensor_wrench() const { return wrench_; }
-    const Jr3Frame& jr3_frame() const { return sensor_.frame(); }
+    // The JR3 scan of the last step as the force/IO image receives it (jr3_stream.hpp), and
+    // the raw counts it carries.
+    const Jr3Words& jr3_words() const { return sensor_.words(); }
+    const firmware::force_io::RawCounts& jr3_counts() const { return sensor_.counts(); }
     double time() const { return time_; }
     const PlantConfig& config() const { return config_; }
 

@@ -5,12 +5,13 @@
 
 #include <cmath>
 
+#include "host_sim/plant/jr3_reader.hpp"
 #include "host_sim/plant/presets.hpp"
 
 namespace mitpar::plant {
 namespace {
 
-Wrench6 tare(Plant& plant, Jr3Decoder& dec, const Pose2* gripper) {
+Wrench6 tare(Plant& plant, Jr3Reader& jr3, const Pose2* gripper) {
     Wrench6 mean{};
     for (int i = 0; i < 100; ++i) {
         if (gripper != nullptr) {
@@ -18,23 +19,25 @@ Wrench6 tare(Plant& plant, Jr3Decoder& dec, const Pose2* gripper) {
         } else {
             plant.step(1e-3);
         }
-        const Wrench6 w = dec.decode_untared(plant.jr3_frame());
+        jr3.read(plant.jr3_words());
+        const Wrench6 w = jr3.untared();
         for (int c = 0; c < kJr3Channels; ++c) {
             mean[c] += w[c] / 100.0;
         }
     }
-    dec.tare(mean);
+    jr3.tare(mean);
     return mean;
 }
 
 TEST(Plant, NoContactReadsZeroAfterTare) {
     Plant plant(preset("coke_can"), 11);
-    Jr3Decoder dec(plant.config().sensor);
-    tare(plant, dec, nullptr);
+    Jr3Reader jr3(plant.config().sensor);
+    tare(plant, jr3, nullptr);
     for (int i = 0; i < 300; ++i) {
         plant.step(1e-3);
         ASSERT_EQ(plant.contact_mode(), ContactMode::kNone);
-        const Wrench6 w = dec.decode(plant.jr3_frame());
+        jr3.read(plant.jr3_words());
+        const Wrench6 w = jr3.wrench();
         EXPECT_LT(std::fabs(w[0]), 0.015);
         EXPECT_LT(std::fabs(w[2]), 0.015);
         EXPECT_LT(std::fabs(w[4]), 0.015);
@@ -82,7 +85,7 @@ TEST(Plant, DacDrivesAxesAndContactLoadsThem) {
         b.set_dac_volts(AxisId::kX, 0.5);
         a.step(1e-3);
         b.step(1e-3);
-        ASSERT_EQ(a.jr3_frame().counts, b.jr3_frame().counts);
+        ASSERT_EQ(a.jr3_words(), b.jr3_words());
         ASSERT_EQ(a.encoder_counts(AxisId::kX), b.encoder_counts(AxisId::kX));
     }
 }
