@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <sstream>
+#include <vector>
 
 #include "host_sim/cli/probe_command.hpp"
 #include "host_sim/plant/presets.hpp"
@@ -43,10 +44,19 @@ TEST(Probe, Figure41DerivativesScaleWithTanTheta) {
     EXPECT_LT(one.dft, 0.0);
 }
 
-TEST(Probe, TwoPointOnsetChangesTheDerivatives) {
+// One probe approach at 3°, where two-point contact starts within the stroke (at 1° and
+// 1.5° the peg meets the force limit, and the hole's bottom, long before), past the
+// sensor's rating and without stick-slip chatter; the derivatives of the one-point steps
+// just before the onset and of the two-point steps after it, each averaged over 4 steps.
+struct Onset {
+    ProbeSample before;
+    ProbeSample after;
+};
+
+Onset two_point_onset() {
     plant::PlantConfig c = plant::preset("coke_can");
-    c.sensor.full_scale = {5000, 5000, 5000, 5000, 5000, 5000};  // see past the rating
-    c.model.friction.mu_static = c.model.friction.mu_kinetic;    // no stick-slip chatter
+    c.sensor.full_scale = {500, 500, 500, 500, 500, 500};      // see past the rating
+    c.model.friction.mu_static = c.model.friction.mu_kinetic;  // no stick-slip chatter
     ProbeOptions o;
     o.angle_from_deg = o.angle_to_deg = 3.0;
     o.repeats = 1;
@@ -57,21 +67,44 @@ TEST(Probe, TwoPointOnsetChangesTheDerivatives) {
     while (onset < steps.size() && steps[onset].mode != plant::ContactMode::kTwoPoint) {
         ++onset;
     }
-    ASSERT_LT(onset, steps.size());
-    ASSERT_GE(onset, 2u);
-    const ProbeSample& before = steps[onset - 1];
-    ASSERT_EQ(before.mode, plant::ContactMode::kOnePoint);
-    double dfx_after = 0.0;
-    double dft_after = 0.0;
-    for (size_t i = onset + 1; i < onset + 5; ++i) {
-        dfx_after += steps[i].dfx / 4.0;
-        dft_after += steps[i].dft / 4.0;
+    EXPECT_LT(onset + 5, steps.size());
+    EXPECT_GE(onset, 5u);
+    Onset r;
+    if (onset + 5 >= steps.size() || onset < 5) {
+        return r;
     }
-    // One-point: the tip slides down the inclined wall, dFx/dZ = K tan(theta) > 0. Two-point:
-    // the peg is trapped laterally, so dFx/dZ collapses while the moment builds much faster.
-    EXPECT_GT(before.dfx, 10.0);
-    EXPECT_LT(std::fabs(dfx_after), 0.5 * before.dfx);
-    EXPECT_GT(std::fabs(dft_after), 2.0 * std::fabs(before.dft));
+    for (size_t k = 1; k <= 4; ++k) {
+        const ProbeSample& b = steps[onset - k];
+        const ProbeSample& a = steps[onset + k];
+        EXPECT_EQ(b.mode, plant::ContactMode::kOnePoint);
+        EXPECT_EQ(a.mode, plant::ContactMode::kTwoPoint);
+        r.before.dfx += b.dfx / 4.0;
+        r.before.dft += b.dft / 4.0;
+        r.after.dfx += a.dfx / 4.0;
+        r.after.dft += a.dft / 4.0;
+    }
+    return r;
+}
+
+// Issue 4, from thesis §2.2: "At the onset of two point contact, the value of dFθ/dZ will
+// reverse in sign". See the report of branch plant2: with the sensor 3.45 in above the
+// tip (Figure 4.1's Ft/Fx) the plant's dFθ/dZ keeps its sign and grows; the thesis'
+// reversal holds for the moment about a rotation centre below the contact.
+TEST(Probe, TwoPointOnsetChangesTheDerivatives) {
+    const Onset o = two_point_onset();
+    ASSERT_NE(o.before.dft, 0.0);
+    EXPECT_LT(o.before.dft * o.after.dft, 0.0)
+        << "dFt/dZ before " << o.before.dft << ", after " << o.after.dft;
+}
+
+// One-point: the tip slides down the inclined wall, dFx/dZ = K tan(theta) > 0. Two-point:
+// the peg is trapped laterally, so dFx/dZ collapses ("no longer a valid source of angular
+// misalignment information", §2.2) while the moment builds much faster.
+TEST(Probe, TwoPointOnsetTrapsThePegLaterally) {
+    const Onset o = two_point_onset();
+    EXPECT_GT(o.before.dfx, 10.0);
+    EXPECT_LT(std::fabs(o.after.dfx), 0.5 * o.before.dfx);
+    EXPECT_GT(std::fabs(o.after.dft), 2.0 * std::fabs(o.before.dft));
 }
 
 TEST(Probe, TableAndCsvOutput) {
