@@ -86,20 +86,21 @@ Onset two_point_onset() {
     return r;
 }
 
-// Issue 4, from thesis §2.2: "At the onset of two point contact, the value of dFθ/dZ will
-// reverse in sign". See the report of branch plant2: with the sensor 3.45 in above the
-// tip (Figure 4.1's Ft/Fx) the plant's dFθ/dZ keeps its sign and grows; the thesis'
-// reversal holds for the moment about a rotation centre below the contact.
-TEST(Probe, TwoPointOnsetChangesTheDerivatives) {
-    const Onset o = two_point_onset();
-    ASSERT_NE(o.before.dft, 0.0);
-    EXPECT_LT(o.before.dft * o.after.dft, 0.0)
-        << "dFt/dZ before " << o.before.dft << ", after " << o.after.dft;
-}
-
 // One-point: the tip slides down the inclined wall, dFx/dZ = K tan(theta) > 0. Two-point:
 // the peg is trapped laterally, so dFx/dZ collapses ("no longer a valid source of angular
 // misalignment information", §2.2) while the moment builds much faster.
+//
+// Why dFθ/dZ does not reverse here, unlike §2.2's "at the onset of two point contact, the
+// value of dFθ/dZ will reverse in sign" (asserted for its contact type in
+// tests/host_sim/plant/two_point_onset_test.cpp). In this probe the hole is tilted and the peg
+// moves along its own axis, so the first contact is a tip corner on the wall, F1 at L = 3.45
+// in below the sensor (which is at the centre of compliance): M_S = -L·F1 turns the peg toward
+// the hole's axis, i.e. this single contact already reduces the misalignment. The second
+// contact, the mouth corner on the opposite side, F2 at h above the tip, makes
+// M_S = -L·F1 + (L - h)·F2, a couple -h·F once F1 ~ F2: going deeper the hole allows less
+// tilt, so it turns the peg further the same way and Fθ = Kθ·(θ - θ_gripper) keeps its sign and
+// grows (-70.7 -> -265.2 in·lb at 3°). The reversal needs a first contact that increases the
+// misalignment: the mouth corner on the side of a tilted peg, M_S = (L - h)·F2.
 TEST(Probe, TwoPointOnsetTrapsThePegLaterally) {
     const Onset o = two_point_onset();
     EXPECT_GT(o.before.dfx, 10.0);
