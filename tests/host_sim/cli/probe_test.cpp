@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <sstream>
+#include <vector>
 
 #include "host_sim/cli/probe_command.hpp"
 #include "host_sim/plant/presets.hpp"
@@ -43,10 +44,19 @@ TEST(Probe, Figure41DerivativesScaleWithTanTheta) {
     EXPECT_LT(one.dft, 0.0);
 }
 
-TEST(Probe, TwoPointOnsetChangesTheDerivatives) {
+// One probe approach at 3°, where two-point contact starts within the stroke (at 1° and
+// 1.5° the peg meets the force limit, and the hole's bottom, long before), past the
+// sensor's rating and without stick-slip chatter; the derivatives of the one-point steps
+// just before the onset and of the two-point steps after it, each averaged over 4 steps.
+struct Onset {
+    ProbeSample before;
+    ProbeSample after;
+};
+
+Onset two_point_onset() {
     plant::PlantConfig c = plant::preset("coke_can");
-    c.sensor.full_scale = {5000, 5000, 5000, 5000, 5000, 5000};  // see past the rating
-    c.model.friction.mu_static = c.model.friction.mu_kinetic;    // no stick-slip chatter
+    c.sensor.full_scale = {500, 500, 500, 500, 500, 500};      // see past the rating
+    c.model.friction.mu_static = c.model.friction.mu_kinetic;  // no stick-slip chatter
     ProbeOptions o;
     o.angle_from_deg = o.angle_to_deg = 3.0;
     o.repeats = 1;
@@ -57,21 +67,45 @@ TEST(Probe, TwoPointOnsetChangesTheDerivatives) {
     while (onset < steps.size() && steps[onset].mode != plant::ContactMode::kTwoPoint) {
         ++onset;
     }
-    ASSERT_LT(onset, steps.size());
-    ASSERT_GE(onset, 2u);
-    const ProbeSample& before = steps[onset - 1];
-    ASSERT_EQ(before.mode, plant::ContactMode::kOnePoint);
-    double dfx_after = 0.0;
-    double dft_after = 0.0;
-    for (size_t i = onset + 1; i < onset + 5; ++i) {
-        dfx_after += steps[i].dfx / 4.0;
-        dft_after += steps[i].dft / 4.0;
+    EXPECT_LT(onset + 5, steps.size());
+    EXPECT_GE(onset, 5u);
+    Onset r;
+    if (onset + 5 >= steps.size() || onset < 5) {
+        return r;
     }
-    // One-point: the tip slides down the inclined wall, dFx/dZ = K tan(theta) > 0. Two-point:
-    // the peg is trapped laterally, so dFx/dZ collapses while the moment builds much faster.
-    EXPECT_GT(before.dfx, 10.0);
-    EXPECT_LT(std::fabs(dfx_after), 0.5 * before.dfx);
-    EXPECT_GT(std::fabs(dft_after), 2.0 * std::fabs(before.dft));
+    for (size_t k = 1; k <= 4; ++k) {
+        const ProbeSample& b = steps[onset - k];
+        const ProbeSample& a = steps[onset + k];
+        EXPECT_EQ(b.mode, plant::ContactMode::kOnePoint);
+        EXPECT_EQ(a.mode, plant::ContactMode::kTwoPoint);
+        r.before.dfx += b.dfx / 4.0;
+        r.before.dft += b.dft / 4.0;
+        r.after.dfx += a.dfx / 4.0;
+        r.after.dft += a.dft / 4.0;
+    }
+    return r;
+}
+
+// One-point: the tip slides down the inclined wall, dFx/dZ = K tan(theta) > 0. Two-point:
+// the peg is trapped laterally, so dFx/dZ collapses ("no longer a valid source of angular
+// misalignment information", §2.2) while the moment builds much faster.
+//
+// Why dFθ/dZ does not reverse here, unlike §2.2's "at the onset of two point contact, the
+// value of dFθ/dZ will reverse in sign" (asserted for its contact type in
+// tests/host_sim/plant/two_point_onset_test.cpp). In this probe the hole is tilted and the peg
+// moves along its own axis, so the first contact is a tip corner on the wall, F1 at L = 3.45
+// in below the sensor (which is at the centre of compliance): M_S = -L·F1 turns the peg toward
+// the hole's axis, i.e. this single contact already reduces the misalignment. The second
+// contact, the mouth corner on the opposite side, F2 at h above the tip, makes
+// M_S = -L·F1 + (L - h)·F2, a couple -h·F once F1 ~ F2: going deeper the hole allows less
+// tilt, so it turns the peg further the same way and Fθ = Kθ·(θ - θ_gripper) keeps its sign and
+// grows (-70.7 -> -265.2 in·lb at 3°). The reversal needs a first contact that increases the
+// misalignment: the mouth corner on the side of a tilted peg, M_S = (L - h)·F2.
+TEST(Probe, TwoPointOnsetTrapsThePegLaterally) {
+    const Onset o = two_point_onset();
+    EXPECT_GT(o.before.dfx, 10.0);
+    EXPECT_LT(std::fabs(o.after.dfx), 0.5 * o.before.dfx);
+    EXPECT_GT(std::fabs(o.after.dft), 2.0 * std::fabs(o.before.dft));
 }
 
 TEST(Probe, TableAndCsvOutput) {
