@@ -2,8 +2,11 @@
 #include <CLI/CLI.hpp>
 #include <iostream>
 
+#include "host_sim/cli/cell_runner.hpp"
 #include "host_sim/cli/plant_choice.hpp"
 #include "host_sim/cli/probe_command.hpp"
+#include "host_sim/cli/run_command.hpp"
+#include "host_sim/cli/table_command.hpp"
 #include "host_sim/plant/config_loader.hpp"
 
 int main(int argc, char** argv) {
@@ -11,7 +14,10 @@ int main(int argc, char** argv) {
     app.require_subcommand(1);
     mitpar::sim::PlantChoice plant;
     plant.add_options(app);
+    int status = 0;
     mitpar::sim::add_probe_command(app, plant);
+    mitpar::sim::add_run_command(app, mitpar::sim::make_cell_runner, status);
+    mitpar::sim::add_table_command(app, status);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -20,5 +26,5 @@ int main(int argc, char** argv) {
         std::cerr << "mitpar-sim: " << e.what() << "\n";
         return 2;
     }
-    return 0;
+    return status;
 }

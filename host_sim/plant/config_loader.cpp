@@ -5,6 +5,7 @@
 #include <functional>
 #include <sstream>
 
+#include "host_sim/plant/config_table.hpp"
 #include "host_sim/plant/presets.hpp"
 #include "host_sim/plant/units.hpp"
 
@@ -183,8 +184,9 @@ void cross_check(const PlantConfig& c, const std::string& source) {
     }
 }
 
-PlantConfig from_table(const toml::table& root, const std::string& source) {
-    PlantConfig config = preset("coke_can");
+PlantConfig from_table(const toml::table& root, const std::string& source,
+                       const PlantConfig& base) {
+    PlantConfig config = base;
     if (const toml::node* p = root.get("preset")) {
         const auto name = p->value<std::string>();
         if (!name) {
@@ -203,6 +205,11 @@ PlantConfig from_table(const toml::table& root, const std::string& source) {
 
 }  // namespace
 
+PlantConfig plant_config_from_table(const toml::table& table, const std::string& source,
+                                    const PlantConfig& base) {
+    return from_table(table, source, base);
+}
+
 PlantConfig load_config_string(const std::string& text, const std::string& source_name) {
     toml::table root;
     try {
@@ -210,7 +217,7 @@ PlantConfig load_config_string(const std::string& text, const std::string& sourc
     } catch (const toml::parse_error& e) {
         throw ConfigError(where(source_name, e.source()) + ": " + std::string(e.description()));
     }
-    return from_table(root, source_name);
+    return from_table(root, source_name, preset("coke_can"));
 }
 
 PlantConfig load_config_file(const std::string& path) {
@@ -220,7 +227,7 @@ PlantConfig load_config_file(const std::string& path) {
     } catch (const toml::parse_error& e) {
         throw ConfigError(where(path, e.source()) + ": " + std::string(e.description()));
     }
-    return from_table(root, path);
+    return from_table(root, path, preset("coke_can"));
 }
 
 std::vector<std::string> config_keys() {

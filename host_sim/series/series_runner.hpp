@@ -1,0 +1,43 @@
+#pragma once
+// The seam between `mitpar-sim run` and the simulated cell. The cell (three firmware
+// images on the lockstep engine) implements SeriesRunner; the CLI hands it a plan and an
+// observer that logs, times and reports what the learner sends to the host.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "hal/messaging/messages.hpp"
+#include "host_sim/series/series_plan.hpp"
+#include "learner/state_table.hpp"
+
+namespace mitpar::series {
+
+// Called on the runner's thread, in the order the host receives the messages.
+class SeriesObserver {
+  public:
+    virtual ~SeriesObserver() = default;
+    // Every AssemblyRecord, kStarted announcements included; sim_time_us is the simulated
+    // time (since the series began) at which the host received it.
+    virtual void on_assembly(const hal::messaging::AssemblyRecord& record,
+                             std::uint64_t sim_time_us) = 0;
+    // The branch points of an assembly, after its finishing AssemblyRecord, in order.
+    virtual void on_branch_point(const hal::messaging::BranchPointRecord& record) = 0;
+};
+
+struct SeriesOutcome {
+    bool completed = false;         // every planned assembly finished
+    std::string error;              // why not, when !completed (e.g. a stalled board)
+    std::uint64_t sim_time_us = 0;  // simulated time the whole series took
+    // The learned table at the end, in insertion order (StateTable::entry(0..size-1)),
+    // distances in ring-slot order as the learner stores them.
+    std::vector<learner::StateEntry> table;
+};
+
+class SeriesRunner {
+  public:
+    virtual ~SeriesRunner() = default;
+    virtual SeriesOutcome run(const SeriesPlan& plan, SeriesObserver& observer) = 0;
+};
+
+}  // namespace mitpar::series
