@@ -91,6 +91,8 @@ int execute_run(const RunOptions& o, const RunnerFactory& factory, std::ostream&
 void add_run_command(CLI::App& app, RunnerFactory factory, int& exit_code) {
     auto* cmd = app.add_subcommand(
         "run", "Run a series of assemblies on the simulated cell (thesis chapter 4 experiments)");
+    // `./mitpar sim --assemblies 20` repeats options the script already gave: last wins.
+    cmd->option_defaults()->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
     auto o = std::make_shared<RunOptions>();
     auto* experiment =
         cmd->add_option("--experiment", o->experiment, "Named experiment: " + experiment_list());

@@ -159,7 +159,8 @@ std::vector<SeriesPhase> phases_for(const Experiment& experiment,
             " assemblies do not hold " + std::to_string(baseline) + " baseline" +
             (before_bold > 0 ? " + " + std::to_string(before_bold) +
                                    " learning assemblies and at least one bold one"
-                             : ""));
+                             : "") +
+            " (set the baseline with --baseline or the config's 'baseline')");
     }
     std::vector<SeriesPhase> phases;
     if (baseline > 0) {

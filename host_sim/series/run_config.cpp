@@ -180,6 +180,21 @@ RunConfig from_table(const toml::table& root, const std::string& source) {
     return run;
 }
 
+// `parse` reads the TOML; its syntax errors become ConfigErrors at file:line:column.
+template <typename Parse>
+RunConfig parsed(const std::string& source, const Parse& parse) {
+    toml::table root;
+    try {
+        root = parse();
+    } catch (const toml::parse_error& e) {
+        std::ostringstream s;
+        s << source << ":" << e.source().begin.line << ":" << e.source().begin.column << ": "
+          << e.description();
+        throw ConfigError(s.str());
+    }
+    return from_table(root, source);
+}
+
 }  // namespace
 
 RunConfig run_config_for(const Experiment& experiment) {
@@ -191,29 +206,11 @@ RunConfig run_config_for(const Experiment& experiment) {
 }
 
 RunConfig load_run_config_string(const std::string& text, const std::string& source_name) {
-    toml::table root;
-    try {
-        root = toml::parse(text, source_name);
-    } catch (const toml::parse_error& e) {
-        std::ostringstream s;
-        s << source_name << ":" << e.source().begin.line << ":" << e.source().begin.column << ": "
-          << e.description();
-        throw ConfigError(s.str());
-    }
-    return from_table(root, source_name);
+    return parsed(source_name, [&] { return toml::parse(text, source_name); });
 }
 
 RunConfig load_run_config_file(const std::string& path) {
-    toml::table root;
-    try {
-        root = toml::parse_file(path);
-    } catch (const toml::parse_error& e) {
-        std::ostringstream s;
-        s << path << ":" << e.source().begin.line << ":" << e.source().begin.column << ": "
-          << e.description();
-        throw ConfigError(s.str());
-    }
-    return from_table(root, path);
+    return parsed(path, [&] { return toml::parse_file(path); });
 }
 
 std::vector<std::string> run_config_keys() {
