@@ -128,6 +128,31 @@ void fields(Io& io, M& m) requires std::is_same_v<std::remove_const_t<M>, Settle
     wrench(io, m.d_dz);
     io.f32(m.z_in);
     io.u32(m.samples);
+    io.f32(m.grip_x_in);
+    io.f32(m.grip_z_in);
+    io.f32(m.grip_theta_rad);
+}
+
+template <typename Io, typename M>
+void fields(Io& io, M& m) requires std::is_same_v<std::remove_const_t<M>, MoveDone> {
+    io.u32(m.move_id);
+    io.f32(m.commanded_z_in);
+    io.f32(m.grip_x_in);
+    io.f32(m.grip_z_in);
+    io.f32(m.grip_theta_rad);
+    io.u32(m.tick);
+}
+
+template <typename Io, typename M>
+void fields(Io& io, M& m) requires std::is_same_v<std::remove_const_t<M>, ForceCommand> {
+    io.enumeration(m.op, 1, 1);
+    io.u32(m.assembly);
+}
+
+template <typename Io, typename M>
+void fields(Io& io, M& m) requires std::is_same_v<std::remove_const_t<M>, OffsetResetDone> {
+    io.u32(m.assembly);
+    io.enumeration(m.result, 0, 1);
 }
 
 template <typename Io, typename M>
@@ -245,6 +270,16 @@ void encode(const BranchPointRecord& in, Message& out) {
     encode_fields(in, out);
 }
 
+void encode(const MoveDone& in, Message& out) {
+    encode_fields(in, out);
+}
+void encode(const ForceCommand& in, Message& out) {
+    encode_fields(in, out);
+}
+void encode(const OffsetResetDone& in, Message& out) {
+    encode_fields(in, out);
+}
+
 Status decode(const Message& in, SetPoint& out) {
     return decode_fields(in, out);
 }
@@ -264,6 +299,15 @@ Status decode(const Message& in, Heartbeat& out) {
     return decode_fields(in, out);
 }
 Status decode(const Message& in, AssemblyRecord& out) {
+    return decode_fields(in, out);
+}
+Status decode(const Message& in, MoveDone& out) {
+    return decode_fields(in, out);
+}
+Status decode(const Message& in, ForceCommand& out) {
+    return decode_fields(in, out);
+}
+Status decode(const Message& in, OffsetResetDone& out) {
     return decode_fields(in, out);
 }
 Status decode(const Message& in, BranchPointRecord& out) {

@@ -17,9 +17,12 @@ namespace mitpar::hal::messaging {
 enum class MessageType : std::uint16_t {
     kSetPoint = 0x0101,           // learner -> servo (ring)
     kServoStatus = 0x0102,        // servo -> learner (topic)
+    kMoveDone = 0x0103,           // servo -> force_io and learner (rings)
     kForceSample = 0x0201,        // force_io -> learner (ring)
     kSettled = 0x0202,            // force_io -> learner (ring)
     kAbort = 0x0203,              // force_io -> servo and learner (ring)
+    kForceCommand = 0x0204,       // learner -> force_io (ring)
+    kOffsetResetDone = 0x0205,    // force_io -> learner (ring)
     kHeartbeat = 0x0301,          // every board (topic)
     kAssemblyRecord = 0x0401,     // learner -> memory board, for the host (ring)
     kTableChunk = 0x0402,         // learner <-> memory board (rings, one per direction)
@@ -78,13 +81,50 @@ struct ForceSample {
 
 struct Settled {
     static constexpr MessageType kType = MessageType::kSettled;
-    static constexpr std::uint16_t kWords = 15;
+    static constexpr std::uint16_t kWords = 18;
     std::uint32_t move_id = 0;
     Wrench mean{};   // averaged over the settled window
     Wrench d_dz{};   // change of each component per inch of Z over the move (ΔF/ΔZ)
     float z_in = 0;  // Z at which the forces settled
     std::uint32_t samples = 0;
+    // The grip pose the servo measured when the move reached its set point (MoveDone).
+    float grip_x_in = 0, grip_z_in = 0, grip_theta_rad = 0;
     bool operator==(const Settled&) const = default;
+};
+
+// A move reached its set point: in position and nearly at rest for a few servo ticks.
+// commanded_z_in is the set point's grip Z (force_io forms the move's dZ from it);
+// the grip values are what the encoders measured at that moment.
+struct MoveDone {
+    static constexpr MessageType kType = MessageType::kMoveDone;
+    static constexpr std::uint16_t kWords = 6;
+    std::uint32_t move_id = 0;
+    float commanded_z_in = 0;
+    float grip_x_in = 0, grip_z_in = 0, grip_theta_rad = 0;
+    std::uint32_t tick = 0;  // the servo tick that saw it arrive
+    bool operator==(const MoveDone&) const = default;
+};
+
+enum class ForceOp : std::uint32_t {
+    kOffsetReset = 1,  // zero the sensor now (no contact); answered by OffsetResetDone
+};
+
+struct ForceCommand {
+    static constexpr MessageType kType = MessageType::kForceCommand;
+    static constexpr std::uint16_t kWords = 2;
+    ForceOp op = ForceOp::kOffsetReset;
+    std::uint32_t assembly = 0;
+    bool operator==(const ForceCommand&) const = default;
+};
+
+enum class OffsetResult : std::uint32_t { kFailed = 0, kOk = 1 };
+
+struct OffsetResetDone {
+    static constexpr MessageType kType = MessageType::kOffsetResetDone;
+    static constexpr std::uint16_t kWords = 2;
+    std::uint32_t assembly = 0;                   // of the request answered
+    OffsetResult result = OffsetResult::kFailed;  // kFailed: contact, noise or timeout
+    bool operator==(const OffsetResetDone&) const = default;
 };
 
 enum class AbortReason : std::uint32_t {
@@ -231,6 +271,9 @@ void encode(const Heartbeat& in, Message& out);
 void encode(const AssemblyRecord& in, Message& out);
 void encode(const TableChunk& in, Message& out);
 void encode(const BranchPointRecord& in, Message& out);
+void encode(const OffsetResetDone& in, Message& out);
+void encode(const ForceCommand& in, Message& out);
+void encode(const MoveDone& in, Message& out);
 Status decode(const Message& in, SetPoint& out);
 Status decode(const Message& in, ServoStatus& out);
 Status decode(const Message& in, ForceSample& out);
@@ -240,5 +283,8 @@ Status decode(const Message& in, Heartbeat& out);
 Status decode(const Message& in, AssemblyRecord& out);
 Status decode(const Message& in, TableChunk& out);
 Status decode(const Message& in, BranchPointRecord& out);
+Status decode(const Message& in, OffsetResetDone& out);
+Status decode(const Message& in, ForceCommand& out);
+Status decode(const Message& in, MoveDone& out);
 
 }  // namespace mitpar::hal::messaging

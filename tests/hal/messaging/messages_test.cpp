@@ -44,8 +44,20 @@ TEST(Messages, EveryMessageRoundTrips) {
     const ForceSample sample{99, sample_wrench(0.5f)};
     EXPECT_EQ(round_trip(sample), sample);
 
-    const Settled settled{18, sample_wrench(3.0f), sample_wrench(-40.0f), -0.75f, 24};
+    const Settled settled{
+        18, sample_wrench(3.0f), sample_wrench(-40.0f), -0.75f, 24, 0.02f, -0.5f, -0.003f};
     EXPECT_EQ(round_trip(settled), settled);
+
+    const MoveDone move_done{18, -0.25f, 0.01f, -0.249f, 0.002f, 4321};
+    EXPECT_EQ(round_trip(move_done), move_done);
+
+    const ForceCommand command{ForceOp::kOffsetReset, 7};
+    EXPECT_EQ(round_trip(command), command);
+
+    const OffsetResetDone failed{7, OffsetResult::kFailed};
+    EXPECT_EQ(round_trip(failed), failed);
+    const OffsetResetDone done{8, OffsetResult::kOk};
+    EXPECT_EQ(round_trip(done), done);
 
     const Abort abort{
         AbortReason::kForceOverload, BoardId::kForceIo, Component::kFz, 51.0f, 50.0f, 18};
@@ -148,6 +160,16 @@ TEST(Messages, DecodeRefusesWrongTypeLengthOrEnums) {
     encode(Abort{}, wire);
     wire.payload[0] = 0;  // no such reason
     EXPECT_EQ(decode(wire, abort), Status::kCorrupt);
+
+    ForceCommand command;
+    encode(ForceCommand{}, wire);
+    wire.payload[0] = 2;  // no such operation
+    EXPECT_EQ(decode(wire, command), Status::kCorrupt);
+
+    OffsetResetDone done;
+    encode(OffsetResetDone{}, wire);
+    wire.payload[1] = 2;  // neither failed nor ok
+    EXPECT_EQ(decode(wire, done), Status::kCorrupt);
 }
 
 TEST(Messages, TableChunkCarriesItsOwnCheck) {
