@@ -1,7 +1,7 @@
 # firmware/<image>/: composition roots. They know hal/ interfaces, never a board:
 # mitpar_add_image comes from the board selected for this build.
-mitpar_firmware_library(mitpar_firmware_common common/banner.cpp)
-target_link_libraries(mitpar_firmware_common PUBLIC mitpar_hal)
+mitpar_firmware_library(mitpar_firmware_common common/banner.cpp common/line_reader.cpp common/command_console.cpp common/links.cpp)
+target_link_libraries(mitpar_firmware_common PUBLIC mitpar_messaging mitpar_hal)
 target_compile_definitions(mitpar_firmware_common PRIVATE MITPAR_VERSION="${MITPAR_VERSION_STRING}")
 
 add_subdirectory(force_io)

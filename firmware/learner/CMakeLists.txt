@@ -7,7 +7,6 @@ mitpar_firmware_library(mitpar_learner_image
   table_store.cpp
   learner_service.cpp
   config_keys.cpp
-  line_reader.cpp
   table_loader.cpp
   learner_console.cpp)
-target_link_libraries(mitpar_learner_image PUBLIC mitpar_learner mitpar_messaging mitpar_hal)
+target_link_libraries(mitpar_learner_image PUBLIC mitpar_learner mitpar_messaging mitpar_firmware_common mitpar_hal)

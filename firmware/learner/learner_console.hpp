@@ -19,7 +19,7 @@
 #include <cstddef>
 
 #include "firmware/learner/learner_service.hpp"
-#include "firmware/learner/line_reader.hpp"
+#include "firmware/common/line_reader.hpp"
 #include "firmware/learner/table_loader.hpp"
 #include "hal/console.hpp"
 #include "learner/state_table.hpp"

@@ -141,6 +141,7 @@ void fields(Io& io, M& m) requires std::is_same_v<std::remove_const_t<M>, MoveDo
     io.f32(m.grip_z_in);
     io.f32(m.grip_theta_rad);
     io.u32(m.tick);
+    io.u32(m.flags);
 }
 
 template <typename Io, typename M>

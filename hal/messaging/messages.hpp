@@ -92,16 +92,20 @@ struct Settled {
     bool operator==(const Settled&) const = default;
 };
 
-// A move reached its set point: in position and nearly at rest for a few servo ticks.
+// A move reached its set point: in position and nearly at rest for a few servo ticks
+// (kMoveInPosition), or at rest short of it for longer (friction, contact: the bit clear).
 // commanded_z_in is the set point's grip Z (force_io forms the move's dZ from it);
 // the grip values are what the encoders measured at that moment.
+inline constexpr std::uint32_t kMoveInPosition = 1u << 0;
+
 struct MoveDone {
     static constexpr MessageType kType = MessageType::kMoveDone;
-    static constexpr std::uint16_t kWords = 6;
+    static constexpr std::uint16_t kWords = 7;
     std::uint32_t move_id = 0;
     float commanded_z_in = 0;
     float grip_x_in = 0, grip_z_in = 0, grip_theta_rad = 0;
     std::uint32_t tick = 0;  // the servo tick that saw it arrive
+    std::uint32_t flags = 0;
     bool operator==(const MoveDone&) const = default;
 };
 

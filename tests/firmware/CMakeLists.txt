@@ -7,3 +7,4 @@ target_compile_definitions(boot_smoke_test PRIVATE MITPAR_M68K_BUILD_DIR="${MITP
 add_subdirectory(force_io)
 add_subdirectory(servo)
 add_subdirectory(learner)
+add_subdirectory(cell)

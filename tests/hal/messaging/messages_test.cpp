@@ -48,7 +48,7 @@ TEST(Messages, EveryMessageRoundTrips) {
         18, sample_wrench(3.0f), sample_wrench(-40.0f), -0.75f, 24, 0.02f, -0.5f, -0.003f};
     EXPECT_EQ(round_trip(settled), settled);
 
-    const MoveDone move_done{18, -0.25f, 0.01f, -0.249f, 0.002f, 4321};
+    const MoveDone move_done{18, -0.25f, 0.01f, -0.249f, 0.002f, 4321, kMoveInPosition};
     EXPECT_EQ(round_trip(move_done), move_done);
 
     const ForceCommand command{ForceOp::kOffsetReset, 7};

@@ -5,7 +5,7 @@
 
 #include <cstddef>
 
-namespace mitpar::firmware::learner {
+namespace mitpar::firmware {
 
 class LineReader {
   public:
@@ -27,4 +27,4 @@ class LineReader {
     bool delivered_ = false;
 };
 
-}  // namespace mitpar::firmware::learner
+}  // namespace mitpar::firmware

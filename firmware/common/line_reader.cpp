@@ -1,6 +1,6 @@
-#include "firmware/learner/line_reader.hpp"
+#include "firmware/common/line_reader.hpp"
 
-namespace mitpar::firmware::learner {
+namespace mitpar::firmware {
 
 LineReader::Event LineReader::push(char c) {
     if (delivered_) {
@@ -32,4 +32,4 @@ LineReader::Event LineReader::push(char c) {
     return Event::kNone;
 }
 
-}  // namespace mitpar::firmware::learner
+}  // namespace mitpar::firmware

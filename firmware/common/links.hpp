@@ -1,0 +1,120 @@
+// The image side of the cell's channels (cell_channels.hpp): one object per channel an
+// image writes or reads in a shared block, attached by channel id. A link to a peer's
+// block attaches when that peer has formatted it; until then attach() says kNotReady
+// (normal at boot: the images call it again on later passes) and sends fail kNotReady.
+#pragma once
+
+#include <cstdint>
+
+#include "hal/board_id.hpp"
+#include "hal/mailbox.hpp"
+#include "hal/messaging/channel.hpp"
+#include "hal/messaging/messages.hpp"
+#include "hal/messaging/shared_block.hpp"
+#include "hal/messaging/topic.hpp"
+#include "hal/shared_window.hpp"
+#include "hal/status.hpp"
+#include "hal/time.hpp"
+
+namespace mitpar::firmware {
+
+// The window of channel `id` of `kind` in the block at the start of `block`.
+hal::Status find_channel(hal::SharedWindow block, std::uint16_t id,
+                         hal::messaging::ChannelKind kind, hal::SharedWindow& out);
+
+// Adds the ring `id` of this board's own (formatted) block to its endpoint.
+hal::Status receive_channel(hal::messaging::ReceiveEndpoint& endpoint, hal::SharedWindow block,
+                            std::uint16_t id, hal::messaging::MessageHandler handler,
+                            void* context);
+
+// A ring this board produces into; rings `consumer` after each message (mailbox may be
+// null: the consumer polls, e.g. the host reading the memory board).
+class RingLink {
+  public:
+    hal::Status attach(hal::SharedWindow block, std::uint16_t id, hal::Mailbox* mailbox,
+                       hal::BoardId consumer);
+    bool attached() const { return attached_; }
+
+    template <typename M>
+    hal::Status send(const M& message) {
+        if (!attached_) {
+            return hal::Status::kNotReady;
+        }
+        hal::messaging::Message wire;
+        hal::messaging::encode(message, wire);
+        return sender_.send(wire);
+    }
+    const hal::messaging::Sender& sender() const { return sender_; }
+
+  private:
+    hal::messaging::Sender sender_{};
+    bool attached_ = false;
+};
+
+// A latest-value topic this board writes.
+class TopicOut {
+  public:
+    hal::Status attach(hal::SharedWindow block, std::uint16_t id);
+    bool attached() const { return attached_; }
+
+    template <typename M>
+    hal::Status publish(const M& message) {
+        if (!attached_) {
+            return hal::Status::kNotReady;
+        }
+        hal::messaging::Message wire;
+        hal::messaging::encode(message, wire);
+        return writer_.publish(wire.type, wire.payload, wire.length);
+    }
+
+  private:
+    hal::messaging::TopicWriter writer_{};
+    bool attached_ = false;
+};
+
+// A latest-value topic this board reads.
+class TopicIn {
+  public:
+    hal::Status attach(hal::SharedWindow block, std::uint16_t id);
+    bool attached() const { return attached_; }
+
+    // kOk with the newest value decoded (update says how new), kNotReady (not attached or
+    // never written or busy), kCorrupt (a bad record or a value of another type).
+    template <typename M>
+    hal::Status read(M& out, hal::messaging::TopicUpdate& update) {
+        if (!attached_) {
+            return hal::Status::kNotReady;
+        }
+        hal::messaging::Message wire;
+        const hal::Status status = reader_.read(wire, update);
+        return status != hal::Status::kOk ? status : hal::messaging::decode(wire, out);
+    }
+    const hal::messaging::TopicReaderStats& stats() const { return reader_.stats(); }
+
+  private:
+    hal::messaging::TopicReader reader_{};
+    bool attached_ = false;
+};
+
+// A heartbeat topic's liveness as a reader sees it: the counter must change within
+// `timeout` (a full timeout of grace from start()).
+class HeartbeatWatch {
+  public:
+    void start(hal::Microseconds now) {
+        last_change_ = now;
+        started_ = true;
+    }
+    // The newest counter read (or none): false once it stayed unchanged too long.
+    bool alive(bool have_counter, std::uint32_t counter, hal::Microseconds now,
+               hal::Microseconds timeout);
+    hal::Microseconds age(hal::Microseconds now) const { return now - last_change_; }
+    bool heard() const { return heard_; }
+
+  private:
+    hal::Microseconds last_change_ = 0;
+    std::uint32_t counter_ = 0;
+    bool heard_ = false;
+    bool started_ = false;
+};
+
+}  // namespace mitpar::firmware

@@ -1,0 +1,376 @@
+#include "firmware/servo/servo_image.hpp"
+
+#include <math.h>
+
+#include "firmware/common/cell_channels.hpp"
+#include "firmware/servo/status_format.hpp"
+#include "hal/interrupts.hpp"
+
+namespace mitpar::firmware::servo {
+
+namespace msg = hal::messaging;
+using hal::BoardId;
+using hal::Status;
+
+namespace {
+
+constexpr unsigned kX = static_cast<unsigned>(AxisId::kX);
+constexpr unsigned kZ = static_cast<unsigned>(AxisId::kZ);
+constexpr unsigned kTilt = static_cast<unsigned>(AxisId::kTilt);
+
+unsigned lowest_bit(std::uint16_t mask) {
+    unsigned bit = 0;
+    while (bit < 16 && (mask & (1u << bit)) == 0) {
+        ++bit;
+    }
+    return bit;
+}
+
+bool near(float value, float tolerance) {
+    return fabsf(value) <= tolerance;
+}
+
+std::uint32_t fault_bits(TripCause cause) {
+    switch (cause) {
+        case TripCause::kNone:
+            return 0;
+        case TripCause::kHeartbeatLost:
+            return msg::kFaultWatchdog;
+        case TripCause::kForceOverload:
+            return kFaultOverload;
+        case TripCause::kFollowingError:
+            return msg::kFaultFollowingError;
+        case TripCause::kFrozenEncoder:
+            return kFaultEncoder;
+        case TripCause::kHalError:
+            return msg::kFaultAmplifier;
+    }
+    return 0;
+}
+
+msg::Component axis_component(std::uint8_t axis) {
+    return axis < kAxisCount ? static_cast<msg::Component>(
+                                   static_cast<std::uint32_t>(msg::Component::kAxisX) + axis)
+                             : msg::Component::kNone;
+}
+
+}  // namespace
+
+ServoConfig wired_servo_config(const ServoConfig& base, const hal::ServoPlatform& platform) {
+    ServoConfig config = base;
+    for (unsigned i = 0; i < kAxisCount; ++i) {
+        const hal::AxisWiring& wiring = platform.axes[i];
+        config.axes[i].encoder_channel = i;
+        config.axes[i].dac = {DacDevice::kDt1406, wiring.dac_channel};
+        config.axes[i].amp_enable_bit = lowest_bit(wiring.amplifier_enable);
+    }
+    return config;
+}
+
+hal::EncoderBank* WiredEncoders::bank(unsigned channel) const {
+    if (channel >= hal::kServoAxes) {
+        return nullptr;
+    }
+    const unsigned index = platform_.axes[channel].encoder_bank;
+    return index < hal::kServoEncoderBanks ? platform_.encoders[index] : nullptr;
+}
+
+Status WiredEncoders::read(unsigned channel, std::int32_t& counts) {
+    hal::EncoderBank* encoders = bank(channel);
+    return encoders == nullptr ? Status::kInvalidArgument
+                               : encoders->read(platform_.axes[channel].encoder_channel, counts);
+}
+
+Status WiredEncoders::preset(unsigned channel, std::int32_t counts) {
+    hal::EncoderBank* encoders = bank(channel);
+    return encoders == nullptr ? Status::kInvalidArgument
+                               : encoders->preset(platform_.axes[channel].encoder_channel, counts);
+}
+
+ServoImage::ServoImage(hal::ServoPlatform& platform, const ServoImageConfig& config)
+    : platform_(platform),
+      config_{wired_servo_config(config.servo, platform), config.move_done, config.publish_every,
+              config.attach_every, config.drain_budget},
+      encoders_(platform),
+      controller_(config_.servo,
+                  HalServoDevices{encoders_, platform.amplifier_io,
+                                  bind_dacs<hal::AnalogOutput>(config_.servo, platform.aux_dacs,
+                                                               platform.axis_dacs)}),
+      console_(platform.console, "servo> ", &ServoImage::on_command, this) {}
+
+Status ServoImage::start() {
+    if (const Status status = controller_.init(); status != Status::kOk) {
+        return status;
+    }
+    const msg::BlockResult formatted = msg::format_block(
+        platform_.own_dpram, BoardId::kServo, cell::kServoDpram, cell::count_of(cell::kServoDpram));
+    if (!formatted.ok()) {
+        return formatted.status;
+    }
+    for (const std::uint16_t id : {cell::kSetPoints, cell::kServoAborts}) {
+        const Status status =
+            receive_channel(endpoint_, platform_.own_dpram, id, &ServoImage::on_message, this);
+        if (status != Status::kOk) {
+            return status;
+        }
+    }
+    if (const Status status =
+            learner_heartbeat_.attach(platform_.own_dpram, cell::kLearnerHeartbeat);
+        status != Status::kOk) {
+        return status;
+    }
+    try_attach();  // the peers may not be formatted yet: retried from the tick
+    console_.begin();
+    return Status::kOk;
+}
+
+bool ServoImage::peers_attached() const {
+    return to_learner_.attached() && to_force_io_.attached() && status_topic_.attached() &&
+           heartbeat_topic_.attached();
+}
+
+void ServoImage::try_attach() {
+    const hal::SharedWindow learner = platform_.peer_dpram[hal::index_of(BoardId::kLearner)];
+    const hal::SharedWindow force_io = platform_.peer_dpram[hal::index_of(BoardId::kForceIo)];
+    if (!to_learner_.attached()) {
+        to_learner_.attach(learner, cell::kServoEvents, &platform_.mailbox, BoardId::kLearner);
+    }
+    if (!status_topic_.attached()) {
+        status_topic_.attach(learner, cell::kServoStatus);
+    }
+    if (!heartbeat_topic_.attached()) {
+        heartbeat_topic_.attach(learner, cell::kServoHeartbeat);
+    }
+    if (!to_force_io_.attached()) {
+        to_force_io_.attach(force_io, cell::kMoveEvents, &platform_.mailbox, BoardId::kForceIo);
+    }
+}
+
+void ServoImage::on_tick() {
+    const hal::Microseconds now = platform_.clock.now();
+    ++ticks_;
+    ++progress_;
+    if (!peers_attached() && ticks_ % config_.attach_every == 0) {
+        try_attach();
+    }
+    if (reset_requested_) {
+        reset_requested_ = false;
+        controller_.reset_trip();
+        trip_reported_ = false;
+        extra_faults_ = 0;
+    }
+    endpoint_.on_tick(config_.drain_budget);
+    read_heartbeat(now);
+    if (controller_.state() == ServoState::kDisabled && heartbeat_fresh_) {
+        count(controller_.enable(now));
+    }
+    controller_.tick(now);
+
+    const ServoStatus status = controller_.status();
+    track_move(status);
+    report_trip(status);
+    if (ticks_ % config_.publish_every == 0) {
+        publish(status);
+    }
+}
+
+void ServoImage::read_heartbeat(hal::Microseconds now) {
+    heartbeat_fresh_ = false;
+    msg::Heartbeat heartbeat;
+    msg::TopicUpdate update;
+    if (learner_heartbeat_.read(heartbeat, update) != Status::kOk || update.updates == 0 ||
+        heartbeat.board != BoardId::kLearner) {
+        return;
+    }
+    heartbeat_fresh_ = true;
+    ++counters_.heartbeats_heard;
+    controller_.note_heartbeat(heartbeat.counter, now);
+}
+
+void ServoImage::on_message(void* context, const msg::Message& message) {
+    auto& self = *static_cast<ServoImage*>(context);
+    switch (static_cast<msg::MessageType>(message.type)) {
+        case msg::MessageType::kSetPoint: {
+            msg::SetPoint set_point;
+            if (msg::decode(message, set_point) == Status::kOk) {
+                self.apply(set_point);
+                return;
+            }
+            ++self.counters_.set_points_rejected;
+            break;
+        }
+        case msg::MessageType::kAbort: {
+            msg::Abort abort;
+            if (msg::decode(message, abort) == Status::kOk) {
+                ++self.counters_.overloads;
+                self.controller_.note_overload();
+                return;
+            }
+            break;
+        }
+        default:
+            break;
+    }
+    ++self.counters_.bad_messages;
+}
+
+void ServoImage::apply(const msg::SetPoint& set_point) {
+    const ServoStatus now = controller_.status();
+    AxisPositions target{};
+    for (unsigned i = 0; i < kAxisCount; ++i) {
+        target[i] = now.axes[i].target;
+    }
+    if (set_point.frame == msg::SetPointFrame::kGrip) {
+        target[kX] = set_point.grip_x_in;
+        target[kZ] = set_point.grip_z_in;
+        target[kTilt] = set_point.grip_theta_rad;
+    } else {
+        for (unsigned i = 0; i < kAxisCount; ++i) {
+            target[i] = set_point.axis[i];
+        }
+    }
+    if (controller_.set_target(target, set_point.move_id) != Status::kOk) {
+        ++counters_.set_points_rejected;
+        extra_faults_ |= msg::kFaultSetPointRejected;
+        return;
+    }
+    ++counters_.set_points;
+    extra_faults_ &= ~msg::kFaultSetPointRejected;
+    move_pending_ = true;
+    move_id_ = set_point.move_id;
+    commanded_z_ = target[kZ];
+    arrived_ticks_ = 0;
+    resting_ticks_ = 0;
+}
+
+void ServoImage::track_move(const ServoStatus& status) {
+    if (!move_pending_ || status.state != ServoState::kRunning) {
+        return;
+    }
+    const MoveDoneConfig& limits = config_.move_done;
+    bool resting = true;
+    bool arrived = true;
+    for (const unsigned axis : {kX, kZ, kTilt}) {
+        const AxisStatus& a = status.axes[axis];
+        const bool rotary = axis == kTilt;
+        resting = resting && a.set_point == a.target &&
+                  near(a.velocity, rotary ? limits.rest_rad_per_s : limits.rest_in_per_s);
+        arrived = arrived &&
+                  near(a.target - a.position, rotary ? limits.position_rad : limits.position_in);
+    }
+    arrived = arrived && resting;
+    arrived_ticks_ = arrived ? arrived_ticks_ + 1 : 0;
+    resting_ticks_ = resting ? resting_ticks_ + 1 : 0;
+    if (arrived_ticks_ < limits.ticks && resting_ticks_ < limits.stalled_ticks) {
+        return;
+    }
+    move_pending_ = false;
+    ++counters_.moves_done;
+    const msg::MoveDone done{move_id_,
+                             commanded_z_,
+                             status.axes[kX].position,
+                             status.axes[kZ].position,
+                             status.axes[kTilt].position,
+                             status.tick,
+                             arrived_ticks_ >= limits.ticks ? msg::kMoveInPosition : 0u};
+    // The learner takes the measured pose from the ServoStatus of this move id: publish
+    // it before the Settled that the move-done starts can reach the learner.
+    publish(status);
+    count(to_force_io_.send(done));
+    count(to_learner_.send(done));
+}
+
+void ServoImage::report_trip(const ServoStatus& status) {
+    if (status.state != ServoState::kTripped || trip_reported_) {
+        return;
+    }
+    msg::Abort abort;
+    abort.source = BoardId::kServo;
+    abort.move_id = status.move_id;
+    const Trip& trip = status.trip;
+    switch (trip.cause) {
+        case TripCause::kHeartbeatLost:
+            abort.reason = msg::AbortReason::kHeartbeatLost;
+            abort.component = msg::Component::kLink;
+            abort.value = static_cast<float>(status.heartbeat_age_us) * 1e-6f;
+            abort.limit = static_cast<float>(config_.servo.heartbeat_timeout_us) * 1e-6f;
+            break;
+        case TripCause::kForceOverload:
+            abort.reason = msg::AbortReason::kForceOverload;
+            break;
+        default:
+            abort.reason = msg::AbortReason::kServoFault;
+            abort.component = axis_component(trip.axis);
+            if (trip.axis < kAxisCount) {
+                abort.value = status.axes[trip.axis].following_error;
+                abort.limit = config_.servo.axes[trip.axis].limits.following_error;
+            }
+            break;
+    }
+    // Until the learner's ring is attached and takes it, try again on the next tick.
+    if (to_learner_.send(abort) == Status::kOk) {
+        trip_reported_ = true;
+        ++counters_.aborts_sent;
+        publish(status);
+    }
+}
+
+void ServoImage::publish(const ServoStatus& status) {
+    msg::ServoStatus out;
+    out.tick = status.tick;
+    out.move_id = status.move_id;
+    for (unsigned i = 0; i < kAxisCount; ++i) {
+        out.position[i] = status.axes[i].position;
+        out.following_error[i] = status.axes[i].following_error;
+    }
+    out.amplifiers_enabled = status.amplifiers == AmplifierState::kOn ? (1u << kAxisCount) - 1 : 0;
+    out.faults = fault_bits(status.trip.cause) | extra_faults_;
+    count(status_topic_.publish(out));
+
+    std::uint32_t flags = status.state == ServoState::kRunning ? msg::kHeartbeatRunning : 0;
+    flags |= status.state == ServoState::kTripped ? msg::kHeartbeatFaulted : 0;
+    count(heartbeat_topic_.publish(msg::Heartbeat{BoardId::kServo, ++heartbeat_counter_, flags}));
+}
+
+void ServoImage::count(Status status) {
+    if (status != Status::kOk) {
+        ++counters_.send_failures;
+    }
+}
+
+void ServoImage::run_background_once() {
+    ++progress_;
+    console_.poll();
+}
+
+void ServoImage::on_command(void* context, const char* line, std::size_t length) {
+    auto& self = *static_cast<ServoImage*>(context);
+    if (CommandConsole::is(line, length, "status")) {
+        self.print_status();
+    } else if (CommandConsole::is(line, length, "reset")) {
+        hal::CriticalSection masked(self.platform_.interrupts);
+        self.reset_requested_ = true;
+        self.console_.write(
+            "trip cleared at the next tick; amplifiers on with the next "
+            "learner heartbeat\n");
+    } else if (CommandConsole::is(line, length, "help")) {
+        self.console_.write(
+            "status  the servo's state, axes and trip\n"
+            "reset   clear a latched trip\n"
+            "help    this list\n");
+    } else {
+        self.console_.write("error: unknown command (help lists them)\n");
+    }
+}
+
+void ServoImage::print_status() {
+    ServoStatus snapshot;
+    {
+        hal::CriticalSection masked(platform_.interrupts);
+        snapshot = controller_.status();
+    }
+    const FormatResult text = format_status(snapshot, text_, sizeof text_);
+    console_.write(text_, text.length);
+}
+
+}  // namespace mitpar::firmware::servo

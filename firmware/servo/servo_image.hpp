@@ -1,0 +1,156 @@
+// The servo image: the six-axis controller on the servo board's devices, fed by the
+// learner's set points and heartbeat and force_io's overload aborts, reporting moves
+// that reached their set point, its status and its trips (cell_channels.hpp).
+//
+// Contexts (host_sim/engine/image_runner.hpp):
+//   on_tick()            timer interrupt, 1 kHz: attach retries, drains the receive rings
+//                        (set points, aborts), reads the learner heartbeat, the control
+//                        tick, move-done detection, trip reports, status and heartbeat
+//                        topics. Everything the controller sees happens here, so the
+//                        controller needs no locking (its header's rule). On the board
+//                        this ISR must save the 68881 context (servo_controller.hpp).
+//   on_doorbell()        mailbox interrupt: only counted; the tick drains within 1 ms,
+//                        and draining here could preempt (or be preempted by) the tick.
+//   run_background_once  the console (`status`, `reset`, `help`), with the tick masked
+//                        for the snapshot it prints.
+//
+// Amplifiers: off at start; on (holding position) at the first tick that reads a new
+// learner heartbeat. A trip latches them off until the console's `reset`; they come on
+// again with the next heartbeat.
+//
+// Grip frame (SetPoint kGrip, MoveDone, ServoStatus as the learner reads it): grip X =
+// axis X, grip Z = axis Z, grip Θ = axis Tilt, all in the servo's own zero. Y, Spin and
+// Pan hold their targets. In the plant (host_sim/plant/plant.cpp) Tilt turns the table
+// carrying the hole, so the peg's angle in the hole frame is -(Tilt + table error): the
+// learner's Θ is the table angle, not the peg's angle relative to the hole.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+#include "firmware/common/command_console.hpp"
+#include "firmware/common/links.hpp"
+#include "firmware/servo/axis_config.hpp"
+#include "firmware/servo/servo_controller.hpp"
+#include "hal/encoder.hpp"
+#include "hal/messaging/channel.hpp"
+#include "hal/messaging/messages.hpp"
+#include "hal/platform.hpp"
+#include "hal/status.hpp"
+#include "hal/time.hpp"
+
+namespace mitpar::firmware::servo {
+
+// ServoStatus::faults bits beyond the catalogue's (messages.hpp has bits 0-4).
+inline constexpr std::uint32_t kFaultEncoder = 1u << 5;
+inline constexpr std::uint32_t kFaultOverload = 1u << 6;
+
+struct MoveDoneConfig {
+    float position_in = 0.003f;    // |target - position| on X and Z
+    float position_rad = 0.003f;   // on Tilt
+    float rest_in_per_s = 0.02f;   // |velocity| on X and Z
+    float rest_rad_per_s = 0.02f;  // on Tilt
+    std::uint32_t ticks = 5;       // consecutive ticks both hold
+    // At rest this long short of the tolerance (stiction, contact) is done too.
+    std::uint32_t stalled_ticks = 50;
+};
+
+struct ServoImageConfig {
+    ServoConfig servo = default_servo_config();  // wiring fields are replaced by the platform's
+    MoveDoneConfig move_done{};
+    std::uint32_t publish_every = 10;  // ticks between ServoStatus / heartbeat publishes
+    std::uint32_t attach_every = 10;   // ticks between attach tries of unattached links
+    unsigned drain_budget = 8;         // messages per ring per tick
+};
+
+// The default configuration with each axis's encoder, DAC and enable line taken from the
+// platform's wiring (encoder channel i of WiredEncoders is axis i).
+ServoConfig wired_servo_config(const ServoConfig& base, const hal::ServoPlatform& platform);
+
+// The three encoder cards as one bank: channel i is axis i, wherever the platform says
+// it is wired.
+class WiredEncoders final : public hal::EncoderBank {
+  public:
+    explicit WiredEncoders(hal::ServoPlatform& platform) : platform_(platform) {}
+    hal::Status read(unsigned channel, std::int32_t& counts) override;
+    hal::Status preset(unsigned channel, std::int32_t counts) override;
+    unsigned channel_count() const override { return hal::kServoAxes; }
+
+  private:
+    hal::EncoderBank* bank(unsigned channel) const;
+    hal::ServoPlatform& platform_;
+};
+
+struct ServoImageCounters {
+    std::uint32_t set_points = 0;           // accepted
+    std::uint32_t set_points_rejected = 0;  // refused by the controller or undecodable
+    std::uint32_t moves_done = 0;
+    std::uint32_t overloads = 0;  // Abort messages from force_io
+    std::uint32_t aborts_sent = 0;
+    std::uint32_t bad_messages = 0;  // wrong type or failing decode
+    std::uint32_t send_failures = 0;
+    std::uint32_t heartbeats_heard = 0;  // new learner heartbeat values
+    std::uint32_t doorbells = 0;
+};
+
+class ServoImage {
+  public:
+    explicit ServoImage(hal::ServoPlatform& platform, const ServoImageConfig& config = {});
+    ServoImage(const ServoImage&) = delete;
+    ServoImage& operator=(const ServoImage&) = delete;
+
+    // The image contract (host_sim/engine/image_runner.hpp).
+    hal::Status start();
+    hal::Microseconds tick_period() const { return config_.servo.tick_period_us; }
+    void on_tick();
+    void on_doorbell() { ++counters_.doorbells; }
+    void run_background_once();
+    std::uint64_t progress() const { return progress_; }
+
+    // For tests and the cell: read with the tick masked, or between scheduler instants.
+    const ServoController& controller() const { return controller_; }
+    const ServoImageCounters& counters() const { return counters_; }
+    // All four links into the learner's and force_io's blocks are attached.
+    bool peers_attached() const;
+
+  private:
+    static void on_message(void* context, const hal::messaging::Message& message);
+    static void on_command(void* context, const char* line, std::size_t length);
+    void apply(const hal::messaging::SetPoint& set_point);
+    void try_attach();
+    void read_heartbeat(hal::Microseconds now);
+    void track_move(const ServoStatus& status);
+    void report_trip(const ServoStatus& status);
+    void publish(const ServoStatus& status);
+    void print_status();
+    void count(hal::Status status);
+
+    hal::ServoPlatform& platform_;
+    ServoImageConfig config_;
+    WiredEncoders encoders_;
+    ServoController controller_;
+    hal::messaging::ReceiveEndpoint endpoint_{};
+    TopicIn learner_heartbeat_{};
+    RingLink to_learner_{};   // kServoEvents
+    RingLink to_force_io_{};  // kMoveEvents
+    TopicOut status_topic_{};
+    TopicOut heartbeat_topic_{};
+    CommandConsole console_;
+
+    std::uint32_t ticks_ = 0;
+    bool heartbeat_fresh_ = false;
+    bool move_pending_ = false;
+    std::uint32_t move_id_ = 0;
+    float commanded_z_ = 0.0f;
+    std::uint32_t arrived_ticks_ = 0;
+    std::uint32_t resting_ticks_ = 0;
+    bool trip_reported_ = false;
+    bool reset_requested_ = false;  // console -> tick
+    std::uint32_t extra_faults_ = 0;
+    std::uint32_t heartbeat_counter_ = 0;
+    std::uint64_t progress_ = 0;
+    ServoImageCounters counters_{};
+    char text_[2048] = {};
+};
+
+}  // namespace mitpar::firmware::servo

@@ -1,0 +1,219 @@
+// The servo image alone in the cage: the test stands in for the learner (set points,
+// heartbeat, reading its events) and force_io (its block, overload aborts).
+#include "firmware/servo/servo_image.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <optional>
+#include <string>
+
+#include "host_sim/engine/image_runner.hpp"
+#include "tests/firmware/cell/cell_rig.hpp"
+
+namespace mitpar::firmware::cell::test {
+namespace {
+
+using servo::ServoImage;
+using servo::ServoState;
+using servo::TripCause;
+
+constexpr SimTime kTick = kMillisecond;  // the servo's 1 kHz
+constexpr SimTime kHeartbeatTimeout = 50 * kMillisecond;
+
+struct ServoCell : CellRig {
+    ServoCell() : image(cage.servo()), runner(engine::make_runner("servo", image, cage.servo())) {
+        format_as(BoardId::kLearner, kLearnerDpram);
+        format_as(BoardId::kForceIo, kForceIoDpram);
+        scheduler.attach(BoardId::kServo, runner);
+        scheduler.run_until(kMillisecond / 2);  // start(): the servo formats its block
+        set_points = producer(dpram(BoardId::kServo), kSetPoints);
+        aborts = producer(dpram(BoardId::kServo), kServoAborts);
+        learner_events = consumer(dpram(BoardId::kLearner), kServoEvents);
+        move_events = consumer(dpram(BoardId::kForceIo), kMoveEvents);
+        heartbeat.emplace(*this, dpram(BoardId::kServo), kLearnerHeartbeat);
+    }
+
+    // The learner's heartbeat every 10 ms (5 per servo timeout) until `until`.
+    void run_with_heartbeat(SimTime until) {
+        while (scheduler.now() < until) {
+            heartbeat->publish(msg::Heartbeat{BoardId::kLearner, ++beats, msg::kHeartbeatRunning});
+            last_beat = scheduler.now();
+            scheduler.run_until(std::min(until, scheduler.now() + 10 * kMillisecond));
+        }
+    }
+
+    // Runs (no heartbeat) until the amplifiers are off, at most to `limit`.
+    SimTime run_until_amplifiers_off(SimTime limit) {
+        auto off = [this] { return !amplifiers_on(); };
+        return run_until(limit, off);
+    }
+
+    msg::SetPoint grip_move(std::uint32_t id, float x, float z, float theta) {
+        msg::SetPoint sp;
+        sp.move_id = id;
+        sp.frame = msg::SetPointFrame::kGrip;
+        sp.grip_x_in = x;
+        sp.grip_z_in = z;
+        sp.grip_theta_rad = theta;
+        return sp;
+    }
+
+    ServoImage image;
+    engine::ImageAdapter<ServoImage> runner;
+    msg::RingProducer set_points, aborts;
+    msg::RingConsumer learner_events, move_events;
+    std::optional<TopicStandIn> heartbeat;
+    std::uint32_t beats = 0;
+    SimTime last_beat = 0;
+};
+
+TEST(ServoImage, AmplifiersComeOnWithTheLearnersHeartbeatAndThePeersAttach) {
+    ServoCell cell;
+    cell.scheduler.run_until(20 * kMillisecond);
+    EXPECT_FALSE(cell.amplifiers_on());  // no heartbeat yet
+    EXPECT_TRUE(cell.image.peers_attached());
+    cell.run_with_heartbeat(40 * kMillisecond);
+    EXPECT_TRUE(cell.amplifiers_on());
+    EXPECT_EQ(cell.image.controller().state(), ServoState::kRunning);
+}
+
+TEST(ServoImage, AttachesToAPeerFormattedAfterItStarted) {
+    CellRig rig;
+    ServoImage image(rig.cage.servo());
+    auto runner = engine::make_runner("servo", image, rig.cage.servo());
+    rig.scheduler.attach(BoardId::kServo, runner);
+    rig.scheduler.run_until(30 * kMillisecond);
+    EXPECT_FALSE(image.peers_attached());  // kNotReady at boot is normal
+    rig.format_as(BoardId::kLearner, kLearnerDpram);
+    rig.format_as(BoardId::kForceIo, kForceIoDpram);
+    rig.scheduler.run_until(50 * kMillisecond);
+    EXPECT_TRUE(image.peers_attached());
+}
+
+TEST(ServoImage, SetPointMovesThePlantAndReportsTheMoveDone) {
+    ServoCell cell;
+    cell.run_with_heartbeat(20 * kMillisecond);
+    ASSERT_EQ(push(cell.set_points, cell.grip_move(7, 0.1f, -0.05f, 0.0f)), hal::Status::kOk);
+    cell.run_with_heartbeat(400 * kMillisecond);
+    // The PD has no integral action: the plant's stiction stops X about 0.01 in and Z
+    // about 0.025 in short (see the report); the move still ends, at rest.
+    EXPECT_NEAR(cell.cage.plant().axis(plant::AxisId::kX).position(), 0.1, 0.02);
+    EXPECT_NEAR(cell.cage.plant().axis(plant::AxisId::kZ).position(), -0.05, 0.03);
+    EXPECT_EQ(cell.image.counters().set_points, 1u);
+
+    const auto to_force_io = of_type<msg::MoveDone>(drain(cell.move_events));
+    const auto to_learner = of_type<msg::MoveDone>(drain(cell.learner_events));
+    ASSERT_EQ(to_force_io.size(), 1u);
+    ASSERT_EQ(to_learner.size(), 1u);
+    EXPECT_EQ(to_force_io[0], to_learner[0]);
+    EXPECT_EQ(to_force_io[0].move_id, 7u);
+    EXPECT_FLOAT_EQ(to_force_io[0].commanded_z_in, -0.05f);
+    EXPECT_NEAR(to_force_io[0].grip_x_in, cell.cage.plant().axis(plant::AxisId::kX).position(),
+                0.001);
+    EXPECT_NEAR(to_force_io[0].grip_z_in, cell.cage.plant().axis(plant::AxisId::kZ).position(),
+                0.001);
+
+    msg::ServoStatus status;
+    ASSERT_TRUE(read_topic(cell, cell.dpram(BoardId::kLearner), kServoStatus, status));
+    EXPECT_EQ(status.move_id, 7u);
+    EXPECT_FLOAT_EQ(status.position[0], to_learner[0].grip_x_in);
+    EXPECT_EQ(status.amplifiers_enabled, 0x3Fu);
+    EXPECT_EQ(status.faults, 0u);
+    msg::Heartbeat servo_beat;
+    ASSERT_TRUE(read_topic(cell, cell.dpram(BoardId::kLearner), kServoHeartbeat, servo_beat));
+    EXPECT_EQ(servo_beat.board, BoardId::kServo);
+    EXPECT_GT(servo_beat.counter, 30u);
+}
+
+TEST(ServoImage, SetPointOutsideTravelIsRejectedAndFlagged) {
+    ServoCell cell;
+    cell.run_with_heartbeat(20 * kMillisecond);
+    ASSERT_EQ(push(cell.set_points, cell.grip_move(3, 50.0f, 0.0f, 0.0f)), hal::Status::kOk);
+    cell.run_with_heartbeat(60 * kMillisecond);
+    EXPECT_EQ(cell.image.counters().set_points_rejected, 1u);
+    EXPECT_NEAR(cell.cage.plant().axis(plant::AxisId::kX).position(), 0.0, 0.003);
+    msg::ServoStatus status;
+    ASSERT_TRUE(read_topic(cell, cell.dpram(BoardId::kLearner), kServoStatus, status));
+    EXPECT_NE(status.faults & msg::kFaultSetPointRejected, 0u);
+}
+
+TEST(ServoImage, LearnerHeartbeatStoppedTurnsTheAmplifiersOffWithinTwoTicks) {
+    ServoCell cell;
+    cell.run_with_heartbeat(100 * kMillisecond);
+    ASSERT_TRUE(cell.amplifiers_on());
+    const SimTime deadline = cell.last_beat + kHeartbeatTimeout;
+    cell.scheduler.run_until(deadline - 2 * kTick);
+    EXPECT_TRUE(cell.amplifiers_on()) << "tripped before the timeout";
+    const SimTime off = cell.run_until_amplifiers_off(deadline + 20 * kTick);
+    EXPECT_FALSE(cell.amplifiers_on());
+    EXPECT_LE(off, deadline + 2 * kTick);
+    EXPECT_EQ(cell.image.controller().trip().cause, TripCause::kHeartbeatLost);
+
+    cell.scheduler.run_for(5 * kMillisecond);
+    const auto aborts = of_type<msg::Abort>(drain(cell.learner_events));
+    ASSERT_EQ(aborts.size(), 1u);
+    EXPECT_EQ(aborts[0].reason, msg::AbortReason::kHeartbeatLost);
+    EXPECT_EQ(aborts[0].source, BoardId::kServo);
+    EXPECT_EQ(aborts[0].component, msg::Component::kLink);
+}
+
+TEST(ServoImage, ForceOverloadAbortTurnsTheAmplifiersOffWithinTwoTicks) {
+    ServoCell cell;
+    cell.run_with_heartbeat(60 * kMillisecond);
+    ASSERT_TRUE(cell.amplifiers_on());
+    msg::Abort overload{
+        msg::AbortReason::kForceOverload, BoardId::kForceIo, msg::Component::kFz, 61.0f, 50.0f, 0};
+    const SimTime sent = cell.scheduler.now();
+    ASSERT_EQ(push(cell.aborts, overload), hal::Status::kOk);
+    const SimTime off = cell.run_until_amplifiers_off(sent + 20 * kTick);
+    EXPECT_FALSE(cell.amplifiers_on());
+    EXPECT_LE(off, sent + 2 * kTick);
+    EXPECT_EQ(cell.image.controller().trip().cause, TripCause::kForceOverload);
+    EXPECT_EQ(cell.image.counters().overloads, 1u);
+}
+
+TEST(ServoImage, FrozenEncoderTurnsTheAmplifiersOffWithinTwoTicksOfDetection) {
+    ServoCell cell;
+    cell.run_with_heartbeat(30 * kMillisecond);
+    cell.scheduler.faults().freeze_encoder(cell.scheduler.now() + 1, 0);
+    ASSERT_EQ(push(cell.set_points, cell.grip_move(9, 1.0f, 0.0f, 0.0f)), hal::Status::kOk);
+    // The detector needs 25 ticks of a large drive with no count change; keep the
+    // heartbeat going so that nothing else trips.
+    SimTime tripped = 0;
+    while (cell.scheduler.now() < 300 * kMillisecond && tripped == 0) {
+        cell.heartbeat->publish(msg::Heartbeat{BoardId::kLearner, ++cell.beats, 1});
+        auto is_tripped = [&] { return cell.image.controller().state() == ServoState::kTripped; };
+        const SimTime t = cell.run_until(cell.scheduler.now() + 10 * kMillisecond, is_tripped);
+        tripped = is_tripped() ? t : 0;
+    }
+    ASSERT_NE(tripped, 0u) << "no trip";
+    EXPECT_EQ(cell.image.controller().trip().cause, TripCause::kFrozenEncoder);
+    EXPECT_EQ(cell.image.controller().trip().axis, 0u);
+    const SimTime off = cell.run_until_amplifiers_off(tripped + 20 * kTick);
+    EXPECT_LE(off, tripped + 2 * kTick);
+
+    cell.scheduler.run_for(3 * kMillisecond);
+    const auto aborts = of_type<msg::Abort>(drain(cell.learner_events));
+    ASSERT_EQ(aborts.size(), 1u);
+    EXPECT_EQ(aborts[0].reason, msg::AbortReason::kServoFault);
+    EXPECT_EQ(aborts[0].component, msg::Component::kAxisX);
+    EXPECT_EQ(aborts[0].move_id, 9u);
+}
+
+TEST(ServoImage, ConsoleAnswersStatusAndReset) {
+    ServoCell cell;
+    cell.run_with_heartbeat(20 * kMillisecond);
+    auto& duart = cell.cage.console(BoardId::kServo);
+    duart.push_input("status\n");
+    cell.run_with_heartbeat(40 * kMillisecond);
+    const std::string text = duart.transmitted();
+    EXPECT_NE(text.find("servo> "), std::string::npos);
+    EXPECT_NE(text.find("running"), std::string::npos) << text;
+    duart.push_input("bogus\n");
+    cell.run_with_heartbeat(50 * kMillisecond);
+    EXPECT_NE(duart.transmitted().find("error: unknown command"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace mitpar::firmware::cell::test
