@@ -2,29 +2,43 @@
 
 namespace mitpar::engine {
 
-Jr3SampleWords jr3_sample_words(const plant::Jr3Frame& latest, std::uint8_t saturate_mask) {
-    plant::Jr3Frame frame = latest;
+namespace jr3 = firmware::force_io;
+
+Jr3SampleWords jr3_sample_words(const plant::Jr3Words& latest, std::uint8_t saturate_mask) {
+    Jr3SampleWords words = latest;
+    // A scan is channels 1-6 in order, a header and a data word each: data word of
+    // channel c + 1 is word 2c + 1.
     for (unsigned channel = 0; channel < kJr3RawChannels; ++channel) {
         if ((saturate_mask & (1U << channel)) != 0) {
-            frame.counts[channel] = static_cast<std::int16_t>(plant::kJr3CountMax);
-            frame.saturated = static_cast<std::uint8_t>(frame.saturated | (1U << channel));
+            words[2 * channel + 1] =
+                jr3::encode_data(static_cast<std::int16_t>(plant::kJr3CountMax));
         }
     }
-    return plant::serialise(frame);
+    return words;
 }
 
 bool jr3_parse_sample(const Jr3SampleWords& words, Jr3Sample& sample) {
-    plant::Jr3Frame frame;
-    if (plant::parse(words, frame) != plant::Jr3ParseError::kOk) {
+    jr3::Jr3Decoder decoder;
+    bool complete = false;
+    for (const std::uint16_t word : words) {
+        complete = decoder.push(word) == jr3::DecodeOutcome::kSample || complete;
+    }
+    if (!complete) {
         return false;
     }
-    sample.counts = frame.counts;
-    sample.saturated = frame.saturated;
+    sample.saturated = 0;
+    for (unsigned channel = 0; channel < kJr3RawChannels; ++channel) {
+        const std::int16_t counts = decoder.sample()[channel];
+        sample.counts[channel] = counts;
+        if (counts >= plant::kJr3CountMax || counts <= plant::kJr3CountMin) {
+            sample.saturated = static_cast<std::uint8_t>(sample.saturated | (1U << channel));
+        }
+    }
     return true;
 }
 
 bool jr3_is_first_word(std::uint16_t word) {
-    return (word & 0xC000) == 0x8000;  // header: bit 15 set, bit 14 clear
+    return jr3::is_valid_header(word) && jr3::header_channel(word) == jr3::kChannelFx;
 }
 
 }  // namespace mitpar::engine
