@@ -13,3 +13,7 @@ mitpar_firmware_library(mitpar_force_io
   jr3_port_capture.cpp
   status_text.cpp)
 target_link_libraries(mitpar_force_io PUBLIC mitpar_hal)
+
+# The force/IO image: the service composed with the force/IO platform and the messaging.
+mitpar_firmware_library(mitpar_force_io_image force_io_image.cpp)
+target_link_libraries(mitpar_force_io_image PUBLIC mitpar_force_io mitpar_firmware_common mitpar_messaging mitpar_hal)

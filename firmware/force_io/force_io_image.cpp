@@ -1,0 +1,231 @@
+#include "firmware/force_io/force_io_image.hpp"
+
+#include "firmware/common/cell_channels.hpp"
+#include "firmware/force_io/status_text.hpp"
+
+namespace mitpar::firmware::force_io {
+
+namespace msg = hal::messaging;
+using hal::BoardId;
+using hal::Status;
+
+namespace {
+
+msg::Component component_of(Axis axis) {
+    return static_cast<msg::Component>(static_cast<std::uint32_t>(msg::Component::kFx) +
+                                       static_cast<std::uint32_t>(axis));
+}
+
+}  // namespace
+
+ForceIoImage::ForceIoImage(hal::ForceIoPlatform& platform, const ForceIoImageConfig& config)
+    : platform_(platform),
+      config_(config),
+      capture_(platform.jr3_port),
+      console_(platform.console, "force_io> ", &ForceIoImage::on_command, this) {}
+
+Status ForceIoImage::start() {
+    if (const Status status = service_.configure(config_.service); status != Status::kOk) {
+        return status;
+    }
+    const msg::BlockResult formatted =
+        msg::format_block(platform_.own_dpram, BoardId::kForceIo, cell::kForceIoDpram,
+                          cell::count_of(cell::kForceIoDpram));
+    if (!formatted.ok()) {
+        return formatted.status;
+    }
+    for (const std::uint16_t id : {cell::kForceCommands, cell::kMoveEvents}) {
+        const Status status =
+            receive_channel(endpoint_, platform_.own_dpram, id, &ForceIoImage::on_message, this);
+        if (status != Status::kOk) {
+            return status;
+        }
+    }
+    const hal::Microseconds now = platform_.clock.now();
+    service_.start(now);
+    last_attach_ = now;
+    try_attach();
+    console_.begin();
+    return capture_.attach();
+}
+
+bool ForceIoImage::peers_attached() const {
+    return to_learner_.attached() && to_servo_.attached() && heartbeat_topic_.attached();
+}
+
+void ForceIoImage::try_attach() {
+    const hal::SharedWindow learner = platform_.peer_dpram[hal::index_of(BoardId::kLearner)];
+    if (!to_learner_.attached()) {
+        to_learner_.attach(learner, cell::kForceEvents, &platform_.mailbox, BoardId::kLearner);
+    }
+    if (!heartbeat_topic_.attached()) {
+        heartbeat_topic_.attach(learner, cell::kForceIoHeartbeat);
+    }
+    if (!to_servo_.attached()) {
+        to_servo_.attach(platform_.peer_dpram[hal::index_of(BoardId::kServo)], cell::kServoAborts,
+                         &platform_.mailbox, BoardId::kServo);
+    }
+}
+
+void ForceIoImage::run_background_once() {
+    ++progress_;
+    const hal::Microseconds now = platform_.clock.now();
+    if (!peers_attached() && now - last_attach_ >= config_.attach_period) {
+        last_attach_ = now;
+        try_attach();
+    }
+    handle(capture_.drain(service_, now, config_.words_per_pass));
+    endpoint_.on_tick(config_.drain_budget);
+    if (now - last_heartbeat_ >= config_.heartbeat_period) {
+        last_heartbeat_ = now;
+        const bool faulted = static_cast<bool>(service_.latched_abort());
+        count(heartbeat_topic_.publish(
+            msg::Heartbeat{BoardId::kForceIo, ++heartbeat_counter_,
+                           msg::kHeartbeatRunning | (faulted ? msg::kHeartbeatFaulted : 0u)}));
+    }
+    console_.poll();
+}
+
+void ForceIoImage::on_message(void* context, const msg::Message& message) {
+    auto& self = *static_cast<ForceIoImage*>(context);
+    switch (static_cast<msg::MessageType>(message.type)) {
+        case msg::MessageType::kForceCommand: {
+            msg::ForceCommand command;
+            if (msg::decode(message, command) == Status::kOk) {
+                ++self.counters_.offset_requests;
+                self.offset_assembly_ = command.assembly;
+                self.offset_pending_ = true;
+                self.settle_pending_ = false;
+                self.have_last_z_ = false;
+                self.service_.begin_offset_reset();
+                return;
+            }
+            break;
+        }
+        case msg::MessageType::kMoveDone: {
+            msg::MoveDone done;
+            if (msg::decode(message, done) == Status::kOk) {
+                self.on_move_done(done);
+                return;
+            }
+            break;
+        }
+        default:
+            break;
+    }
+    ++self.counters_.bad_messages;
+}
+
+void ForceIoImage::on_move_done(const msg::MoveDone& done) {
+    ++counters_.moves;
+    const float dz = have_last_z_ ? done.commanded_z_in - last_z_ : 0.0F;
+    last_z_ = done.commanded_z_in;
+    have_last_z_ = true;
+    move_ = done;
+    settle_pending_ = true;
+    offset_pending_ = false;
+    service_.begin_settle(dz);
+}
+
+void ForceIoImage::handle(const StepResult& result) {
+    if (result.abort) {
+        ++counters_.aborts;
+        send_abort(result.abort);
+    }
+    switch (result.event) {
+        case ForceEvent::kNone:
+            break;
+        case ForceEvent::kOffsetsReset:
+        case ForceEvent::kOffsetResetFailed:
+            if (offset_pending_) {
+                offset_pending_ = false;
+                ++counters_.offset_replies;
+                const msg::OffsetResetDone done{offset_assembly_,
+                                                result.event == ForceEvent::kOffsetsReset
+                                                    ? msg::OffsetResult::kOk
+                                                    : msg::OffsetResult::kFailed};
+                count(to_learner_.send(done));
+            }
+            break;
+        case ForceEvent::kSettleTimeout:
+            ++counters_.settle_timeouts;
+            [[fallthrough]];
+        case ForceEvent::kSettled:
+            if (settle_pending_) {
+                settle_pending_ = false;
+                ++counters_.settled;
+                const SettledForces& s = result.settled;
+                msg::Settled out;
+                out.move_id = move_.move_id;
+                out.mean = {s.task.fx,     s.wrench[index(Axis::kFy)],
+                            s.task.fz,     s.wrench[index(Axis::kMx)],
+                            s.task.ftheta, s.wrench[index(Axis::kMz)]};
+                if (s.derivatives.valid) {
+                    out.d_dz.fx = s.derivatives.dfx_dz;
+                    out.d_dz.fz = s.derivatives.dfz_dz;
+                    out.d_dz.my = s.derivatives.dftheta_dz;
+                }
+                out.z_in = move_.grip_z_in;
+                out.samples = s.samples;
+                out.grip_x_in = move_.grip_x_in;
+                out.grip_z_in = move_.grip_z_in;
+                out.grip_theta_rad = move_.grip_theta_rad;
+                count(to_learner_.send(out));
+            }
+            break;
+    }
+}
+
+void ForceIoImage::send_abort(const AbortEvent& event) {
+    msg::Abort abort;
+    abort.source = BoardId::kForceIo;
+    abort.move_id = move_.move_id;
+    abort.value = event.value;
+    switch (event.reason) {
+        case AbortReason::kOverload:
+            abort.reason = msg::AbortReason::kForceOverload;
+            abort.component = component_of(event.axis);
+            abort.limit = config_.service.overload.limits[index(event.axis)];
+            break;
+        case AbortReason::kSaturation:
+            abort.reason = msg::AbortReason::kSensorFault;
+            abort.component = component_of(event.axis);
+            abort.limit = config_.service.overload.saturation_counts;
+            break;
+        case AbortReason::kDisconnected:
+        case AbortReason::kNone:
+            abort.reason = msg::AbortReason::kSensorFault;
+            abort.component = msg::Component::kLink;
+            break;
+    }
+    // The servo trips on any Abort from this board (its one abort channel).
+    count(to_servo_.send(abort));
+    count(to_learner_.send(abort));
+}
+
+void ForceIoImage::count(Status status) {
+    if (status != Status::kOk) {
+        ++counters_.send_failures;
+    }
+}
+
+void ForceIoImage::on_command(void* context, const char* line, std::size_t length) {
+    auto& self = *static_cast<ForceIoImage*>(context);
+    if (CommandConsole::is(line, length, "status")) {
+        std::size_t written = 0;
+        format_status(self.service_.status(), self.text_, written);
+        self.console_.write(self.text_, written);
+    } else if (CommandConsole::is(line, length, "ack")) {
+        self.service_.acknowledge_abort();
+        self.console_.write("abort acknowledged\n");
+    } else if (CommandConsole::is(line, length, "help")) {
+        self.console_.write(
+            "status  forces, offsets, abort, stream health\n"
+            "ack     acknowledge a latched abort\n"
+            "help    this list\n");
+    } else {
+        self.console_.write("error: unknown command (help lists them)\n");
+    }
+}
+
+}  // namespace mitpar::firmware::force_io
