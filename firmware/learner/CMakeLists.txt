@@ -1,6 +1,7 @@
 # The learner image's services: the series machine around the logic-branching library,
-# the A/B table store on the memory board, the operator console. The image (main.cpp) is
-# added by firmware/CMakeLists.txt with the others.
+# the A/B table store on the memory board, the operator console, and LearnerImage, which
+# composes them with the learner platform and the cell's channels. The board image
+# (main.cpp) is added by firmware/CMakeLists.txt with the others.
 mitpar_firmware_library(mitpar_learner_image
   names.cpp
   series_window.cpp
@@ -8,5 +9,6 @@ mitpar_firmware_library(mitpar_learner_image
   learner_service.cpp
   config_keys.cpp
   table_loader.cpp
-  learner_console.cpp)
+  learner_console.cpp
+  learner_image.cpp)
 target_link_libraries(mitpar_learner_image PUBLIC mitpar_learner mitpar_messaging mitpar_firmware_common mitpar_hal)
