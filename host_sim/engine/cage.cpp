@@ -235,7 +235,7 @@ std::uint64_t Cage::step_plant(SimTime dt) {
         // The JR3 interface holds one sample besides the port latch; a sample that finds
         // it still full is lost, as the sensor does not wait for a slow reader.
         devices::Mc68230Model& port = pits_[cage::kJr3PortPit];
-        const Jr3SampleWords words = jr3_sample_words(plant_.jr3_frame(), jr3_saturate_);
+        const Jr3SampleWords words = jr3_sample_words(plant_.jr3_words(), jr3_saturate_);
         if (port.words_waiting() + words.size() <= 2 * kJr3WordsPerSample) {
             for (const std::uint16_t word : words) {
                 port.push_word(word);

@@ -2,29 +2,42 @@
 
 namespace mitpar::engine {
 
-Jr3SampleWords jr3_sample_words(const plant::Jr3Frame& latest, std::uint8_t saturate_mask) {
-    plant::Jr3Frame frame = latest;
+namespace fio = firmware::force_io;
+
+Jr3SampleWords jr3_sample_words(const plant::Jr3Words& latest, std::uint8_t saturate_mask) {
+    Jr3SampleWords words = latest;
     for (unsigned channel = 0; channel < kJr3RawChannels; ++channel) {
         if ((saturate_mask & (1U << channel)) != 0) {
-            frame.counts[channel] = static_cast<std::int16_t>(plant::kJr3CountMax);
-            frame.saturated = static_cast<std::uint8_t>(frame.saturated | (1U << channel));
+            // Frame i of the scan carries channel i + 1; its data word follows its header.
+            words[channel * fio::kWordsPerFrame + 1] =
+                fio::encode_data(static_cast<std::int16_t>(plant::kJr3CountMax));
         }
     }
-    return plant::serialise(frame);
+    return words;
 }
 
 bool jr3_parse_sample(const Jr3SampleWords& words, Jr3Sample& sample) {
-    plant::Jr3Frame frame;
-    if (plant::parse(words, frame) != plant::Jr3ParseError::kOk) {
+    fio::Jr3Decoder decoder;
+    bool complete = false;
+    for (const std::uint16_t word : words) {
+        complete = decoder.push(word) == fio::DecodeOutcome::kSample || complete;
+    }
+    if (!complete) {
         return false;
     }
-    sample.counts = frame.counts;
-    sample.saturated = frame.saturated;
+    sample.saturated = 0;
+    for (unsigned channel = 0; channel < kJr3RawChannels; ++channel) {
+        const std::int16_t counts = decoder.sample()[channel];
+        sample.counts[channel] = counts;
+        if (counts >= plant::kJr3CountMax || counts <= plant::kJr3CountMin) {
+            sample.saturated = static_cast<std::uint8_t>(sample.saturated | (1U << channel));
+        }
+    }
     return true;
 }
 
 bool jr3_is_first_word(std::uint16_t word) {
-    return (word & 0xC000) == 0x8000;  // header: bit 15 set, bit 14 clear
+    return fio::is_valid_header(word) && fio::header_channel(word) == fio::kChannelFx;
 }
 
 }  // namespace mitpar::engine

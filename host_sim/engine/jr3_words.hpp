@@ -1,32 +1,34 @@
-// The engine's one coupling to the JR3 word format: how a plant sensor sample becomes
-// the words the MVME340 port hands to the force/IO board. Today this is the plant's own
-// framing (host_sim/plant/jr3_frame.hpp); when the plant speaks the firmware's format
-// (firmware/force_io/jr3_stream.hpp) only this file and its .cpp change.
+// The engine's one coupling to the JR3 word format: how a plant sensor scan becomes the
+// words the MVME340 port hands to the force/IO board. The plant speaks the firmware's
+// stream (firmware/force_io/jr3_stream.hpp); this file only adds the saturation fault and
+// a reader for test images and tools.
 #pragma once
 
 #include <array>
 #include <cstddef>
 #include <cstdint>
 
-#include "host_sim/plant/jr3_frame.hpp"
+#include "firmware/force_io/jr3_stream.hpp"
+#include "host_sim/plant/jr3_sensor.hpp"
 
 namespace mitpar::engine {
 
-inline constexpr std::size_t kJr3WordsPerSample = plant::kJr3FrameWords;
+inline constexpr std::size_t kJr3WordsPerSample = firmware::force_io::kWordsPerScan;
 inline constexpr unsigned kJr3RawChannels = plant::kJr3Channels;
-using Jr3SampleWords = std::array<std::uint16_t, kJr3WordsPerSample>;
+using Jr3SampleWords = plant::Jr3Words;
 
-// The words of the sensor's latest sample. Channels set in saturate_mask read full scale
-// with their saturation flag, as a sensor driven past its range reports them.
-Jr3SampleWords jr3_sample_words(const plant::Jr3Frame& latest, std::uint8_t saturate_mask);
+// The words of the sensor's latest scan. Channels set in saturate_mask read full scale, as
+// a sensor driven past its range reports them.
+Jr3SampleWords jr3_sample_words(const plant::Jr3Words& latest, std::uint8_t saturate_mask);
 
-// For test images and tools: one sample back from its words; false if it does not parse.
+// For test images and tools: one scan back from its words; false if it holds no complete
+// sample. `saturated` marks the channels at a converter end.
 struct Jr3Sample {
     std::array<std::int16_t, kJr3RawChannels> counts{};
     std::uint8_t saturated = 0;
 };
 bool jr3_parse_sample(const Jr3SampleWords& words, Jr3Sample& sample);
-// True for the word that starts a sample (a reader finds the frame boundary with it).
+// True for the word that starts a scan (a reader finds the scan boundary with it).
 bool jr3_is_first_word(std::uint16_t word);
 
 }  // namespace mitpar::engine

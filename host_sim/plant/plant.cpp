@@ -45,7 +45,10 @@ PlantStepStats Plant::step(double dt) {
 }
 
 PlantStepStats Plant::step_with_gripper(double dt, const Pose2& gripper) {
-    const SolveStats s = peg_.solve(gripper);
+    // No hole: the peg is solved far above any contact, so it carries no load at all.
+    constexpr double kAway = 1000.0;  // in
+    const SolveStats s =
+        peg_.solve(hole_present_ ? gripper : Pose2{gripper.x, gripper.z + kAway, gripper.theta});
     sense(dt);
     time_ += dt;
     return {s.evaluations, s.converged};

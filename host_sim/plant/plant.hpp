@@ -31,6 +31,15 @@ class Plant {
 
     // Hole placement errors (initial_errors.hpp): a tilt of the table and an X offset.
     void set_hole_error(double theta, double x);
+    // Between assemblies (the host's part change): the finished hole is taken away, so the
+    // peg hangs free wherever the robot left it, until a new hole with its own errors is
+    // presented under it.
+    void remove_hole() { hole_present_ = false; }
+    void present_hole(double theta, double x) {
+        hole_present_ = true;
+        set_hole_error(theta, x);
+    }
+    bool hole_present() const { return hole_present_; }
 
     // Closed-loop use: DAC volts in, one step, encoder counts out.
     void set_dac_volts(AxisId axis, double volts) { volts_[static_cast<int>(axis)] = volts; }
@@ -66,6 +75,7 @@ class Plant {
     Jr3Sensor sensor_;
     double hole_theta_ = 0.0;
     double hole_x_ = 0.0;
+    bool hole_present_ = true;
     Wrench6 wrench_{};
     std::array<double, kAxisCount> loads_{};
     double time_ = 0.0;

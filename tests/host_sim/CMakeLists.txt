@@ -1,4 +1,5 @@
 add_subdirectory(devices)
 add_subdirectory(plant)
 add_subdirectory(engine)
+add_subdirectory(cell)
 add_subdirectory(cli)

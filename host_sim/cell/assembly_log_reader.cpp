@@ -1,0 +1,60 @@
+#include "host_sim/cell/assembly_log_reader.hpp"
+
+#include "firmware/common/cell_channels.hpp"
+#include "hal/messaging/shared_block.hpp"
+
+namespace mitpar::cell {
+
+namespace msg = hal::messaging;
+
+bool AssemblyLogReader::attach() {
+    ++stats_.attach_attempts;
+    msg::SharedBlock block;
+    if (!block.attach(board_).ok()) {
+        return false;  // not formatted yet: the learner is still booting
+    }
+    hal::SharedWindow ring;
+    if (!block.channel(firmware::cell::kAssemblyLog, msg::ChannelKind::kRing, ring).ok() ||
+        ring_.attach(ring) != hal::Status::kOk) {
+        return false;
+    }
+    ring_window_ = ring;
+    attached_ = true;
+    return true;
+}
+
+bool AssemblyLogReader::news() const {
+    if (!attached_) {
+        return board_.load(0) == msg::kBlockMagic;
+    }
+    return ring_window_.load(msg::kRingHeadWord) != last_head_word_;
+}
+
+unsigned AssemblyLogReader::poll(AssemblyLogListener& listener) {
+    if (!attached_ && !attach()) {
+        return 0;
+    }
+    last_head_word_ = ring_window_.load(msg::kRingHeadWord);
+    return ring_.drain(
+        [&](const msg::Message& m) {
+            if (m.type == static_cast<std::uint16_t>(msg::MessageType::kAssemblyRecord)) {
+                msg::AssemblyRecord record;
+                if (msg::decode(m, record) == hal::Status::kOk) {
+                    ++stats_.records;
+                    listener.on_assembly(record);
+                    return;
+                }
+            } else if (m.type == static_cast<std::uint16_t>(msg::MessageType::kBranchPointRecord)) {
+                msg::BranchPointRecord point;
+                if (msg::decode(m, point) == hal::Status::kOk) {
+                    ++stats_.branch_points;
+                    listener.on_branch_point(point);
+                    return;
+                }
+            }
+            ++stats_.undecodable;
+        },
+        msg::kMaxRingCapacity);
+}
+
+}  // namespace mitpar::cell

@@ -1,0 +1,155 @@
+#include "host_sim/cell/cell.hpp"
+
+#include <cstdio>
+#include <utility>
+
+namespace mitpar::cell {
+
+using engine::RunResult;
+using engine::SimTime;
+using engine::StopReason;
+
+namespace {
+
+constexpr hal::BoardId kBoards[] = {hal::BoardId::kServo, hal::BoardId::kForceIo,
+                                    hal::BoardId::kLearner};
+
+std::unique_ptr<CellImages> build_images(const CellConfig& config, engine::Cage& cage) {
+    if (!config.images) {
+        throw std::invalid_argument("cell: no images to run (CellConfig::images is empty)");
+    }
+    std::unique_ptr<CellImages> images = config.images(cage);
+    if (!images) {
+        throw std::invalid_argument("cell: the image factory built nothing");
+    }
+    return images;
+}
+
+std::string seconds(SimTime t) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.3f s", static_cast<double>(t) / engine::kSecond);
+    return text;
+}
+
+// The last few lines of a console, for an error message.
+std::string tail_of(const std::string& text) {
+    constexpr std::size_t kTail = 200;
+    return text.size() <= kTail ? text : "..." + text.substr(text.size() - kTail);
+}
+
+bool ends_with(const std::string& text, std::size_t from, const std::string& suffix) {
+    return text.size() >= from + suffix.size() &&
+           text.compare(text.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+}  // namespace
+
+Cell::Cell(CellConfig config)
+    : config_(std::move(config)),
+      cage_(std::make_unique<engine::Cage>(config_.plant, config_.seed)),
+      scheduler_(std::make_unique<engine::Scheduler>(*cage_, config_.scheduler)),
+      images_(build_images(config_, *cage_)),
+      log_(cage_->memory_board().window()),
+      parts_(cage_->plant(), config_.seed) {
+    for (const hal::BoardId board : kBoards) {
+        if (engine::ImageRunner* runner = images_->runner(board)) {
+            scheduler_->attach(board, *runner);
+        }
+    }
+}
+
+Cell::~Cell() = default;
+
+bool Cell::after_instant(void* self) {
+    return static_cast<Cell*>(self)->serve();
+}
+
+bool Cell::serve() {
+    if (parts_.waiting()) {
+        parts_.present_if_clear();
+    }
+    bool news = false;
+    if (log_.news()) {
+        news = log_.poll(*this) > 0;
+    }
+    if (watched_ != nullptr && watched_->transmitted().size() != watched_size_) {
+        watched_size_ = watched_->transmitted().size();
+        news = true;
+    }
+    return news && done_ != nullptr && *done_ && (*done_)();
+}
+
+RunResult Cell::run_until(SimTime limit, const Done& done) {
+    if (done && done()) {
+        return {StopReason::kCondition, now(), hal::BoardId::kServo, {}};
+    }
+    done_ = &done;
+    RunResult result = scheduler_->run_until(limit, &Cell::after_instant, this);
+    done_ = nullptr;
+    return result;
+}
+
+bool Cell::await_prompt(hal::BoardId board, std::size_t from, const std::string& line) {
+    const std::string& prompt = config_.prompts[hal::index_of(board)];
+    devices::Mc68681Model& console = cage_->console(board);
+    if (ends_with(console.transmitted(), from, prompt)) {
+        return true;
+    }
+    watched_ = &console;
+    watched_size_ = console.transmitted().size();
+    const Done prompted = [&] { return ends_with(console.transmitted(), from, prompt); };
+    const RunResult result = run_until(now() + config_.command_timeout, prompted);
+    watched_ = nullptr;
+    if (result.reason == StopReason::kCondition) {
+        return true;
+    }
+    const std::string name = hal::to_string(board);
+    const std::string what =
+        line.empty() ? "show its prompt" : "answer `" + line + "` with its prompt";
+    if (result.reason == StopReason::kTimeLimit) {
+        throw CellError("cell: the " + name + " board did not " + what + " \"" + prompt +
+                        "\" within " + seconds(config_.command_timeout) +
+                        " of simulated time; it printed: \"" +
+                        tail_of(console.transmitted().substr(from)) + "\"");
+    }
+    throw CellError("cell: the cell stopped while waiting for the " + name + " board to " + what +
+                    ": " + result.message);
+}
+
+std::string Cell::command(hal::BoardId board, const std::string& line) {
+    devices::Mc68681Model& console = cage_->console(board);
+    // As at a terminal: wait for the prompt, type, wait for the prompt again.
+    await_prompt(board, prompt_start_[hal::index_of(board)], {});
+    const std::size_t mark = console.transmitted().size();
+    console.push_input(line + "\r");
+    await_prompt(board, mark, line);
+    const std::string& out = console.transmitted();
+    const std::size_t end = out.size() - config_.prompts[hal::index_of(board)].size();
+    prompt_start_[hal::index_of(board)] = end;
+    std::string answer;
+    answer.reserve(end - mark);
+    for (std::size_t i = mark; i < end; ++i) {
+        if (out[i] != '\r') {  // the terminal's line ends are the user's '\n'
+            answer += out[i];
+        }
+    }
+    return answer;
+}
+
+void Cell::on_assembly(const hal::messaging::AssemblyRecord& record) {
+    if (record.outcome == hal::messaging::AssemblyOutcome::kStarted) {
+        parts_.begin_assembly();
+        parts_.present_if_clear();
+    }
+    if (listener_ != nullptr) {
+        listener_->on_assembly(record);
+    }
+}
+
+void Cell::on_branch_point(const hal::messaging::BranchPointRecord& point) {
+    if (listener_ != nullptr) {
+        listener_->on_branch_point(point);
+    }
+}
+
+}  // namespace mitpar::cell

@@ -1,0 +1,100 @@
+// The whole cell in software: the cage of device models with the real drivers, the
+// lockstep scheduler, one image per board, and the host's side of the cell — the operator
+// at each board's terminal (command), the reader of the learner's assembly log on the
+// memory board, and the part change between assemblies (part_changer.hpp).
+//
+// The host acts between simulated instants: after each one it looks at the log ring's
+// head word (a single load) and drains the ring when it moved, so a kStarted reaches the
+// plant before force/IO takes its first no-contact sample for the offset reset.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+#include "hal/board_id.hpp"
+#include "host_sim/cell/assembly_log_reader.hpp"
+#include "host_sim/cell/cell_images.hpp"
+#include "host_sim/cell/part_changer.hpp"
+#include "host_sim/engine/cage.hpp"
+#include "host_sim/engine/scheduler.hpp"
+#include "host_sim/plant/plant_config.hpp"
+
+namespace mitpar::cell {
+
+// The prompt each board's console prints when it is ready for a line.
+inline const std::array<std::string, hal::kBoardCount> kDefaultPrompts = {"servo> ", "force_io> ",
+                                                                          "learner> "};
+
+struct CellConfig {
+    plant::PlantConfig plant;
+    std::uint64_t seed = 1;
+    engine::SchedulerConfig scheduler{};
+    // How long a board may take to answer a console line (simulated time).
+    engine::SimTime command_timeout = 10 * engine::kSecond;
+    std::array<std::string, hal::kBoardCount> prompts = kDefaultPrompts;
+    ImageFactory images;  // required: firmware_images() for the product
+};
+
+// A board that does not answer, or a cell that stops (watchdog, storm) under a command.
+class CellError : public std::runtime_error {
+  public:
+    using std::runtime_error::runtime_error;
+};
+
+class Cell final : private AssemblyLogListener {
+  public:
+    // Throws std::invalid_argument without an image factory; the cage's errors pass on.
+    explicit Cell(CellConfig config);
+    Cell(const Cell&) = delete;
+    Cell& operator=(const Cell&) = delete;
+    ~Cell();
+
+    // Types `line` into the board's console and runs the cell until the board prints its
+    // prompt again; returns what it printed before the prompt. Throws CellError naming the
+    // board if no prompt comes within command_timeout, or naming the stalled image.
+    std::string command(hal::BoardId board, const std::string& line);
+
+    // Runs until done() holds after the host looked at the cell (done is asked whenever a
+    // log message or console output arrived, and first), `limit` (absolute), or a
+    // scheduler stop.
+    using Done = std::function<bool()>;
+    engine::RunResult run_until(engine::SimTime limit, const Done& done = {});
+
+    // Receives every assembly log message (after the cell's own part change on kStarted).
+    void set_log_listener(AssemblyLogListener* listener) { listener_ = listener; }
+
+    engine::Cage& cage() { return *cage_; }
+    engine::Scheduler& scheduler() { return *scheduler_; }
+    CellImages& images() { return *images_; }
+    engine::SimTime now() const { return cage_->now(); }
+    const AssemblyLogReader& log() const { return log_; }
+    const PartChanger& parts() const { return parts_; }
+    const CellConfig& config() const { return config_; }
+
+  private:
+    static bool after_instant(void* self);
+    bool serve();
+    // Runs until the board's output after `from` ends with its prompt; throws CellError.
+    bool await_prompt(hal::BoardId board, std::size_t from, const std::string& line);
+    void on_assembly(const hal::messaging::AssemblyRecord& record) override;
+    void on_branch_point(const hal::messaging::BranchPointRecord& point) override;
+
+    CellConfig config_;
+    std::unique_ptr<engine::Cage> cage_;
+    std::unique_ptr<engine::Scheduler> scheduler_;
+    std::unique_ptr<CellImages> images_;
+    AssemblyLogReader log_;
+    PartChanger parts_;
+    AssemblyLogListener* listener_ = nullptr;
+
+    const Done* done_ = nullptr;
+    const devices::Mc68681Model* watched_ = nullptr;
+    std::size_t watched_size_ = 0;
+    std::size_t prompt_start_[hal::kBoardCount] = {};  // where each board's last prompt began
+};
+
+}  // namespace mitpar::cell

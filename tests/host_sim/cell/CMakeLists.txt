@@ -1,0 +1,3 @@
+mitpar_add_gtest(cell_test
+  SOURCES cell_test.cpp
+  LIBS mitpar_cell)
