@@ -3,5 +3,6 @@
 mitpar_host_library(mitpar_cell
   assembly_log_reader.cpp
   part_changer.cpp
-  cell.cpp)
+  cell.cpp
+  series.cpp)
 target_link_libraries(mitpar_cell PUBLIC mitpar_engine $<LINK_ONLY:mitpar_messaging>)

@@ -89,11 +89,11 @@ RunResult Cell::run_until(SimTime limit, const Done& done) {
     return result;
 }
 
-bool Cell::await_prompt(hal::BoardId board, std::size_t from, const std::string& line) {
-    const std::string& prompt = config_.prompts[hal::index_of(board)];
+void Cell::await_prompt(hal::BoardId board, std::size_t from, const std::string& prompt,
+                        const std::string& line) {
     devices::Mc68681Model& console = cage_->console(board);
     if (ends_with(console.transmitted(), from, prompt)) {
-        return true;
+        return;
     }
     watched_ = &console;
     watched_size_ = console.transmitted().size();
@@ -101,7 +101,7 @@ bool Cell::await_prompt(hal::BoardId board, std::size_t from, const std::string&
     const RunResult result = run_until(now() + config_.command_timeout, prompted);
     watched_ = nullptr;
     if (result.reason == StopReason::kCondition) {
-        return true;
+        return;
     }
     const std::string name = hal::to_string(board);
     const std::string what =
@@ -117,15 +117,22 @@ bool Cell::await_prompt(hal::BoardId board, std::size_t from, const std::string&
 }
 
 std::string Cell::command(hal::BoardId board, const std::string& line) {
+    return command(board, line, config_.prompts[hal::index_of(board)]);
+}
+
+std::string Cell::command(hal::BoardId board, const std::string& line, const std::string& prompt) {
+    const unsigned b = hal::index_of(board);
     devices::Mc68681Model& console = cage_->console(board);
-    // As at a terminal: wait for the prompt, type, wait for the prompt again.
-    await_prompt(board, prompt_start_[hal::index_of(board)], {});
+    // As at a terminal: wait for the prompt, type, wait for the (next) prompt.
+    await_prompt(board, prompt_start_[b],
+                 last_prompt_[b].empty() ? config_.prompts[b] : last_prompt_[b], {});
     const std::size_t mark = console.transmitted().size();
     console.push_input(line + "\r");
-    await_prompt(board, mark, line);
+    await_prompt(board, mark, prompt, line);
     const std::string& out = console.transmitted();
-    const std::size_t end = out.size() - config_.prompts[hal::index_of(board)].size();
-    prompt_start_[hal::index_of(board)] = end;
+    const std::size_t end = out.size() - prompt.size();
+    prompt_start_[b] = end;
+    last_prompt_[b] = prompt;
     std::string answer;
     answer.reserve(end - mark);
     for (std::size_t i = mark; i < end; ++i) {

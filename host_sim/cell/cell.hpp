@@ -57,6 +57,8 @@ class Cell final : private AssemblyLogListener {
     // prompt again; returns what it printed before the prompt. Throws CellError naming the
     // board if no prompt comes within command_timeout, or naming the stalled image.
     std::string command(hal::BoardId board, const std::string& line);
+    // The same, for a line after which the board prints another prompt (`table load`).
+    std::string command(hal::BoardId board, const std::string& line, const std::string& prompt);
 
     // Runs until done() holds after the host looked at the cell (done is asked whenever a
     // log message or console output arrived, and first), `limit` (absolute), or a
@@ -78,8 +80,9 @@ class Cell final : private AssemblyLogListener {
   private:
     static bool after_instant(void* self);
     bool serve();
-    // Runs until the board's output after `from` ends with its prompt; throws CellError.
-    bool await_prompt(hal::BoardId board, std::size_t from, const std::string& line);
+    // Runs until the board's output after `from` ends with `prompt`; throws CellError.
+    void await_prompt(hal::BoardId board, std::size_t from, const std::string& prompt,
+                      const std::string& line);
     void on_assembly(const hal::messaging::AssemblyRecord& record) override;
     void on_branch_point(const hal::messaging::BranchPointRecord& point) override;
 
@@ -95,6 +98,7 @@ class Cell final : private AssemblyLogListener {
     const devices::Mc68681Model* watched_ = nullptr;
     std::size_t watched_size_ = 0;
     std::size_t prompt_start_[hal::kBoardCount] = {};  // where each board's last prompt began
+    std::string last_prompt_[hal::kBoardCount];
 };
 
 }  // namespace mitpar::cell
