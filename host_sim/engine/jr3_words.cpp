@@ -2,25 +2,26 @@
 
 namespace mitpar::engine {
 
-namespace fio = firmware::force_io;
+namespace jr3 = firmware::force_io;
 
 Jr3SampleWords jr3_sample_words(const plant::Jr3Words& latest, std::uint8_t saturate_mask) {
     Jr3SampleWords words = latest;
+    // A scan is channels 1-6 in order, a header and a data word each: data word of
+    // channel c + 1 is word 2c + 1.
     for (unsigned channel = 0; channel < kJr3RawChannels; ++channel) {
         if ((saturate_mask & (1U << channel)) != 0) {
-            // Frame i of the scan carries channel i + 1; its data word follows its header.
-            words[channel * fio::kWordsPerFrame + 1] =
-                fio::encode_data(static_cast<std::int16_t>(plant::kJr3CountMax));
+            words[2 * channel + 1] =
+                jr3::encode_data(static_cast<std::int16_t>(plant::kJr3CountMax));
         }
     }
     return words;
 }
 
 bool jr3_parse_sample(const Jr3SampleWords& words, Jr3Sample& sample) {
-    fio::Jr3Decoder decoder;
+    jr3::Jr3Decoder decoder;
     bool complete = false;
     for (const std::uint16_t word : words) {
-        complete = decoder.push(word) == fio::DecodeOutcome::kSample || complete;
+        complete = decoder.push(word) == jr3::DecodeOutcome::kSample || complete;
     }
     if (!complete) {
         return false;
@@ -37,7 +38,7 @@ bool jr3_parse_sample(const Jr3SampleWords& words, Jr3Sample& sample) {
 }
 
 bool jr3_is_first_word(std::uint16_t word) {
-    return fio::is_valid_header(word) && fio::header_channel(word) == fio::kChannelFx;
+    return jr3::is_valid_header(word) && jr3::header_channel(word) == jr3::kChannelFx;
 }
 
 }  // namespace mitpar::engine
