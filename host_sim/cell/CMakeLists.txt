@@ -1,8 +1,15 @@
 # mitpar_cell: the whole cell in software (issue 5) — the cage, the scheduler, the three
-# images, and the host's side: consoles, the assembly log reader, part changes.
+# firmware images, the host's side (consoles, the assembly log reader, part changes) and
+# the SeriesRunner of `mitpar-sim run`.
 mitpar_host_library(mitpar_cell
   assembly_log_reader.cpp
   part_changer.cpp
   cell.cpp
-  series.cpp)
-target_link_libraries(mitpar_cell PUBLIC mitpar_engine $<LINK_ONLY:mitpar_messaging>)
+  firmware_images.cpp
+  cell_series_runner.cpp)
+target_link_libraries(mitpar_cell PUBLIC mitpar_engine mitpar_series)
+# Firmware libraries linked only: their no-exceptions rules are not this host code's.
+foreach(firmware_lib mitpar_servo_image mitpar_learner_image mitpar_learner mitpar_messaging
+        mitpar_hal)
+  target_link_libraries(mitpar_cell PUBLIC $<LINK_ONLY:${firmware_lib}>)
+endforeach()

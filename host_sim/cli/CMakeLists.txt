@@ -13,4 +13,4 @@ mitpar_host_library(mitpar_sim_cli
 target_link_libraries(mitpar_sim_cli PUBLIC mitpar_plant mitpar_series CLI11::CLI11)
 
 add_executable(mitpar-sim main.cpp cell_runner.cpp)
-target_link_libraries(mitpar-sim PRIVATE mitpar_sim_cli mitpar_warnings)
+target_link_libraries(mitpar-sim PRIVATE mitpar_sim_cli mitpar_cell mitpar_warnings)

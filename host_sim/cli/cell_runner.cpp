@@ -1,9 +1,11 @@
 #include "host_sim/cli/cell_runner.hpp"
 
+#include "host_sim/cell/cell_series_runner.hpp"
+
 namespace mitpar::sim {
 
 std::unique_ptr<series::SeriesRunner> make_cell_runner() {
-    return nullptr;  // the cell engineer returns the lockstep cell's runner here
+    return std::make_unique<cell::CellSeriesRunner>();
 }
 
 }  // namespace mitpar::sim
