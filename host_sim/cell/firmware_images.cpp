@@ -1,5 +1,6 @@
 #include "host_sim/cell/firmware_images.hpp"
 
+#include "firmware/force_io/force_io_image.hpp"
 #include "firmware/servo/servo_image.hpp"
 
 namespace mitpar::cell {
@@ -9,13 +10,17 @@ namespace {
 class FirmwareImages final : public CellImages {
   public:
     explicit FirmwareImages(engine::Cage& cage)
-        : servo_(cage.servo()), servo_runner_(engine::make_runner("servo", servo_, cage.servo())) {}
+        : servo_(cage.servo()),
+          force_io_(cage.force_io()),
+          servo_runner_(engine::make_runner("servo", servo_, cage.servo())),
+          force_io_runner_(engine::make_runner("force_io", force_io_, cage.force_io())) {}
 
     engine::ImageRunner* runner(hal::BoardId board) override {
         switch (board) {
             case hal::BoardId::kServo:
                 return &servo_runner_;
             case hal::BoardId::kForceIo:
+                return &force_io_runner_;
             case hal::BoardId::kLearner:
                 break;
         }
@@ -24,7 +29,9 @@ class FirmwareImages final : public CellImages {
 
   private:
     firmware::servo::ServoImage servo_;
+    firmware::force_io::ForceIoImage force_io_;
     engine::ImageAdapter<firmware::servo::ServoImage> servo_runner_;
+    engine::ImageAdapter<firmware::force_io::ForceIoImage> force_io_runner_;
 };
 
 }  // namespace
