@@ -1,3 +1,6 @@
 mitpar_add_gtest(cell_test
   SOURCES cell_test.cpp firmware_cell_test.cpp
   LIBS mitpar_cell)
+mitpar_add_benchmark(cell_step_bench
+  SOURCES cell_bench.cpp
+  LIBS mitpar_cell)

@@ -1,0 +1,52 @@
+// The firmware cell in simulated seconds per wall second: idle (boards booted, no
+// series), and during a series. Ratios side by side in one run; nothing asserted.
+#include <benchmark/benchmark.h>
+
+#include "host_sim/cell/cell.hpp"
+#include "host_sim/cell/firmware_images.hpp"
+#include "host_sim/plant/presets.hpp"
+
+namespace mitpar::cell {
+namespace {
+
+CellConfig bench_config() {
+    CellConfig c;
+    c.plant = plant::preset("coke_can");
+    c.images = &firmware_images;
+    return c;
+}
+
+void report(benchmark::State& state, engine::SimTime sim) {
+    state.counters["sim_s_per_wall_s"] =
+        benchmark::Counter(static_cast<double>(sim) / engine::kSecond, benchmark::Counter::kIsRate);
+}
+
+void BM_CellIdle(benchmark::State& state) {
+    Cell cell(bench_config());
+    engine::SimTime sim = 0;
+    for (auto _ : state) {
+        cell.run_until(cell.now() + engine::kSecond);
+        sim += engine::kSecond;
+    }
+    report(state, sim);
+}
+BENCHMARK(BM_CellIdle)->Unit(benchmark::kMillisecond);
+
+void BM_CellSeries(benchmark::State& state) {
+    Cell cell(bench_config());
+    if (cell.images().runner(hal::BoardId::kLearner) != nullptr) {
+        cell.command(hal::BoardId::kLearner, "start 10000");
+    }
+    engine::SimTime sim = 0;
+    for (auto _ : state) {
+        cell.run_until(cell.now() + engine::kSecond);
+        sim += engine::kSecond;
+    }
+    report(state, sim);
+}
+BENCHMARK(BM_CellSeries)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace mitpar::cell
+
+BENCHMARK_MAIN();
