@@ -9,10 +9,12 @@
 namespace mitpar::cell {
 namespace {
 
-CellConfig bench_config() {
+CellConfig bench_config(engine::SimTime background = 250 * engine::kMicrosecond) {
     CellConfig c;
     c.plant = plant::preset("coke_can");
     c.images = &firmware_images;
+    c.scheduler.background_period[0] = background;
+    c.scheduler.background_period[1] = background;
     return c;
 }
 
@@ -22,7 +24,7 @@ void report(benchmark::State& state, engine::SimTime sim) {
 }
 
 void BM_CellIdle(benchmark::State& state) {
-    Cell cell(bench_config());
+    Cell cell(bench_config(static_cast<engine::SimTime>(state.range(0)) * engine::kMicrosecond));
     engine::SimTime sim = 0;
     for (auto _ : state) {
         cell.run_until(cell.now() + engine::kSecond);
@@ -30,7 +32,7 @@ void BM_CellIdle(benchmark::State& state) {
     }
     report(state, sim);
 }
-BENCHMARK(BM_CellIdle)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_CellIdle)->Arg(250)->Arg(1000)->Unit(benchmark::kMillisecond);
 
 void BM_CellSeries(benchmark::State& state) {
     Cell cell(bench_config());
