@@ -1,5 +1,6 @@
 add_subdirectory(devices)
 add_subdirectory(plant)
 add_subdirectory(engine)
+add_subdirectory(series)
 add_subdirectory(cell)
 add_subdirectory(cli)
