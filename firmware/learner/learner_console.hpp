@@ -18,8 +18,8 @@
 
 #include <cstddef>
 
-#include "firmware/learner/learner_service.hpp"
 #include "firmware/common/line_reader.hpp"
+#include "firmware/learner/learner_service.hpp"
 #include "firmware/learner/table_loader.hpp"
 #include "hal/console.hpp"
 #include "learner/state_table.hpp"

@@ -89,6 +89,11 @@ bool LearnerService::stop() {
     if (!running()) {
         return false;
     }
+    if (state_ == SeriesState::kWithdrawing) {  // between assemblies: nothing to report
+        state_ = SeriesState::kIdle;
+        move_id_ = 0;
+        return true;
+    }
     end_assembly(msg::AssemblyOutcome::kAborted, msg::AssemblyReason::kOperator,
                  state_ == SeriesState::kMoving, true);
     return true;
@@ -167,6 +172,15 @@ void LearnerService::on_servo_status(const msg::ServoStatus& status) {
 }
 
 void LearnerService::on_settled(const msg::Settled& settled) {
+    if (state_ == SeriesState::kWithdrawing && settled.move_id == move_id_) {
+        move_id_ = 0;
+        if (completed_ < series_length_) {
+            begin_assembly();
+        } else {
+            state_ = SeriesState::kIdle;  // the series ends with the peg withdrawn
+        }
+        return;
+    }
     if (state_ != SeriesState::kMoving || settled.move_id != move_id_) {
         ++stale_;
         return;
@@ -186,7 +200,8 @@ void LearnerService::on_settled(const msg::Settled& settled) {
             send_move(step.command);
             return;
         case lrn::Outcome::kSuccess:
-            end_assembly(msg::AssemblyOutcome::kInserted, msg::AssemblyReason::kNone, false, false);
+            // Withdrawn like any other end: the next offset reset needs the peg out.
+            end_assembly(msg::AssemblyOutcome::kInserted, msg::AssemblyReason::kNone, true, false);
             return;
         case lrn::Outcome::kFailure:
             end_assembly(msg::AssemblyOutcome::kFailed, wire_reason(step.reason), true, false);
@@ -202,6 +217,16 @@ void LearnerService::on_abort(const msg::Abort& abort) {
     // Only an overload leaves the cell fit for the next assembly.
     const bool fault = abort.reason != msg::AbortReason::kForceOverload;
     faulted_ = faulted_ || fault;
+    if (state_ == SeriesState::kWithdrawing) {
+        // No assembly to end; a fault ends the series, an overload the withdraw.
+        move_id_ = 0;
+        if (fault || completed_ == series_length_) {
+            state_ = SeriesState::kIdle;
+        } else {
+            begin_assembly();
+        }
+        return;
+    }
     end_assembly(msg::AssemblyOutcome::kAborted, wire_reason(abort.reason),
                  state_ == SeriesState::kMoving, fault);
 }
@@ -277,14 +302,18 @@ void LearnerService::end_assembly(msg::AssemblyOutcome outcome, msg::AssemblyRea
         ++inserted_;
         learn();
     }
+    std::uint32_t retract_id = 0;
     if (withdraw) {
         msg::SetPoint retract;
-        retract.move_id = take_move_id();
+        retract.move_id = retract_id = take_move_id();
         retract.frame = msg::SetPointFrame::kGrip;
         retract.grip_x_in = static_cast<float>(commanded_.x);
         retract.grip_z_in = static_cast<float>(settings_.retract_z);
         retract.grip_theta_rad = static_cast<float>(commanded_.theta);
-        count(out_.send_set_point(retract));
+        if (out_.send_set_point(retract) != hal::Status::kOk) {
+            ++send_failures_;
+            retract_id = 0;
+        }
     }
     move_id_ = 0;  // nothing in flight the learner waits for: its Settled is stale
     ++completed_;
@@ -294,7 +323,10 @@ void LearnerService::end_assembly(msg::AssemblyOutcome outcome, msg::AssemblyRea
     last_reason_ = reason;
     report(outcome, reason);
     state_ = SeriesState::kIdle;
-    if (!end_series && completed_ < series_length_) {
+    if (!end_series && retract_id != 0) {
+        state_ = SeriesState::kWithdrawing;
+        move_id_ = retract_id;  // its Settled begins the next assembly or ends the series
+    } else if (!end_series && completed_ < series_length_) {
         begin_assembly();
     }
 }

@@ -6,7 +6,10 @@
 //     request_offset_reset      -> on_offsets_reset(ok)
 //     SetPoint(start pose)      -> on_settled(move id) -> MoveDriver::step -> SetPoint ...
 //     end: inserted  -> backtrack into the table, save it (TableStore)
-//          failed / Abort / stop -> withdraw (SetPoint straight up to retract_z)
+//          every end -> withdraw (SetPoint straight up to retract_z); the next
+//          assembly begins (or the series ends: idle) when the withdraw settled, since
+//          the offset reset needs the peg out of the hole; at once if the withdraw
+//          could not be sent; a fault Abort or stop() ends the series at once
 //     AssemblyRecord{result} + one BranchPointRecord per branch point
 //   then the next assembly, until N are done, stop() or a fault Abort (sensor, servo,
 //   heartbeat: the cell needs the operator; an overload only ends its assembly).

@@ -13,6 +13,8 @@ const char* to_string(SeriesState state) {
             return "resetting offsets";
         case SeriesState::kMoving:
             return "moving";
+        case SeriesState::kWithdrawing:
+            return "withdrawing";
     }
     return "unknown";
 }

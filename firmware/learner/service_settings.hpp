@@ -17,7 +17,9 @@ struct ServiceSettings {
     double retract_z = 1.0;
     // Assembly k of a series draws with seed_for(seed, k): same seed, same series.
     std::uint64_t seed = 1;
-    hal::Microseconds heartbeat_period = 100000;
+    // The servo's watchdog trips on a heartbeat older than 50 ms (servo axis_config.cpp):
+    // five beats per timeout, so one late pass cannot trip it.
+    hal::Microseconds heartbeat_period = 10000;
 };
 
 inline constexpr std::uint32_t kMaxSeriesLength = 10000;

@@ -56,6 +56,35 @@ Cell::Cell(CellConfig config)
             scheduler_->attach(board, *runner);
         }
     }
+    boot();
+}
+
+void Cell::boot() {
+    const auto all_ready = [&] {
+        for (const hal::BoardId board : kBoards) {
+            if (images_->runner(board) != nullptr && !images_->ready(board)) {
+                return false;
+            }
+        }
+        return true;
+    };
+    // Readiness is no host event: look after every instant.
+    const RunResult result = scheduler_->run_until(
+        config_.boot_timeout,
+        [](void* ready) { return (*static_cast<decltype(all_ready)*>(ready))(); },
+        const_cast<void*>(static_cast<const void*>(&all_ready)));
+    if (result.reason == StopReason::kCondition || all_ready()) {
+        return;
+    }
+    std::string late;
+    for (const hal::BoardId board : kBoards) {
+        if (images_->runner(board) != nullptr && !images_->ready(board)) {
+            late += std::string(late.empty() ? "" : ", ") + hal::to_string(board);
+        }
+    }
+    throw CellError("cell: the " + late + " board(s) did not come up within " +
+                    seconds(config_.boot_timeout) + " of simulated time" +
+                    (result.message.empty() ? "" : ": " + result.message));
 }
 
 Cell::~Cell() = default;

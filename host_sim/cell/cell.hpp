@@ -35,6 +35,7 @@ struct CellConfig {
     engine::SchedulerConfig scheduler{};
     // How long a board may take to answer a console line (simulated time).
     engine::SimTime command_timeout = 10 * engine::kSecond;
+    engine::SimTime boot_timeout = engine::kSecond;
     std::array<std::string, hal::kBoardCount> prompts = kDefaultPrompts;
     ImageFactory images;  // required: firmware_images() for the product
 };
@@ -47,7 +48,9 @@ class CellError : public std::runtime_error {
 
 class Cell final : private AssemblyLogListener {
   public:
-    // Throws std::invalid_argument without an image factory; the cage's errors pass on.
+    // Boots the cell: runs it until every image is ready (CellImages::ready), at most
+    // boot_timeout. Throws std::invalid_argument without an image factory, CellError
+    // naming a board that did not come up; the cage's errors pass on.
     explicit Cell(CellConfig config);
     Cell(const Cell&) = delete;
     Cell& operator=(const Cell&) = delete;
@@ -78,6 +81,7 @@ class Cell final : private AssemblyLogListener {
     const CellConfig& config() const { return config_; }
 
   private:
+    void boot();
     static bool after_instant(void* self);
     bool serve();
     // Runs until the board's output after `from` ends with `prompt`; throws CellError.

@@ -16,6 +16,9 @@ class CellImages {
     virtual ~CellImages() = default;
     // Null: no image on that board.
     virtual engine::ImageRunner* runner(hal::BoardId board) = 0;
+    // Whether the board's image has booted far enough to take part (its links to the
+    // other boards attached). Read between simulated instants.
+    virtual bool ready(hal::BoardId /*board*/) const { return true; }
 };
 
 using ImageFactory = std::function<std::unique_ptr<CellImages>(engine::Cage&)>;

@@ -1,5 +1,6 @@
 #include "host_sim/cell/cell_series_runner.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <memory>
 #include <string>
@@ -89,8 +90,41 @@ void configure(Cell& cell, const fl::Parameters& want, fl::Parameters& held, boo
     }
 }
 
+// The lines of a board's `status` that start with `prefix`, joined.
+std::string status_lines(Cell& cell, BoardId board, const std::string& prefix) {
+    const std::string status = cell.command(board, "status");
+    std::string found;
+    std::size_t at = 0;
+    while (at < status.size()) {
+        const std::size_t end = std::min(status.find('\n', at), status.size());
+        if (status.compare(at, prefix.size(), prefix) == 0) {
+            found += (found.empty() ? "" : "; ") + status.substr(at, end - at);
+        }
+        at = end + 1;
+    }
+    return found;
+}
+
 bool learner_idle(Cell& cell) {
     return cell.command(BoardId::kLearner, "status").find("state: idle") != std::string::npos;
+}
+
+// A series ends when its last withdraw settled: wait for that before the next `start`.
+bool await_idle(Cell& cell, engine::SimTime limit, Stop& stop) {
+    const engine::SimTime until = cell.now() + limit;
+    while (!learner_idle(cell)) {
+        if (cell.now() >= until) {
+            stop.message = "the learner did not go idle after its series";
+            return false;
+        }
+        const engine::RunResult result = cell.run_until(cell.now() + 100 * engine::kMillisecond);
+        if (result.reason != engine::StopReason::kTimeLimit) {
+            stop.cell_stopped = true;
+            stop.message = result.message;
+            return false;
+        }
+    }
+    return true;
 }
 
 bool run_phase(Cell& cell, Forwarder& forwarder, std::uint32_t count, engine::SimTime limit,
@@ -117,7 +151,9 @@ bool run_phase(Cell& cell, Forwarder& forwarder, std::uint32_t count, engine::Si
             forwarder.results() < target && learner_idle(cell)) {
             stop.message = "the learner ended the series at assembly " +
                            std::to_string(forwarder.last().number) + ": aborted, " +
-                           fl::to_string(forwarder.last().reason);
+                           fl::to_string(forwarder.last().reason) + " (servo " +
+                           status_lines(cell, BoardId::kServo, "trip") + "; force_io " +
+                           status_lines(cell, BoardId::kForceIo, "overload") + ")";
             return false;
         }
     }
@@ -189,7 +225,8 @@ series::SeriesOutcome CellSeriesRunner::run(const series::SeriesPlan& plan,
             configure(cell, want, held, i == 0);
             forwarder.set_offset(offset);
             if (phase.assemblies > 0) {
-                ok = run_phase(cell, forwarder, phase.assemblies, options_.assembly_limit, stop);
+                ok = run_phase(cell, forwarder, phase.assemblies, options_.assembly_limit, stop) &&
+                     await_idle(cell, options_.assembly_limit, stop);
             }
             if (ok && !phase.store_moves) {
                 forget_table(cell);

@@ -44,11 +44,24 @@ PlantStepStats Plant::step(double dt) {
     return st;
 }
 
-PlantStepStats Plant::step_with_gripper(double dt, const Pose2& gripper) {
-    // No hole: the peg is solved far above any contact, so it carries no load at all.
+namespace {
+
+// No hole: the peg is solved far above any contact, so it carries no load at all.
+Pose2 away_from_hole(const Pose2& gripper) {
     constexpr double kAway = 1000.0;  // in
-    const SolveStats s =
-        peg_.solve(hole_present_ ? gripper : Pose2{gripper.x, gripper.z + kAway, gripper.theta});
+    return {gripper.x, gripper.z + kAway, gripper.theta};
+}
+
+}  // namespace
+
+void Plant::remove_hole() {
+    hole_present_ = false;
+    // Contacts and their friction anchors go with the hole: nothing is left to spring back.
+    peg_.reset(away_from_hole(gripper_from_axes()));
+}
+
+PlantStepStats Plant::step_with_gripper(double dt, const Pose2& gripper) {
+    const SolveStats s = peg_.solve(hole_present_ ? gripper : away_from_hole(gripper));
     sense(dt);
     time_ += dt;
     return {s.evaluations, s.converged};

@@ -34,7 +34,7 @@ class Plant {
     // Between assemblies (the host's part change): the finished hole is taken away, so the
     // peg hangs free wherever the robot left it, until a new hole with its own errors is
     // presented under it.
-    void remove_hole() { hole_present_ = false; }
+    void remove_hole();
     void present_hole(double theta, double x) {
         hole_present_ = true;
         set_hole_error(theta, x);

@@ -177,6 +177,9 @@ TEST(LearnerService, SettledForAStaleMoveIdIsCountedAndIgnored) {
     rig.pump();  // the real answer still drives the assembly to its end
     ASSERT_EQ(rig.out.results().size(), 1u);
     EXPECT_EQ(rig.service.status().stale_messages, 2u);
+    // The series ended with its withdraw settled.
+    EXPECT_FALSE(rig.service.running());
+    EXPECT_FLOAT_EQ(rig.out.set_points.back().grip_z_in, 1.0F);
 }
 
 TEST(LearnerService, OffsetAnswerOutsideAResetIsStale) {
@@ -212,11 +215,14 @@ TEST(LearnerService, OverloadAbortEndsTheAssemblyWithARetractAndTheSeriesGoesOn)
     ASSERT_EQ(results.size(), 1u);
     EXPECT_EQ(results[0].outcome, msg::AssemblyOutcome::kAborted);
     EXPECT_EQ(results[0].reason, msg::AssemblyReason::kForceOverload);
+    // The next assembly waits for the withdraw to settle.
+    EXPECT_EQ(rig.out.records.back().outcome, msg::AssemblyOutcome::kAborted);
+    EXPECT_TRUE(rig.service.running());
+    EXPECT_EQ(rig.service.status().state, SeriesState::kWithdrawing);
+
+    rig.pump(1);  // the retract's Settled
     EXPECT_EQ(rig.out.records.back().outcome, msg::AssemblyOutcome::kStarted);
     EXPECT_EQ(rig.out.records.back().number, 2u);
-    EXPECT_TRUE(rig.service.running());
-
-    rig.out.pending.pop_front();  // the retract's Settled would be stale; drop it
     rig.pump();
     EXPECT_EQ(rig.out.results().size(), 3u);
 }

@@ -24,16 +24,16 @@ series::SeriesPlan basic_plan(std::uint32_t assemblies, std::uint64_t seed,
                              {assemblies, seed, baseline});
 }
 
-struct Run {
+struct SeriesRun {
     series::SeriesOutcome outcome;
     series::SeriesSummary summary;
     fs::path dir;
 };
 
-Run run_to(const series::SeriesPlan& plan, const std::string& name) {
+SeriesRun run_to(const series::SeriesPlan& plan, const std::string& name) {
     CellSeriesRunner runner;
     series::SeriesLog log;
-    Run run;
+    SeriesRun run;
     run.outcome = runner.run(plan, log);
     run.dir = fs::path(::testing::TempDir()) / ("cell_series_" + name);
     fs::remove_all(run.dir);
@@ -55,9 +55,9 @@ constexpr const char* kFiles[] = {"assemblies.csv", "branch_points.csv", "table.
                                   "summary.json"};
 
 TEST(CellSeries, SameSeedSameFilesOtherSeedOtherFiles) {
-    const Run a = run_to(basic_plan(5, 11, 2), "a");
-    const Run b = run_to(basic_plan(5, 11, 2), "b");
-    const Run c = run_to(basic_plan(5, 12, 2), "c");
+    const SeriesRun a = run_to(basic_plan(5, 11, 2), "a");
+    const SeriesRun b = run_to(basic_plan(5, 11, 2), "b");
+    const SeriesRun c = run_to(basic_plan(5, 12, 2), "c");
     ASSERT_TRUE(a.outcome.completed) << a.outcome.error;
     ASSERT_TRUE(c.outcome.completed) << c.outcome.error;
     for (const char* file : kFiles) {
@@ -67,7 +67,7 @@ TEST(CellSeries, SameSeedSameFilesOtherSeedOtherFiles) {
 }
 
 TEST(CellSeries, BasicExperimentConverges) {
-    const Run run = run_to(basic_plan(150, 1), "basic");
+    const SeriesRun run = run_to(basic_plan(150, 1), "basic");
     ASSERT_TRUE(run.outcome.completed) << run.outcome.error;
     ASSERT_TRUE(run.summary.success_rate_after_50.has_value());
     ASSERT_TRUE(run.summary.pi1_after_50.has_value());
