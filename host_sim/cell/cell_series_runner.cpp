@@ -189,6 +189,14 @@ std::vector<learner::StateEntry> read_table(Cell& cell) {
 
 }  // namespace
 
+engine::SchedulerConfig series_scheduler() {
+    engine::SchedulerConfig config;
+    for (engine::SimTime& period : config.background_period) {
+        period = engine::kMillisecond;
+    }
+    return config;
+}
+
 CellSeriesRunner::CellSeriesRunner(CellRunnerOptions options) : options_(std::move(options)) {
     if (!options_.images) {
         options_.images = &firmware_images;

@@ -14,8 +14,13 @@
 
 namespace mitpar::cell {
 
+// The cell's scheduling for series: every background loop once per simulated
+// millisecond (the images' consoles and message polls need no more; the servo loop and
+// the JR3 words keep their own interrupts).
+engine::SchedulerConfig series_scheduler();
+
 struct CellRunnerOptions {
-    engine::SchedulerConfig scheduler{};
+    engine::SchedulerConfig scheduler = series_scheduler();
     // An assembly that takes longer than this (simulated) stops the series.
     engine::SimTime assembly_limit = 900 * engine::kSecond;
     ImageFactory images;  // empty: the firmware images
