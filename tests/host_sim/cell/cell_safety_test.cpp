@@ -1,6 +1,8 @@
 // Safety through the whole stack, in simulated time: a stalled learner, a force overload
 // and a frozen encoder each turn the amplifiers off (the DT1401 enable lines, read from
-// the device model) within 2 servo ticks of the moment the fault became detectable.
+// the device model) within 2 servo ticks of the servo's trip, and the trip comes when
+// the fault became detectable (heartbeat timeout; the saturated scan's arrival; the
+// frozen-encoder count).
 #include <gtest/gtest.h>
 
 #include <functional>
@@ -125,7 +127,10 @@ TEST_F(SafetyRig, FrozenEncoderDuringAMoveTurnsTheAmplifiersOff) {
                 trip.cause == sv::TripCause::kFollowingError)
         << sv::to_string(trip.cause);
     EXPECT_LE(at - trip.tick, 2u);
-    EXPECT_LE(cell_.now(), freeze_at + (frozen_ticks + 3) * tick_period());
+    // Detectable after `frozen_ticks` ticks of large drive; the drive first has to build
+    // up against the frozen reading (the set point slews on), a few tens of ms at most.
+    EXPECT_GE(cell_.now(), freeze_at + frozen_ticks * tick_period());
+    EXPECT_LE(cell_.now(), freeze_at + 100 * kMillisecond);
 }
 
 }  // namespace
