@@ -19,20 +19,13 @@ void Plant::set_hole_error(double theta, double x) {
 }
 
 Pose2 Plant::gripper_from_axes() const {
-    // World: X, Z from the axes with the tip start_height above the mouth at zero, the Tilt
-    // axis tilt_axis_below_mouth under the mouth. The hole sits on the table at hole_x_,
-    // tilted by hole_theta_ about its own mouth centre; Tilt turns the table about its axis.
-    const double tilt = axes_[static_cast<int>(AxisId::kTilt)].position();
-    const Vec2 world{axes_[static_cast<int>(AxisId::kX)].position(),
+    // World: X, Z from the axes with the tip start_height above the mouth at zero. The hole
+    // frame is the world turned by the table's tilt about the mouth centre (at hole_x_).
+    const double beta = axes_[static_cast<int>(AxisId::kTilt)].position() + hole_theta_;
+    const Vec2 world{axes_[static_cast<int>(AxisId::kX)].position() - hole_x_,
                      axes_[static_cast<int>(AxisId::kZ)].position() + config_.start_height};
-    const Vec2 on_table = Rot2::of(tilt).inverse(world + Vec2{0.0, config_.tilt_axis_below_mouth}) -
-                          Vec2{hole_x_, config_.tilt_axis_below_mouth};
-    const Vec2 h = Rot2::of(hole_theta_).inverse(on_table);
-    return {h.x, h.z, -(tilt + hole_theta_)};
-}
-
-Vec2 Plant::tilt_axis_in_hole() const {
-    return Rot2::of(hole_theta_).inverse({-hole_x_, -config_.tilt_axis_below_mouth});
+    const Vec2 h = Rot2::of(beta).inverse(world);
+    return {h.x, h.z, -beta};
 }
 
 PlantStepStats Plant::step(double dt) {
@@ -43,7 +36,7 @@ PlantStepStats Plant::step(double dt) {
     // Reactions for the next step: the peg pushes the gripper with the contact force; the
     // hole takes the opposite force, a moment about the tilt axis.
     const double beta = axes_[static_cast<int>(AxisId::kTilt)].position() + hole_theta_;
-    const Wrench2 w = peg_.contact_wrench(tilt_axis_in_hole());
+    const Wrench2 w = peg_.contact_wrench({0.0, 0.0});
     const Vec2 fw = Rot2::of(beta).apply({w.fx, w.fz});
     loads_[static_cast<int>(AxisId::kX)] = fw.x;
     loads_[static_cast<int>(AxisId::kZ)] = fw.z;

@@ -5,8 +5,8 @@
 // deterministic from one seed.
 //
 // Planar model (App. C): contact lives in the X-Z plane. X and Z move the gripper; Tilt turns
-// the table carrying the hole about an axis below its mouth (plant_config.hpp:
-// tilt_axis_below_mouth); Y, Spin and Pan are driven and encoded but move nothing in that plane.
+// the table carrying the hole about the centre of its mouth (the tilt axis location is not in
+// the thesis); Y, Spin and Pan are driven and encoded but move nothing in that plane.
 // Contact loads act back on X, Z and Tilt.
 
 #include <array>
@@ -66,8 +66,6 @@ class Plant {
     const PlantConfig& config() const { return config_; }
 
   private:
-    // The Tilt axis in the hole frame (the point the table's reaction moment is taken about).
-    Vec2 tilt_axis_in_hole() const;
     void sense(double dt);
 
     PlantConfig config_;

@@ -68,30 +68,6 @@ TEST(Plant, ContactSeenAtTheSensorWithTheLeverArm) {
     EXPECT_GT(std::fabs(w[0]), 0.5);
 }
 
-// §2.4.2 / App. D: a Θ step carries X by 4 x the step, so the peg turns about the mouth
-// instead of being pushed across the clearance. With the Tilt axis at the mouth, 0.005 rad
-// of coupled move carried the tip 0.020 in sideways (a fifth of the 0.10 in clearance).
-TEST(Plant, CoupledTiltMoveTurnsThePegAboutTheMouth) {
-    constexpr double kCoupling = 4.0;  // in of X per rad of Θ (App. D)
-    Plant plant(preset("coke_can"), 5);
-    plant.set_hole_error(0.03, 0.01);
-    const PlantConfig& c = plant.config();
-    plant.axis(AxisId::kZ).set_position(-c.start_height);  // tip at the mouth
-    const Pose2 before = plant.gripper_from_axes();
-    for (const double step : {0.005, -0.005}) {
-        plant.axis(AxisId::kTilt).set_position(step);
-        plant.axis(AxisId::kX).set_position(kCoupling * step);
-        const Pose2 after = plant.gripper_from_axes();
-        EXPECT_NEAR(after.theta - before.theta, -step, 1e-9);  // Θ turns the hole: peg -Θ
-        EXPECT_LT(std::fabs(after.x - before.x), 0.1 * kCoupling * std::fabs(step));
-        EXPECT_LT(std::fabs(after.z - before.z), 0.001);
-    }
-    // X alone still moves the peg across the hole one for one.
-    plant.axis(AxisId::kTilt).set_position(0.0);
-    plant.axis(AxisId::kX).set_position(0.02);
-    EXPECT_NEAR(plant.gripper_from_axes().x - before.x, 0.02 * std::cos(0.03), 1e-6);
-}
-
 TEST(Plant, DacDrivesAxesAndContactLoadsThem) {
     Plant plant(preset("coke_can"), 3);
     plant.set_dac_volts(AxisId::kZ, -3.0);
