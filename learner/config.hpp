@@ -22,10 +22,13 @@ struct LearnerConfig {
     double largest_z_error = 0.050;  // LARGEST_EXPECTED_Z_ERROR
     double finish_force = 10.0;      // Z_FINISH_FORCE (5 x the side-contact Fz, §2.4.1)
     StateSet state_set = StateSet::kDefault5;
+    // Fx and Fθ from the §4.1 probe (`mitpar-sim probe`, coke can, 1-5°): at the limit
+    // |Fx| 0.44-1.32 lb and |Fθ| 1.5-4.1 in·lb, sd <= 0.07 lb / 0.22 in·lb. The old ±2 in·lb
+    // put every Fθ in bin 0 or 5.
     StateRanges ranges = {{
-        {-2.0, 2.0, 6},      // Fx, lb
+        {-1.5, 1.5, 6},      // Fx, lb
         {-2.0, 2.0, 6},      // Fz, lb
-        {-2.0, 2.0, 6},      // Fθ, in·lb
+        {-4.5, 4.5, 6},      // Fθ, in·lb
         {-40.0, 40.0, 6},    // ΔFx/ΔZ, lb/in
         {-10.0, 10.0, 6},    // ΔFz/ΔZ, lb/in
         {-120.0, 120.0, 6},  // ΔFθ/ΔZ, in·lb/in

@@ -1,5 +1,7 @@
 #include "host_sim/series/experiments.hpp"
 
+#include "host_sim/plant/presets.hpp"
+
 namespace mitpar::series {
 namespace {
 
@@ -13,6 +15,20 @@ LearnerConfig flexible_range() {
     LearnerConfig c;
     c.flexible_range = true;
     return c;
+}
+
+// Z in the learner's grip frame (the Z axis): the NAP starts above the mouth, which is at
+// -start_height, and the bottom is a hole depth below it. The LearnerConfig defaults (Z
+// range 0..3, finish at 0) would put every branch point in Z bin 0 and accept |Fz| > 10
+// anywhere below Z = 0.05, above the mouth.
+void fit_z_to_cell(Experiment& e) {
+    const plant::PlantConfig p = plant::preset(e.plant_preset);
+    const double mouth = -p.start_height;
+    const double bottom = mouth - p.model.hole.depth;
+    e.learner.z_finish_position = bottom;
+    learner::StateRange& z = e.learner.ranges[static_cast<std::size_t>(learner::StateQuantity::kZ)];
+    z.min = bottom;
+    z.max = mouth;
 }
 
 std::vector<Experiment> make_table() {
@@ -119,6 +135,9 @@ std::vector<Experiment> make_table() {
         e.learner.increment_theta = 0.002;
         e.plant_preset = "steel_peg";
         t.push_back(e);
+    }
+    for (Experiment& e : t) {
+        fit_z_to_cell(e);
     }
     return t;
 }
