@@ -138,6 +138,10 @@ std::vector<Experiment> make_table() {
     }
     for (Experiment& e : t) {
         fit_z_to_cell(e);
+        // App. D couples 4 in of X to each rad of Θ so that a turn of the thesis robot's
+        // table keeps the peg on the mouth. The plant's Tilt already turns the table about
+        // the mouth (plant.hpp): the extra X pushed the tip 0.004 in across per 0.001 rad.
+        e.learner.x_theta_coupling = 0.0;
     }
     return t;
 }
