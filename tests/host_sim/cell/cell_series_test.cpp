@@ -1,6 +1,7 @@
 // Series on the whole cell through the SeriesRunner `mitpar-sim run` uses: the output
 // files are a function of the seed alone, and the basic experiment learns.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -35,7 +36,9 @@ SeriesRun run_to(const series::SeriesPlan& plan, const std::string& name) {
     series::SeriesLog log;
     SeriesRun run;
     run.outcome = runner.run(plan, log);
-    run.dir = fs::path(::testing::TempDir()) / ("cell_series_" + name);
+    // Per process: other checkouts' test runs on the machine must not share the folder.
+    run.dir =
+        fs::path(::testing::TempDir()) / ("cell_series_" + name + "_" + std::to_string(::getpid()));
     fs::remove_all(run.dir);
     // No wall time: the files must be a function of the plan alone.
     run.summary = series::write_series_outputs(

@@ -78,7 +78,8 @@ TEST(RunOptions, AssembliesMustBeInRange) {
 }
 
 TEST(RunOptions, ExperimentAndConfigExcludeEachOther) {
-    const std::string file = fs::temp_directory_path() / "mitpar_run_options.toml";
+    const std::string file =
+        fs::temp_directory_path() / ("mitpar_run_options_" + std::to_string(::getpid()) + ".toml");
     std::ofstream(file) << "assemblies = 3\n";
     EXPECT_NE(parse({"run", "--experiment", "basic", "--config", file}).error, "");
     EXPECT_NE(parse({"run", "--config", "/nonexistent/run.toml"}).error, "");
