@@ -275,6 +275,18 @@ bool Cage::irq_pending(const cage::IrqRoute& route) const {
     return false;
 }
 
+std::uint32_t Cage::deliverable_routes() const {
+    std::uint32_t routes = 0;
+    std::uint32_t bit = 1;
+    for (const cage::IrqRoute& route : cage::kIrqRoutes) {
+        if (irq_pending(route) && cpu(route.board).interrupts.accepts(route.level)) {
+            routes |= bit;
+        }
+        bit <<= 1;
+    }
+    return routes;
+}
+
 void Cage::service(const cage::IrqRoute& route) {
     switch (route.source) {
         case cage::IrqSource::kServoTick:

@@ -79,6 +79,9 @@ class Cage {
     // Interrupts: whether a route's request is up, and its ISR (the driver's
     // handle_interrupt, which calls the image's handler).
     bool irq_pending(const cage::IrqRoute& route) const;
+    // Bit r set: route r (cage::kIrqRoutes) has its request up and its board's mask lets
+    // it through. One call per look, so an instant with nothing raised costs one pass.
+    std::uint32_t deliverable_routes() const;
     void service(const cage::IrqRoute& route);
     const SimInterruptControl& interrupts(hal::BoardId board) const;
 

@@ -1,6 +1,7 @@
 #include "host_sim/engine/scheduler.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cstdio>
 #include <stdexcept>
 
@@ -173,35 +174,37 @@ void Scheduler::run_instant(SimTime t) {
 }
 
 bool Scheduler::deliver_interrupts() {
+    static_assert(kRouteCount <= 32, "the route mask is 32 bits");
     unsigned delivered = 0;
-    for (bool any = true; any;) {
-        any = false;
-        for (std::size_t r = 0; r < kRouteCount; ++r) {
-            const cage::IrqRoute& route = cage::kIrqRoutes[r];
-            const unsigned b = hal::index_of(route.board);
-            if (stalled_[b] || !cage_.interrupts(route.board).accepts(route.level) ||
-                !cage_.irq_pending(route)) {
-                continue;
+    for (;;) {
+        // Rescanned after every handler: it may have raised a higher request.
+        std::uint32_t routes = cage_.deliverable_routes();
+        std::size_t r = 0;
+        for (; routes != 0; routes &= routes - 1) {
+            r = static_cast<std::size_t>(std::countr_zero(routes));
+            if (!stalled_[hal::index_of(cage::kIrqRoutes[r].board)]) {
+                break;
             }
-            if (++delivered > config_.max_interrupts_per_instant) {
-                stop_ = true;
-                stop_result_ = {StopReason::kInterruptStorm, cage_.now(), route.board,
-                                std::string("interrupt storm on the ") +
-                                    hal::to_string(route.board) + " board: its level " +
-                                    std::to_string(route.level) +
-                                    " request stays up after its handler at " +
-                                    milliseconds(cage_.now()) + " sim time"};
-                return false;
-            }
-            cage_.service(route);
-            ++interrupts_;
-            faults_.after_image_code(cage_.now(), trace_);
-            trace_.add(cage_.now(), TraceKind::kInterrupt, b, r);
-            any = true;
-            break;  // rescan from the top: the handler may have raised a higher request
         }
+        if (routes == 0) {
+            return true;
+        }
+        const cage::IrqRoute& route = cage::kIrqRoutes[r];
+        const unsigned b = hal::index_of(route.board);
+        if (++delivered > config_.max_interrupts_per_instant) {
+            stop_ = true;
+            stop_result_ = {StopReason::kInterruptStorm, cage_.now(), route.board,
+                            std::string("interrupt storm on the ") + hal::to_string(route.board) +
+                                " board: its level " + std::to_string(route.level) +
+                                " request stays up after its handler at " +
+                                milliseconds(cage_.now()) + " sim time"};
+            return false;
+        }
+        cage_.service(route);
+        ++interrupts_;
+        faults_.after_image_code(cage_.now(), trace_);
+        trace_.add(cage_.now(), TraceKind::kInterrupt, b, r);
     }
-    return true;
 }
 
 void Scheduler::check_watchdog(SimTime t) {
