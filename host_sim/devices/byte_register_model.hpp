@@ -12,7 +12,7 @@ namespace mitpar::devices {
 
 class ByteRegisterModel : public DeviceModel {
   public:
-    explicit ByteRegisterModel(board::ByteLane lane) : lane_(lane) {}
+    explicit ByteRegisterModel(board::ByteLane lane);
 
     std::uint32_t read(std::uint32_t offset, AccessSize size) final;
     void write(std::uint32_t offset, AccessSize size, std::uint32_t value) final;
@@ -22,7 +22,21 @@ class ByteRegisterModel : public DeviceModel {
     virtual void write_register(unsigned reg, std::uint8_t value) = 0;
 
   private:
+    bool decode(std::uint32_t offset, unsigned& reg) const {
+        if (stride_shift_ < 0) {
+            return lane_.decode(offset, reg);
+        }
+        // A power-of-two stride (every board here): the lane's decode without a division.
+        const std::uint32_t on_lane = offset - lane_.lane;
+        if (offset < lane_.lane || (on_lane & (lane_.stride - 1)) != 0) {
+            return false;
+        }
+        reg = static_cast<unsigned>(on_lane >> stride_shift_);
+        return true;
+    }
+
     board::ByteLane lane_;
+    int stride_shift_;  // log2 of the stride, or -1 if it is no power of two
 };
 
 }  // namespace mitpar::devices

@@ -9,40 +9,8 @@ namespace pit = board::mvme340;
 Mc68230Model::Mc68230Model()
     : ByteRegisterModel(pit::kLane), tivr_(pit::kResetVector), pivr_(pit::kResetVector) {}
 
-bool Mc68230Model::timer_irq_asserted() const {
-    const std::uint8_t tout = tcr_ & pit::kTcrToutMask;
-    const bool irq_enabled = tout == pit::kTcrToutVectored || tout == pit::kTcrToutAutovectored;
-    return irq_enabled && (tsr_ & pit::kTsrZeroDetect) != 0;
-}
-
 bool Mc68230Model::timer_vectored() const {
     return (tcr_ & pit::kTcrToutMask) == pit::kTcrToutVectored;
-}
-
-bool Mc68230Model::handshake_running() const {
-    return (pgcr_ & pit::kPgcrModeMask) == pit::kPgcrMode16Bit &&
-           (pgcr_ & pit::kPgcrH12Enable) != 0 &&
-           (pacr_ & pit::kPcrH2Mask) == pit::kPcrH2Interlocked;
-}
-
-bool Mc68230Model::port_irq_asserted() const {
-    return h1s_ && (pacr_ & pit::kPcrH1ServiceRequest) != 0 &&
-           (psrr_ & pit::kPsrrPirqPiack) == pit::kPsrrPirqPiack;
-}
-
-bool Mc68230Model::timer_counting() const {
-    const std::uint8_t clock = tcr_ & pit::kTcrClockMask;
-    const bool prescaled = clock == pit::kTcrClockPrescaled || clock == pit::kTcrClockGated;
-    return (tcr_ & pit::kTcrEnable) != 0 && prescaled;
-}
-
-void Mc68230Model::advance(std::uint64_t clk_cycles) {
-    if (timer_counting()) {
-        const std::uint64_t total = prescaler_ + clk_cycles;
-        prescaler_ = static_cast<std::uint32_t>(total % pit::kPrescaler);
-        timer_clocks(total / pit::kPrescaler);
-    }
-    port_clocks(clk_cycles);
 }
 
 // Prescaled clocks in closed form: a load takes one clock, then the counter needs as many
@@ -69,31 +37,7 @@ void Mc68230Model::timer_clocks(std::uint64_t clocks) {
     }
 }
 
-std::uint64_t Mc68230Model::clocks_to_zero_detect() const {
-    if (!timer_counting()) {
-        return kNever;
-    }
-    const std::uint64_t from = reload_pending_ ? cpr_ : counter_;
-    const std::uint64_t timer_clocks =
-        (reload_pending_ ? 1 : 0) + (from == 0 ? std::uint64_t{pit::kCounterMax} + 1 : from);
-    return (pit::kPrescaler - prescaler_) + pit::kPrescaler * (timer_clocks - 1);
-}
-
-std::uint64_t Mc68230Model::clocks_to_word_strobe() const {
-    if (!handshake_running() || latch_full_ || sender_.empty()) {
-        return kNever;
-    }
-    return until_strobe_ == 0 ? 1 : until_strobe_;
-}
-
-void Mc68230Model::port_clocks(std::uint64_t cycles) {
-    if (cycles == 0 || !handshake_running() || latch_full_ || sender_.empty()) {
-        return;
-    }
-    if (until_strobe_ > cycles) {
-        until_strobe_ -= cycles;
-        return;
-    }
+void Mc68230Model::strobe_word() {
     latch_ = sender_.front();
     sender_.pop_front();
     latch_full_ = true;

@@ -19,6 +19,7 @@
 #include <cstdint>
 #include <deque>
 
+#include "board/mvme340/board_table.hpp"
 #include "host_sim/devices/byte_register_model.hpp"
 
 namespace mitpar::devices {
@@ -27,17 +28,44 @@ class Mc68230Model final : public ByteRegisterModel {
   public:
     Mc68230Model();
 
-    void advance(std::uint64_t clk_cycles) override;
+    // Inline, with the queries below: the scheduler asks them at every instant.
+    void advance(std::uint64_t clk_cycles) override {
+        if (timer_counting()) {
+            const std::uint64_t total = prescaler_ + clk_cycles;
+            prescaler_ = static_cast<std::uint32_t>(total % board::mvme340::kPrescaler);
+            timer_clocks(total / board::mvme340::kPrescaler);
+        }
+        port_clocks(clk_cycles);
+    }
 
     // What a lockstep scheduler needs to advance straight to the next thing that happens
     // (kNever when nothing will): CLK cycles until the timer's next zero detect, and until
     // the port strobes the next waiting word into its latch.
     static constexpr std::uint64_t kNever = ~std::uint64_t{0};
-    std::uint64_t clocks_to_zero_detect() const;
-    std::uint64_t clocks_to_word_strobe() const;
+    std::uint64_t clocks_to_zero_detect() const {
+        namespace pit = board::mvme340;
+        if (!timer_counting()) {
+            return kNever;
+        }
+        const std::uint64_t from = reload_pending_ ? cpr_ : counter_;
+        const std::uint64_t timer_clocks =
+            (reload_pending_ ? 1 : 0) + (from == 0 ? std::uint64_t{pit::kCounterMax} + 1 : from);
+        return (pit::kPrescaler - prescaler_) + pit::kPrescaler * (timer_clocks - 1);
+    }
+    std::uint64_t clocks_to_word_strobe() const {
+        if (!strobe_waiting()) {
+            return kNever;
+        }
+        return until_strobe_ == 0 ? 1 : until_strobe_;
+    }
 
     // Timer side.
-    bool timer_irq_asserted() const;
+    bool timer_irq_asserted() const {
+        namespace pit = board::mvme340;
+        const std::uint8_t tout = tcr_ & pit::kTcrToutMask;
+        const bool irq_enabled = tout == pit::kTcrToutVectored || tout == pit::kTcrToutAutovectored;
+        return irq_enabled && (tsr_ & pit::kTsrZeroDetect) != 0;
+    }
     bool timer_vectored() const;  // TIVR answers the acknowledge (else autovector)
     std::uint8_t timer_vector() const { return tivr_; }
     std::uint32_t counter() const { return counter_; }
@@ -47,7 +75,11 @@ class Mc68230Model final : public ByteRegisterModel {
     // Port side.
     void push_word(std::uint16_t word) { sender_.push_back(word); }
     void set_word_interval(std::uint64_t clk_cycles) { word_interval_ = clk_cycles; }
-    bool port_irq_asserted() const;
+    bool port_irq_asserted() const {
+        namespace pit = board::mvme340;
+        return h1s_ && (pacr_ & pit::kPcrH1ServiceRequest) != 0 &&
+               (psrr_ & pit::kPsrrPirqPiack) == pit::kPsrrPirqPiack;
+    }
     // PIVR with the source (0: H1) in the low two bits, as the PI/T answers PIACK.
     std::uint8_t port_vector() const { return pivr_; }
     bool h2_ready() const { return !latch_full_; }
@@ -61,9 +93,31 @@ class Mc68230Model final : public ByteRegisterModel {
   private:
     void write_tcr(std::uint8_t value);
     void timer_clocks(std::uint64_t clocks);
-    bool timer_counting() const;
-    void port_clocks(std::uint64_t cycles);
-    bool handshake_running() const;
+    bool timer_counting() const {
+        namespace pit = board::mvme340;
+        const std::uint8_t clock = tcr_ & pit::kTcrClockMask;
+        const bool prescaled = clock == pit::kTcrClockPrescaled || clock == pit::kTcrClockGated;
+        return (tcr_ & pit::kTcrEnable) != 0 && prescaled;
+    }
+    bool handshake_running() const {
+        namespace pit = board::mvme340;
+        return (pgcr_ & pit::kPgcrModeMask) == pit::kPgcrMode16Bit &&
+               (pgcr_ & pit::kPgcrH12Enable) != 0 &&
+               (pacr_ & pit::kPcrH2Mask) == pit::kPcrH2Interlocked;
+    }
+    // A word waits for the latch and the handshake takes it.
+    bool strobe_waiting() const { return handshake_running() && !latch_full_ && !sender_.empty(); }
+    void port_clocks(std::uint64_t cycles) {
+        if (cycles == 0 || !strobe_waiting()) {
+            return;
+        }
+        if (until_strobe_ > cycles) {
+            until_strobe_ -= cycles;
+            return;
+        }
+        strobe_word();
+    }
+    void strobe_word();
 
     // Timer.
     std::uint8_t tcr_ = 0;

@@ -44,7 +44,9 @@ void ModelBus::advance(std::uint64_t ticks) {
 const ModelBus::Window* ModelBus::find(std::uint32_t address, AccessSize size) const {
     const auto bytes = static_cast<std::uint32_t>(size);
     for (const Window& w : windows_) {
-        if (address >= w.base && end_of(address, bytes) <= end_of(w.base, w.size)) {
+        // Unsigned: an address below the base wraps to an offset past the window.
+        const std::uint32_t offset = address - w.base;
+        if (offset < w.size && w.size - offset >= bytes) {
             return &w;
         }
     }
@@ -84,25 +86,6 @@ void ModelBus::after_access() {
     if (ticks_per_access_ != 0) {
         advance(ticks_per_access_);
     }
-}
-
-std::uint8_t ModelBus::read8(std::uint32_t address) {
-    return static_cast<std::uint8_t>(read(address, AccessSize::kByte));
-}
-std::uint16_t ModelBus::read16(std::uint32_t address) {
-    return static_cast<std::uint16_t>(read(address, AccessSize::kWord));
-}
-std::uint32_t ModelBus::read32(std::uint32_t address) {
-    return read(address, AccessSize::kLong);
-}
-void ModelBus::write8(std::uint32_t address, std::uint8_t value) {
-    write(address, AccessSize::kByte, value);
-}
-void ModelBus::write16(std::uint32_t address, std::uint16_t value) {
-    write(address, AccessSize::kWord, value);
-}
-void ModelBus::write32(std::uint32_t address, std::uint32_t value) {
-    write(address, AccessSize::kLong, value);
 }
 
 bool ModelBus::take_bus_error() {

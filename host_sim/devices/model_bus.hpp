@@ -35,12 +35,23 @@ class ModelBus {
     void set_ticks_per_access(std::uint64_t ticks) { ticks_per_access_ = ticks; }
     void advance(std::uint64_t ticks);
 
-    std::uint8_t read8(std::uint32_t address);
-    std::uint16_t read16(std::uint32_t address);
-    std::uint32_t read32(std::uint32_t address);
-    void write8(std::uint32_t address, std::uint8_t value);
-    void write16(std::uint32_t address, std::uint16_t value);
-    void write32(std::uint32_t address, std::uint32_t value);
+    // Inline: every driver access comes through these.
+    std::uint8_t read8(std::uint32_t address) {
+        return static_cast<std::uint8_t>(read(address, AccessSize::kByte));
+    }
+    std::uint16_t read16(std::uint32_t address) {
+        return static_cast<std::uint16_t>(read(address, AccessSize::kWord));
+    }
+    std::uint32_t read32(std::uint32_t address) { return read(address, AccessSize::kLong); }
+    void write8(std::uint32_t address, std::uint8_t value) {
+        write(address, AccessSize::kByte, value);
+    }
+    void write16(std::uint32_t address, std::uint16_t value) {
+        write(address, AccessSize::kWord, value);
+    }
+    void write32(std::uint32_t address, std::uint32_t value) {
+        write(address, AccessSize::kLong, value);
+    }
 
     bool take_bus_error();
     std::uint64_t bus_error_count() const { return bus_error_count_; }
