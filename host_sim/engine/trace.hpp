@@ -1,6 +1,6 @@
-// The run's event log: every event mixed into a 64-bit FNV-1a hash (cheap enough to keep
-// on always), and optionally kept in full for a test or a tool to print. Same seed, same
-// configuration -> the same hash, byte for byte.
+// The run's event log: every event mixed into a 64-bit hash a word at a time (cheap
+// enough to keep on always), and optionally kept in full for a test or a tool to print.
+// Same seed, same configuration -> the same hash, byte for byte.
 #pragma once
 
 #include <cstdint>
@@ -51,10 +51,10 @@ class Trace {
     const std::vector<TraceEvent>& events() const { return events_; }
 
   private:
+    // Byte-wise FNV-1a cost 24 dependent multiplies an event, a tenth of a series' run.
     void mix(std::uint64_t v) {
-        for (int i = 0; i < 8; ++i) {
-            hash_ = (hash_ ^ ((v >> (8 * i)) & 0xFF)) * 0x100000001B3ULL;
-        }
+        hash_ = (hash_ ^ v) * 0x9E3779B97F4A7C15ULL;
+        hash_ ^= hash_ >> 29;
     }
 
     std::uint64_t hash_ = 0xCBF29CE484222325ULL;
