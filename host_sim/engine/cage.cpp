@@ -1,8 +1,10 @@
 #include "host_sim/engine/cage.hpp"
 
 #include <algorithm>
+#include <iterator>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "board/dt1406/board_table.hpp"
 #include "board/ironics_iv3201a/dpram_window.hpp"
@@ -275,16 +277,25 @@ bool Cage::irq_pending(const cage::IrqRoute& route) const {
     return false;
 }
 
+namespace {
+
+// Unrolled over the constant route table, so each route's source and board fold away.
+template <std::size_t R>
+std::uint32_t deliverable_bit(const Cage& self) {
+    constexpr cage::IrqRoute kRoute = cage::kIrqRoutes[R];
+    const bool up = self.irq_pending(kRoute) && self.interrupts(kRoute.board).accepts(kRoute.level);
+    return up ? std::uint32_t{1} << R : 0;
+}
+
+template <std::size_t... R>
+std::uint32_t deliverable_bits(const Cage& self, std::index_sequence<R...>) {
+    return (deliverable_bit<R>(self) | ...);
+}
+
+}  // namespace
+
 std::uint32_t Cage::deliverable_routes() const {
-    std::uint32_t routes = 0;
-    std::uint32_t bit = 1;
-    for (const cage::IrqRoute& route : cage::kIrqRoutes) {
-        if (irq_pending(route) && cpu(route.board).interrupts.accepts(route.level)) {
-            routes |= bit;
-        }
-        bit <<= 1;
-    }
-    return routes;
+    return deliverable_bits(*this, std::make_index_sequence<std::size(cage::kIrqRoutes)>{});
 }
 
 void Cage::service(const cage::IrqRoute& route) {
