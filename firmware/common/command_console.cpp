@@ -5,23 +5,18 @@
 namespace mitpar::firmware {
 
 void CommandConsole::poll(std::size_t budget) {
-    char c = 0;
-    for (std::size_t i = 0; i < budget && console_.read_char(c); ++i) {
-        switch (reader_.push(c)) {
-            case LineReader::Event::kNone:
-                break;
-            case LineReader::Event::kLine:
-                if (reader_.length() != 0) {
-                    handler_(context_, reader_.text(), reader_.length());
-                }
-                write(prompt_);
-                break;
-            case LineReader::Event::kOverlong:
-                write("error: line too long\n");
-                write(prompt_);
-                break;
-        }
-    }
+    reader_.poll(
+        console_, budget,
+        [this](const char* text, std::size_t length) {
+            if (length != 0) {
+                handler_(context_, text, length);
+            }
+            write(prompt_);
+        },
+        [this] {
+            write("error: line too long\n");
+            write(prompt_);
+        });
 }
 
 void CommandConsole::write(const char* text) {

@@ -5,6 +5,8 @@
 
 #include <cstddef>
 
+#include "hal/console.hpp"
+
 namespace mitpar::firmware {
 
 class LineReader {
@@ -18,6 +20,26 @@ class LineReader {
     Event push(char c);
     const char* text() const { return buffer_; }
     std::size_t length() const { return length_; }
+
+    // Reads up to `budget` waiting characters from `console`, calling on_line(text, length)
+    // for every line they complete and on_overlong() for every line that was too long.
+    template <typename OnLine, typename OnOverlong>
+    void poll(hal::Console& console, std::size_t budget, OnLine&& on_line,
+              OnOverlong&& on_overlong) {
+        char c = 0;
+        for (std::size_t i = 0; i < budget && console.read_char(c); ++i) {
+            switch (push(c)) {
+                case Event::kNone:
+                    break;
+                case Event::kLine:
+                    on_line(text(), length());
+                    break;
+                case Event::kOverlong:
+                    on_overlong();
+                    break;
+            }
+        }
+    }
 
   private:
     char buffer_[kCapacity + 1] = {};

@@ -66,19 +66,9 @@ void LearnerConsole::begin() {
 }
 
 void LearnerConsole::poll(std::size_t budget) {
-    char c = 0;
-    for (std::size_t i = 0; i < budget && console_.read_char(c); ++i) {
-        switch (reader_.push(c)) {
-            case LineReader::Event::kNone:
-                break;
-            case LineReader::Event::kLine:
-                on_line(reader_.text(), reader_.length());
-                break;
-            case LineReader::Event::kOverlong:
-                on_overlong();
-                break;
-        }
-    }
+    reader_.poll(
+        console_, budget, [this](const char* text, std::size_t length) { on_line(text, length); },
+        [this] { on_overlong(); });
 }
 
 void LearnerConsole::on_overlong() {
