@@ -37,9 +37,20 @@ struct LearnerConfig {
     bool flexible_range = false;  // Test3
     bool use_experience = true;   // consult the table (the first 30 of §4.2 did not)
     bool bold_move = false;       // Test10
-    // Θ made by a bold move per inch of X correction (the table stores X only; X and Θ
-    // are coupled, §2.4.2): by default the inverse of the X–Θ coupling.
-    double bold_theta_per_x = 0.25;
+    // Θ made by a bold move per inch of stored X correction (the table stores X only; X and
+    // Θ are coupled, §2.4.2). With the table turning about the hole's bottom and every Θ
+    // step carrying x_theta_coupling of X, the search's explicit X ends up about
+    // -coupling × its Θ (measured: -0.2 rad/in on the simulated cell): the default is
+    // -1/coupling. The bold Θ steps carry their coupled X too, as the search's do.
+    double bold_theta_per_x = -0.25;
+    // How a rejected corrective step is left (the forces rose after it). Appendix D's code
+    // (arms 3, 5, 9, 11) keeps it: the next Θ branch starts where the step left the peg, a
+    // Θ reversal turns round where it is, and the kept X step is recorded as a move made in
+    // that direction; only the change of X direction (arm 7) undoes everything. The text of
+    // §2.4.2 ("the move is undone") takes every branch back to its best point instead. The
+    // code is what produced chapter 4's results: a learned X direction then moves the peg
+    // one step towards the NAP at every branch point that Θ resolves.
+    bool keep_rejected_steps = true;
     // Safety net the thesis did not need: corrective moves allowed at one branch point.
     std::uint32_t max_moves_per_branch_point = 400;
 };

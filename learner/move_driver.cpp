@@ -18,9 +18,9 @@ namespace mitpar::learner {
 //     lands in the (2, 2) arms: the second X direction and its first Θ branch are skipped
 //     and one rise means failure; here the second X direction gets its whole subtree;
 //  4. on a rise, arms "3" and "9" start the Θ moves from the position of the bad X move
-//     (and count it in x1_moves) although the text says "the move is undone"; here a
-//     branch is left from its lowest-force point and abandoned branches are undone back
-//     to their parent in the tree of Figure 2.6;
+//     (and count it in x1_moves) although the text says "the move is undone": the code's
+//     way is the default (keep_rejected_steps, config.hpp: it is what chapter 4 measured),
+//     the text's is the alternative, where a branch is left from its lowest-force point;
 //  5. block 4 (finish) runs before block 5, so an assembly that finishes during a
 //     correction never stores that branch point and its moves are missing from
 //     sum_of_x_moves, skewing every earlier distance; here the open branch point is closed
@@ -178,7 +178,8 @@ void MoveDriver::open_branch_point(const Measurement& m, double f, StepResult& o
             open_.bold = true;
             open_.net_x = bold.x_increments;
             open_.net_theta = bold.theta_increments;
-            origin_.x += bold.x_increments * config_.increment_x;
+            origin_.x += bold.x_increments * config_.increment_x +
+                         bold.theta_increments * config_.x_theta_coupling * config_.increment_theta;
             origin_.theta += bold.theta_increments * config_.increment_theta;
             metrics.total_x_moves += static_cast<std::uint32_t>(abs32(bold.x_increments));
             metrics.total_theta_moves += static_cast<std::uint32_t>(abs32(bold.theta_increments));
@@ -220,7 +221,7 @@ StepResult MoveDriver::search(const Measurement& m, double f) {
         resolve(best_, best_sample_, out);
         out.events |= event::kBestEffort;
     } else {
-        advance_branch(out);
+        advance_branch(f, s, out);
     }
     return result(out);
 }
@@ -260,28 +261,36 @@ void MoveDriver::start_branch(SearchBranch branch, Offsets from, double from_for
     ++moves_here_;
 }
 
-// Figure 2.6, depth first: X1, X1+ΘA, X1+ΘB, X2, X2+ΘA', X2+ΘB', then failure. A Θ
-// branch starts from the end of its X branch; the second X direction from the origin.
-void MoveDriver::advance_branch(StepResult& out) {
+// Figure 2.6, depth first: X1, X1+ΘA, X1+ΘB, X2, X2+ΘA', X2+ΘB', then failure. The second
+// X direction starts from the origin. A Θ branch starts from the end of its X branch: where
+// the rejected step left the peg (keep_rejected_steps, Appendix D) or the X branch's best
+// point (the text); ΘB from where ΘA turned round, or from that same point.
+void MoveDriver::advance_branch(double force, const Sample& sample, StepResult& out) {
     out.events |= event::kBranchAbandoned;
+    const bool keep = config_.keep_rejected_steps;
     switch (branch_) {
         case SearchBranch::kX1:
         case SearchBranch::kX2:
-            node_ = best_;
-            node_force_ = best_force_;
-            node_sample_ = best_sample_;
+            node_ = keep ? at_ : best_;
+            node_force_ = keep ? force : best_force_;
+            node_sample_ = keep ? sample : best_sample_;
             start_branch(
                 branch_ == SearchBranch::kX1 ? SearchBranch::kX1ThetaA : SearchBranch::kX2ThetaA,
                 node_, node_force_, node_sample_);
             return;
         case SearchBranch::kX1ThetaA:
-            start_branch(SearchBranch::kX1ThetaB, node_, node_force_, node_sample_);
+        case SearchBranch::kX2ThetaA: {
+            const SearchBranch next = branch_ == SearchBranch::kX1ThetaA ? SearchBranch::kX1ThetaB
+                                                                         : SearchBranch::kX2ThetaB;
+            if (keep) {
+                start_branch(next, at_, force, sample);
+            } else {
+                start_branch(next, node_, node_force_, node_sample_);
+            }
             return;
+        }
         case SearchBranch::kX1ThetaB:
             start_branch(SearchBranch::kX2, {}, origin_force_, origin_sample_);
-            return;
-        case SearchBranch::kX2ThetaA:
-            start_branch(SearchBranch::kX2ThetaB, node_, node_force_, node_sample_);
             return;
         case SearchBranch::kX2ThetaB:
         case SearchBranch::kNone:

@@ -97,7 +97,7 @@ class MoveDriver {
     void open_branch_point(const Measurement& m, double f, StepResult& out);
     void start_branch(SearchBranch branch, Offsets from, double from_force,
                       const Sample& from_sample);
-    void advance_branch(StepResult& out);
+    void advance_branch(double force, const Sample& sample, StepResult& out);
     void move_to(Offsets target);
     void resolve(Offsets at, const Sample& sample, StepResult& out);
     void fail(Reason reason, StepResult& out);

@@ -188,7 +188,9 @@ void ForceIoImage::send_abort(const AbortEvent& event) {
             abort.limit = config_.service.overload.limits[index(event.axis)];
             break;
         case AbortReason::kSaturation:
-            abort.reason = msg::AbortReason::kSensorFault;
+            // A channel at the converter's end reads at least full scale: an overload whose
+            // size is unknown, not a broken sensor (a disconnect is that).
+            abort.reason = msg::AbortReason::kForceOverload;
             abort.component = component_of(event.axis);
             abort.limit = config_.service.overload.saturation_counts;
             break;

@@ -78,6 +78,7 @@ constexpr ConfigKey kKeys[] = {
     MITPAR_REAL("force_limit", 0.01, 100.0, false, config.force_limit),
     MITPAR_REAL("torque_arm", 0.01, 100.0, false, config.torque_arm),
     MITPAR_FLAG("hysteresis", false, config.hysteresis),
+    MITPAR_FLAG("keep_rejected_steps", false, config.keep_rejected_steps),
     MITPAR_REAL("lower_force_limit", 0.001, 100.0, false, config.lower_force_limit),
     MITPAR_REAL("z_finish_position", -kTravel, kTravel, false, config.z_finish_position),
     MITPAR_REAL("largest_z_error", 0.0, 1.0, false, config.largest_z_error),
@@ -108,6 +109,11 @@ constexpr ConfigKey kKeys[] = {
     {"seed", KeyKind::kInteger, 0, 4294967295.0, false,
      [](const Parameters& p) { return static_cast<double>(p.settings.seed); },
      [](Parameters& p, double v) { p.settings.seed = static_cast<std::uint64_t>(v); }},
+    {"answer_timeout_s", KeyKind::kInteger, 1, 3600, true,
+     [](const Parameters& p) { return static_cast<double>(p.settings.answer_timeout / 1000000); },
+     [](Parameters& p, double v) {
+         p.settings.answer_timeout = static_cast<hal::Microseconds>(v) * 1000000;
+     }},
     {"heartbeat_ms", KeyKind::kInteger, 1, 10000, true,
      [](const Parameters& p) { return static_cast<double>(p.settings.heartbeat_period / 1000); },
      [](Parameters& p, double v) {

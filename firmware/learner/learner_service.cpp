@@ -89,7 +89,8 @@ bool LearnerService::stop() {
     if (!running()) {
         return false;
     }
-    if (state_ == SeriesState::kWithdrawing) {  // between assemblies: nothing to report
+    if (state_ == SeriesState::kWithdrawing || state_ == SeriesState::kAwaitingServo) {
+        // Between assemblies: nothing to report.
         state_ = SeriesState::kIdle;
         move_id_ = 0;
         return true;
@@ -116,6 +117,7 @@ void LearnerService::begin_assembly() {
     started.outcome = msg::AssemblyOutcome::kStarted;
     count(out_.send_assembly_record(started));
     state_ = SeriesState::kResetting;
+    waiting_since_ = now_;
     if (out_.request_offset_reset(assembly_) != hal::Status::kOk) {
         ++send_failures_;
         end_assembly(msg::AssemblyOutcome::kAborted, msg::AssemblyReason::kLinkLost, false, true);
@@ -123,6 +125,7 @@ void LearnerService::begin_assembly() {
 }
 
 std::uint32_t LearnerService::take_move_id() {
+    waiting_since_ = now_;  // every move id is a Settled to wait for
     // 0 marks "no move in flight"; skip it when the counter wraps.
     if (++next_move_id_ == 0) {
         ++next_move_id_;
@@ -162,6 +165,16 @@ void LearnerService::on_offsets_reset(bool ok) {
 }
 
 void LearnerService::on_servo_status(const msg::ServoStatus& status) {
+    const bool up = status.amplifiers_enabled != 0 && status.faults == 0;
+    if (state_ == SeriesState::kAwaitingServo) {
+        // A status from before the trip may still be in flight: wait for one that counts a
+        // reset after it (the trip may never be seen: the topic keeps only the newest).
+        if (up && status.trip_resets != servo_resets_) {
+            withdraw();  // reset and running again: take the peg out
+        }
+        return;
+    }
+    servo_resets_ = status.trip_resets;
     if (move_id_ == 0 || status.move_id != move_id_) {
         return;
     }
@@ -214,25 +227,38 @@ void LearnerService::on_abort(const msg::Abort& abort) {
         ++ignored_aborts_;
         return;
     }
-    // Only an overload leaves the cell fit for the next assembly.
-    const bool fault = abort.reason != msg::AbortReason::kForceOverload;
-    faulted_ = faulted_ || fault;
-    if (state_ == SeriesState::kWithdrawing) {
-        // No assembly to end; a fault ends the series, an overload the withdraw.
-        move_id_ = 0;
-        if (fault || completed_ == series_length_) {
-            state_ = SeriesState::kIdle;
-        } else {
-            begin_assembly();
+    // Only an overload leaves the cell fit for the next assembly. It trips the servo
+    // (amplifiers off, latched) with the peg perhaps still in the hole: the withdraw waits
+    // until the operator's `reset` has the servo running again (on_servo_status).
+    const bool overload = abort.reason == msg::AbortReason::kForceOverload;
+    faulted_ = faulted_ || !overload;
+    if (state_ == SeriesState::kAwaitingServo) {
+        if (!overload) {
+            state_ = SeriesState::kIdle;  // a fault ends the series
         }
         return;
     }
+    if (state_ == SeriesState::kWithdrawing) {
+        // No assembly to end; a fault ends the series, an overload retries the withdraw.
+        move_id_ = 0;
+        state_ = SeriesState::kIdle;
+        if (overload) {
+            await_servo();
+        }
+        return;
+    }
+    if (overload) {
+        end_assembly(msg::AssemblyOutcome::kAborted, wire_reason(abort.reason), false, true);
+        await_servo();
+        return;
+    }
     end_assembly(msg::AssemblyOutcome::kAborted, wire_reason(abort.reason),
-                 state_ == SeriesState::kMoving, fault);
+                 state_ == SeriesState::kMoving, true);
 }
 
 void LearnerService::tick(hal::Microseconds now) {
     now_ = now;
+    check_answer_timeout();
     if (ticked_ && now - last_heartbeat_ < settings_.heartbeat_period) {
         return;
     }
@@ -302,19 +328,7 @@ void LearnerService::end_assembly(msg::AssemblyOutcome outcome, msg::AssemblyRea
         ++inserted_;
         learn();
     }
-    std::uint32_t retract_id = 0;
-    if (withdraw) {
-        msg::SetPoint retract;
-        retract.move_id = retract_id = take_move_id();
-        retract.frame = msg::SetPointFrame::kGrip;
-        retract.grip_x_in = static_cast<float>(commanded_.x);
-        retract.grip_z_in = static_cast<float>(settings_.retract_z);
-        retract.grip_theta_rad = static_cast<float>(commanded_.theta);
-        if (out_.send_set_point(retract) != hal::Status::kOk) {
-            ++send_failures_;
-            retract_id = 0;
-        }
-    }
+    const std::uint32_t retract_id = withdraw ? send_retract() : 0;
     move_id_ = 0;  // nothing in flight the learner waits for: its Settled is stale
     ++completed_;
     window_.add(driver_.record().metrics);
@@ -329,6 +343,44 @@ void LearnerService::end_assembly(msg::AssemblyOutcome outcome, msg::AssemblyRea
     } else if (!end_series && completed_ < series_length_) {
         begin_assembly();
     }
+}
+
+std::uint32_t LearnerService::send_retract() {
+    msg::SetPoint retract;
+    retract.move_id = take_move_id();
+    retract.frame = msg::SetPointFrame::kGrip;
+    retract.grip_x_in = static_cast<float>(commanded_.x);
+    retract.grip_z_in = static_cast<float>(settings_.retract_z);
+    retract.grip_theta_rad = static_cast<float>(commanded_.theta);
+    if (out_.send_set_point(retract) != hal::Status::kOk) {
+        ++send_failures_;
+        return 0;
+    }
+    return retract.move_id;
+}
+
+void LearnerService::check_answer_timeout() {
+    const bool awaiting = state_ == SeriesState::kResetting || state_ == SeriesState::kMoving ||
+                          state_ == SeriesState::kWithdrawing;
+    if (!awaiting || now_ - waiting_since_ < settings_.answer_timeout) {
+        return;
+    }
+    faulted_ = true;
+    if (state_ == SeriesState::kWithdrawing) {  // no assembly left to end
+        state_ = SeriesState::kIdle;
+        move_id_ = 0;
+        return;
+    }
+    end_assembly(msg::AssemblyOutcome::kAborted, msg::AssemblyReason::kNoAnswer, false, true);
+}
+
+void LearnerService::await_servo() {
+    state_ = SeriesState::kAwaitingServo;
+}
+
+void LearnerService::withdraw() {
+    move_id_ = send_retract();
+    state_ = move_id_ != 0 ? SeriesState::kWithdrawing : SeriesState::kIdle;
 }
 
 hal::Status LearnerService::replace_table(const lrn::StateTable& staged, bool* saved) {

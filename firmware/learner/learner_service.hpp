@@ -105,6 +105,11 @@ class LearnerService {
   private:
     void begin_assembly();
     std::uint32_t take_move_id();
+    // The retract straight up to retract_z: its move id, or 0 if it could not be sent.
+    std::uint32_t send_retract();
+    void withdraw();
+    void await_servo();
+    void check_answer_timeout();
     void send_move(const mitpar::learner::GripCommand& command);
     void end_assembly(hal::messaging::AssemblyOutcome outcome,
                       hal::messaging::AssemblyReason reason, bool withdraw, bool end_series);
@@ -138,6 +143,8 @@ class LearnerService {
     hal::Microseconds last_heartbeat_ = 0;
     std::uint32_t heartbeat_counter_ = 0;
     bool faulted_ = false;
+    std::uint32_t servo_resets_ = 0;       // the servo's trip_resets before the last trip
+    hal::Microseconds waiting_since_ = 0;  // when the awaited Settled was asked for
 
     bool have_last_ = false;
     hal::messaging::AssemblyOutcome last_outcome_ = hal::messaging::AssemblyOutcome::kInserted;

@@ -15,6 +15,8 @@ const char* to_string(SeriesState state) {
             return "moving";
         case SeriesState::kWithdrawing:
             return "withdrawing";
+        case SeriesState::kAwaitingServo:
+            return "awaiting the servo (tripped: `reset` it)";
     }
     return "unknown";
 }
@@ -57,6 +59,8 @@ const char* to_string(msg::AssemblyReason reason) {
             return "invalid configuration";
         case msg::AssemblyReason::kOffsetResetFailed:
             return "offset reset failed";
+        case msg::AssemblyReason::kNoAnswer:
+            return "no answer";
     }
     return "unknown";
 }

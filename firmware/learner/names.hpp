@@ -10,7 +10,8 @@ namespace mitpar::firmware::learner {
 
 // kWithdrawing: between two assemblies, the peg going up to retract_z; the next assembly
 // (and its offset reset, which needs the peg free of the hole) begins once it settled.
-enum class SeriesState : std::uint8_t { kIdle, kResetting, kMoving, kWithdrawing };
+// kAwaitingServo: a force overload tripped the servo; the withdraw waits for its `reset`.
+enum class SeriesState : std::uint8_t { kIdle, kResetting, kMoving, kWithdrawing, kAwaitingServo };
 
 const char* to_string(SeriesState state);
 const char* to_string(hal::messaging::AssemblyOutcome outcome);

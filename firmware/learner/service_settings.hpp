@@ -20,6 +20,10 @@ struct ServiceSettings {
     // The servo's watchdog trips on a heartbeat older than 50 ms (servo axis_config.cpp):
     // five beats per timeout, so one late pass cannot trip it.
     hal::Microseconds heartbeat_period = 10000;
+    // A move, offset reset or withdraw not answered by a Settled within this long ends the
+    // series (kNoAnswer): a peer that stopped answering must not hold the learner for ever.
+    // The slowest honest answer is force_io's own settle timeout after a servo move.
+    hal::Microseconds answer_timeout = 20'000'000;
 };
 
 inline constexpr std::uint32_t kMaxSeriesLength = 10000;

@@ -32,21 +32,31 @@ constexpr AxisLimits rotary_limits(float travel) {
     return limits(1.0f, 0.05f, travel);
 }
 
+// A frozen count only means a frozen encoder when the drive is more than any load short of
+// a force overload (force_io aborts on those) could hold against the stiction: X, 22.5 lb
+// is 1.2 V plus 0.6 V of stiction; Z, 45 lb is 7.5 V plus 1.5 V, so only the DAC's limit
+// (10 V) is sure for Z. A stiff axis held by a contact sits still at a few volts without
+// anything being broken.
 constexpr FrozenEncoderLimit kFrozen{.drive_volts = 3.0f, .ticks = 25};
+constexpr FrozenEncoderLimit kFrozenZ{.drive_volts = 9.9f, .ticks = 25};
 
 }  // namespace
 
 ServoConfig default_servo_config() {
-    // Gains are starting values for a current-mode amplifier giving ~80 units/s^2 per
-    // volt (X, Y: 2 G at 10 V): about 9 Hz closed loop, damping ~0.9. Tilt keeps the
-    // thesis's 0.5 in-lb/count at an assumed 100 in-lb/V at the table: 48 V/rad.
-    // All six drives on the DT1406, which the thesis says sends the amplifier signals.
+    // Gains for a current-mode amplifier. The contact axes are stiff enough to hold the
+    // thesis's acceptable servo error, 0.002 in (§A: "the proportional gains had to be set
+    // quite high in order to overcome the erratic levels of coulomb friction"), against the
+    // plant's stiction estimate: X 12 lb at 18.9 lb/V needs >= 318 V/in, 400 gives ~30 Hz;
+    // Z 9 lb at 6 lb/V needs >= 750 V/in, 900 gives ~40 Hz; both with damping ~0.8. Y, Spin and
+    // Pan, idle in the assembly plane, keep ~9 Hz starting values. Tilt keeps the thesis's 0.5
+    // in-lb/count at an assumed 108 in-lb/V at the table: 48 V/rad. All six drives on the DT1406,
+    // which the thesis says sends the amplifier signals.
     return ServoConfig{
         .axes = {{
             {"X",
              "in",
              kMotorCountsPerRev / 1.0f,
-             {40.0f, 1.2f},
+             {400.0f, 3.4f},
              {DacDevice::kDt1406, 0},
              0,
              0,
@@ -65,12 +75,12 @@ ServoConfig default_servo_config() {
             {"Z",
              "in",
              kMotorCountsPerRev / (kPi * 1.0f),
-             {40.0f, 1.0f},
+             {900.0f, 5.7f},
              {DacDevice::kDt1406, 2},
              2,
              2,
              linear_limits(16.0f),
-             kFrozen},
+             kFrozenZ},
             {"Spin",
              "rad",
              kCountsPerRadPerRatio * 1.0f,
@@ -101,7 +111,7 @@ ServoConfig default_servo_config() {
         }},
         .tick_period_us = 1000,
         .heartbeat_timeout_us = 50'000,
-        .estimator_bandwidth_hz = 100.0f,
+        .estimator_bandwidth_hz = 200.0f,
     };
 }
 

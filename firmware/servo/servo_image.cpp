@@ -1,5 +1,8 @@
 #include "firmware/servo/servo_image.hpp"
 
+#include <cinttypes>
+#include <cstdio>
+
 #include <math.h>
 
 #include "firmware/common/cell_channels.hpp"
@@ -156,6 +159,7 @@ void ServoImage::on_tick() {
     if (reset_requested_) {
         reset_requested_ = false;
         controller_.reset_trip();
+        ++trip_resets_;
         trip_reported_ = false;
         extra_faults_ = 0;
     }
@@ -240,7 +244,10 @@ void ServoImage::apply(const msg::SetPoint& set_point) {
     move_id_ = set_point.move_id;
     commanded_z_ = target[kZ];
     arrived_ticks_ = 0;
-    resting_ticks_ = 0;
+    at_target_ticks_ = 0;
+    for (StillDetector& still : still_) {
+        still.restart(0.0f);
+    }
 }
 
 void ServoImage::track_move(const ServoStatus& status) {
@@ -248,31 +255,47 @@ void ServoImage::track_move(const ServoStatus& status) {
         return;
     }
     const MoveDoneConfig& limits = config_.move_done;
-    bool resting = true;
     bool arrived = true;
-    for (const unsigned axis : {kX, kZ, kTilt}) {
-        const AxisStatus& a = status.axes[axis];
-        const bool rotary = axis == kTilt;
-        resting = resting && a.set_point == a.target &&
-                  near(a.velocity, rotary ? limits.rest_rad_per_s : limits.rest_in_per_s);
-        arrived = arrived &&
+    bool at_targets = true;
+    std::uint32_t still_ticks = limits.stalled_ticks;
+    constexpr unsigned kPoseAxes[] = {kX, kZ, kTilt};
+    for (unsigned i = 0; i < 3; ++i) {
+        const AxisStatus& a = status.axes[kPoseAxes[i]];
+        const bool rotary = kPoseAxes[i] == kTilt;
+        const bool at_target = a.set_point == a.target;
+        at_targets = at_targets && at_target;
+        arrived = arrived && at_target &&
+                  near(a.velocity, rotary ? limits.rest_rad_per_s : limits.rest_in_per_s) &&
                   near(a.target - a.position, rotary ? limits.position_rad : limits.position_in);
+        if (at_target) {
+            const float band =
+                limits.still_band_counts / config_.servo.axes[kPoseAxes[i]].counts_per_unit;
+            const std::uint32_t t = still_[i].update(a.position, band);
+            still_ticks = t < still_ticks ? t : still_ticks;
+        } else {
+            still_[i].restart(a.position);
+            still_ticks = 0;
+        }
     }
-    arrived = arrived && resting;
     arrived_ticks_ = arrived ? arrived_ticks_ + 1 : 0;
-    resting_ticks_ = resting ? resting_ticks_ + 1 : 0;
-    if (arrived_ticks_ < limits.ticks && resting_ticks_ < limits.stalled_ticks) {
+    at_target_ticks_ = at_targets ? at_target_ticks_ + 1 : 0;
+    const bool in_position = arrived_ticks_ >= limits.ticks;
+    const bool timed_out = at_target_ticks_ >= limits.timeout_ticks;
+    if (!in_position && still_ticks < limits.stalled_ticks && !timed_out) {
         return;
     }
     move_pending_ = false;
     ++counters_.moves_done;
-    const msg::MoveDone done{move_id_,
-                             commanded_z_,
-                             status.axes[kX].position,
-                             status.axes[kZ].position,
-                             status.axes[kTilt].position,
-                             status.tick,
-                             arrived_ticks_ >= limits.ticks ? msg::kMoveInPosition : 0u};
+    const bool only_timed_out = timed_out && !in_position && still_ticks < limits.stalled_ticks;
+    counters_.moves_timed_out += only_timed_out ? 1 : 0;
+    const msg::MoveDone done{
+        move_id_,
+        commanded_z_,
+        status.axes[kX].position,
+        status.axes[kZ].position,
+        status.axes[kTilt].position,
+        status.tick,
+        (in_position ? msg::kMoveInPosition : 0u) | (only_timed_out ? msg::kMoveTimedOut : 0u)};
     // The learner takes the measured pose from the ServoStatus of this move id: publish
     // it before the Settled that the move-done starts can reach the learner.
     publish(status);
@@ -325,6 +348,7 @@ void ServoImage::publish(const ServoStatus& status) {
     }
     out.amplifiers_enabled = status.amplifiers == AmplifierState::kOn ? (1u << kAxisCount) - 1 : 0;
     out.faults = fault_bits(status.trip.cause) | extra_faults_;
+    out.trip_resets = trip_resets_;
     count(status_topic_.publish(out));
 
     std::uint32_t flags = status.state == ServoState::kRunning ? msg::kHeartbeatRunning : 0;
@@ -371,6 +395,17 @@ void ServoImage::print_status() {
     }
     const FormatResult text = format_status(snapshot, text_, sizeof text_);
     console_.write(text_, text.length);
+    const int n = std::snprintf(text_, sizeof text_,
+                                "moves: %" PRIu32 " done, %" PRIu32
+                                " timed out still moving; set points %" PRIu32 " accepted, %" PRIu32
+                                " rejected\n",
+                                counters_.moves_done, counters_.moves_timed_out,
+                                counters_.set_points, counters_.set_points_rejected);
+    if (n > 0) {
+        console_.write(text_, static_cast<std::size_t>(n) < sizeof text_
+                                  ? static_cast<std::size_t>(n)
+                                  : sizeof text_ - 1);
+    }
 }
 
 }  // namespace mitpar::firmware::servo

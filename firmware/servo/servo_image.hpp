@@ -32,6 +32,7 @@
 #include "firmware/common/links.hpp"
 #include "firmware/servo/axis_config.hpp"
 #include "firmware/servo/servo_controller.hpp"
+#include "firmware/servo/still_detector.hpp"
 #include "hal/encoder.hpp"
 #include "hal/messaging/channel.hpp"
 #include "hal/messaging/messages.hpp"
@@ -51,8 +52,14 @@ struct MoveDoneConfig {
     float rest_in_per_s = 0.02f;   // |velocity| on X and Z
     float rest_rad_per_s = 0.02f;  // on Tilt
     std::uint32_t ticks = 5;       // consecutive ticks both hold
-    // At rest this long short of the tolerance (stiction, contact) is done too.
+    // Still this long short of the tolerance (stiction, contact) is done too: every axis's
+    // position inside a band of a few counts, which a count of dither does not leave.
     std::uint32_t stalled_ticks = 50;
+    // Wide enough for a count of dither either way, no wider: X 0.00075 in, Z 0.0024 in,
+    // Tilt 0.0003 rad with the default encoders.
+    float still_band_counts = 3.0f;
+    // Neither after this long at the set point: done anyway, flagged kMoveTimedOut.
+    std::uint32_t timeout_ticks = 2000;
 };
 
 struct ServoImageConfig {
@@ -85,7 +92,8 @@ struct ServoImageCounters {
     std::uint32_t set_points = 0;           // accepted
     std::uint32_t set_points_rejected = 0;  // refused by the controller or undecodable
     std::uint32_t moves_done = 0;
-    std::uint32_t overloads = 0;  // Abort messages from force_io
+    std::uint32_t moves_timed_out = 0;  // of moves_done
+    std::uint32_t overloads = 0;        // Abort messages from force_io
     std::uint32_t aborts_sent = 0;
     std::uint32_t bad_messages = 0;  // wrong type or failing decode
     std::uint32_t send_failures = 0;
@@ -143,7 +151,9 @@ class ServoImage {
     std::uint32_t move_id_ = 0;
     float commanded_z_ = 0.0f;
     std::uint32_t arrived_ticks_ = 0;
-    std::uint32_t resting_ticks_ = 0;
+    StillDetector still_[3];  // X, Z, Tilt
+    std::uint32_t at_target_ticks_ = 0;
+    std::uint32_t trip_resets_ = 0;
     bool trip_reported_ = false;
     bool reset_requested_ = false;  // console -> tick
     std::uint32_t extra_faults_ = 0;

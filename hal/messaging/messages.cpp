@@ -113,6 +113,7 @@ void fields(Io& io, M& m) requires std::is_same_v<std::remove_const_t<M>, ServoS
     }
     io.u32(m.amplifiers_enabled);
     io.u32(m.faults);
+    io.u32(m.trip_resets);
 }
 
 template <typename Io, typename M>
@@ -177,7 +178,7 @@ template <typename Io, typename M>
 void fields(Io& io, M& m) requires std::is_same_v<std::remove_const_t<M>, AssemblyRecord> {
     io.u32(m.number);
     io.enumeration(m.outcome, 1, static_cast<std::uint32_t>(AssemblyOutcome::kStarted));
-    io.enumeration(m.reason, 0, static_cast<std::uint32_t>(AssemblyReason::kOffsetResetFailed));
+    io.enumeration(m.reason, 0, static_cast<std::uint32_t>(AssemblyReason::kNoAnswer));
     io.u32(m.necessary_x_moves);
     io.u32(m.total_x_moves);
     io.u32(m.new_states);

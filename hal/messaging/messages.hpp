@@ -61,13 +61,16 @@ inline constexpr std::uint32_t kFaultSetPointRejected = 1u << 4;
 
 struct ServoStatus {
     static constexpr MessageType kType = MessageType::kServoStatus;
-    static constexpr std::uint16_t kWords = 16;
+    static constexpr std::uint16_t kWords = 17;
     std::uint32_t tick = 0;
     std::uint32_t move_id = 0;  // last set point accepted
     float position[kAxisCount] = {};
     float following_error[kAxisCount] = {};
     std::uint32_t amplifiers_enabled = 0;  // bit i: Axis i
     std::uint32_t faults = 0;
+    // Trips cleared by `reset` since start: a reader that missed the tripped statuses in
+    // between (a latest-value topic keeps only the newest) still sees that a reset came.
+    std::uint32_t trip_resets = 0;
     bool operator==(const ServoStatus&) const = default;
 };
 
@@ -93,10 +96,13 @@ struct Settled {
 };
 
 // A move reached its set point: in position and nearly at rest for a few servo ticks
-// (kMoveInPosition), or at rest short of it for longer (friction, contact: the bit clear).
+// (kMoveInPosition), or at rest short of it for longer (friction, contact: the bit clear),
+// or still moving long after its set point arrived (kMoveTimedOut: a hunting axis; the
+// servo stops waiting rather than hold the cell up).
 // commanded_z_in is the set point's grip Z (force_io forms the move's dZ from it);
 // the grip values are what the encoders measured at that moment.
 inline constexpr std::uint32_t kMoveInPosition = 1u << 0;
+inline constexpr std::uint32_t kMoveTimedOut = 1u << 1;
 
 struct MoveDone {
     static constexpr MessageType kType = MessageType::kMoveDone;
@@ -200,6 +206,7 @@ enum class AssemblyReason : std::uint32_t {
     kInvalidMeasurement = 8,  // a non-finite settled measurement
     kInvalidConfig = 9,       // the learner configuration failed validation
     kOffsetResetFailed = 10,  // force_io could not zero the sensor before the assembly
+    kNoAnswer = 11,           // no Settled (servo or force_io) within the answer timeout
 };
 
 struct AssemblyRecord {

@@ -127,24 +127,54 @@ bool await_idle(Cell& cell, engine::SimTime limit, Stop& stop) {
     return true;
 }
 
+// The operator's look at the cage: an overload tripped the servo and the learner waits to
+// withdraw. They acknowledge force_io's latched abort and reset the servo, as at the cage
+// once the peg is seen to be free (the amplifiers were off: the contact backdrove the axes).
+void attend_to_overload(Cell& cell) {
+    if (cell.command(BoardId::kLearner, "status").find("awaiting the servo") != std::string::npos) {
+        cell.command(BoardId::kForceIo, "ack");  // re-arms its overload abort
+        cell.command(BoardId::kServo, "reset");
+    }
+}
+
+// How often the operator looks while an assembly runs (a withdraw can overload too, and
+// ends no assembly to be told about).
+constexpr engine::SimTime kOperatorRound = 2 * engine::kSecond;
+
 bool run_phase(Cell& cell, Forwarder& forwarder, std::uint32_t count, engine::SimTime limit,
                Stop& stop) {
     const std::uint32_t target = forwarder.results() + count;
     type(cell, "start " + std::to_string(count));
     while (forwarder.results() < target) {
         const std::uint32_t seen = forwarder.results();
-        const engine::RunResult result =
-            cell.run_until(cell.now() + limit, [&] { return forwarder.results() != seen; });
+        const engine::SimTime deadline = cell.now() + limit;
+        engine::RunResult result;
+        for (;;) {
+            result = cell.run_until(std::min(deadline, cell.now() + kOperatorRound),
+                                    [&] { return forwarder.results() != seen; });
+            if (result.reason != engine::StopReason::kTimeLimit || cell.now() >= deadline) {
+                break;
+            }
+            attend_to_overload(cell);
+        }
         if (result.reason == engine::StopReason::kTimeLimit) {
             stop.message = "assembly " + std::to_string(forwarder.results() + 1) +
                            " did not finish within " + std::to_string(limit / engine::kSecond) +
-                           " s of simulated time";
+                           " s of simulated time (learner " +
+                           status_lines(cell, BoardId::kLearner, "series") + "; " +
+                           status_lines(cell, BoardId::kLearner, "branch") + "; servo " +
+                           status_lines(cell, BoardId::kServo, "move") + "; force_io " +
+                           status_lines(cell, BoardId::kForceIo, "settle") + ")";
             return false;
         }
         if (result.reason != engine::StopReason::kCondition) {
             stop.cell_stopped = true;
             stop.message = result.message;
             return false;
+        }
+        if (forwarder.last().outcome == msg::AssemblyOutcome::kAborted &&
+            forwarder.last().reason == msg::AssemblyReason::kForceOverload) {
+            attend_to_overload(cell);
         }
         // A fault abort ends the learner's series: the cell needs the operator.
         if (forwarder.last().outcome == msg::AssemblyOutcome::kAborted &&

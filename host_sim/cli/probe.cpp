@@ -33,7 +33,10 @@ ProbeSample one_approach(const plant::PlantConfig& config, const ProbeOptions& o
                          int repeat, std::uint64_t seed, const ProbeTrace& trace) {
     Plant p(config, seed);
     plant::Rng rng(plant::derive_seed(seed, 7));
-    p.set_hole_error(plant::deg_to_rad(deg), 0.0);
+    // §4.1 measures contact with the hole's wall: the mouth is put under the peg, wherever
+    // the tilt swung it.
+    const double tilt = plant::deg_to_rad(deg);
+    p.set_hole_error(tilt, -p.mouth_shift(tilt));
     double z = rng.uniform(-o.z_error, o.z_error);
     // Tare with the peg clear of the hole, as before each assembly (§3.1.3).
     plant::Jr3Reader jr3(config.sensor);

@@ -85,6 +85,8 @@ std::vector<Key> schema() {
     num("initial_errors.x_fraction", 0.0, 1.0, "of half the clearance",
         [](PlantConfig& c) -> double& { return c.initial_errors.x_fraction; });
     num("start_height", 0.0, 20.0, "in", [](PlantConfig& c) -> double& { return c.start_height; });
+    num("tilt_axis_depth", 0.0, 50.0, "in under the mouth",
+        [](PlantConfig& c) -> double& { return c.tilt_axis_depth; });
     for (int a = 0; a < kAxisCount; ++a) {
         const std::string p = "axes." + lower(mitpar_axes()[a].name) + ".";
         num(p + "inertia", 1e-6, 10.0, "lb·in·s² at the motor",

@@ -20,12 +20,15 @@ void Plant::set_hole_error(double theta, double x) {
 
 Pose2 Plant::gripper_from_axes() const {
     // World: X, Z from the axes with the tip start_height above the mouth at zero. The hole
-    // frame is the world turned by the table's tilt about the mouth centre (at hole_x_).
+    // frame is the world turned by the table's tilt about the tilt axis, tilt_axis_depth
+    // under the mouth centre (at hole_x_).
     const double beta = axes_[static_cast<int>(AxisId::kTilt)].position() + hole_theta_;
-    const Vec2 world{axes_[static_cast<int>(AxisId::kX)].position() - hole_x_,
-                     axes_[static_cast<int>(AxisId::kZ)].position() + config_.start_height};
-    const Vec2 h = Rot2::of(beta).inverse(world);
-    return {h.x, h.z, -beta};
+    const double depth = config_.tilt_axis_depth;
+    const Vec2 from_axis{
+        axes_[static_cast<int>(AxisId::kX)].position() - hole_x_,
+        axes_[static_cast<int>(AxisId::kZ)].position() + config_.start_height + depth};
+    const Vec2 h = Rot2::of(beta).inverse(from_axis);
+    return {h.x, h.z - depth, -beta};
 }
 
 PlantStepStats Plant::step(double dt) {
@@ -36,7 +39,7 @@ PlantStepStats Plant::step(double dt) {
     // Reactions for the next step: the peg pushes the gripper with the contact force; the
     // hole takes the opposite force, a moment about the tilt axis.
     const double beta = axes_[static_cast<int>(AxisId::kTilt)].position() + hole_theta_;
-    const Wrench2 w = peg_.contact_wrench({0.0, 0.0});
+    const Wrench2 w = peg_.contact_wrench({0.0, -config_.tilt_axis_depth});
     const Vec2 fw = Rot2::of(beta).apply({w.fx, w.fz});
     loads_[static_cast<int>(AxisId::kX)] = fw.x;
     loads_[static_cast<int>(AxisId::kZ)] = fw.z;

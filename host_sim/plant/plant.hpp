@@ -5,8 +5,8 @@
 // deterministic from one seed.
 //
 // Planar model (App. C): contact lives in the X-Z plane. X and Z move the gripper; Tilt turns
-// the table carrying the hole about the centre of its mouth (the tilt axis location is not in
-// the thesis); Y, Spin and Pan are driven and encoded but move nothing in that plane.
+// the table carrying the hole about an axis tilt_axis_depth under the centre of its mouth
+// (plant_config.hpp); Y, Spin and Pan are driven and encoded but move nothing in that plane.
 // Contact loads act back on X, Z and Tilt.
 
 #include <array>
@@ -40,6 +40,11 @@ class Plant {
         set_hole_error(theta, x);
     }
     bool hole_present() const { return hole_present_; }
+    // World X of the mouth centre past the hole's X offset, with the table at `tilt` in all
+    // (its Tilt axis plus the hole's error): the mouth swings round the tilt axis.
+    double mouth_shift(double tilt) const {
+        return Rot2::of(tilt).apply({0.0, config_.tilt_axis_depth}).x;
+    }
 
     // Closed-loop use: DAC volts in, one step, encoder counts out.
     void set_dac_volts(AxisId axis, double volts) { volts_[static_cast<int>(axis)] = volts; }

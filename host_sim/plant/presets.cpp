@@ -11,8 +11,13 @@ PlantConfig coke_can() {
     PlantConfig c;
     c.name = "coke_can";
     c.model.peg = {2.60, 4.83};  // a 12 oz can
-    // Depth: not in the thesis; deep enough for two-point contact above 1.5° (§4.1 tilts).
-    c.model.hole = {2.70, 4.0, 0.0, 0.0};
+    // Depth: not in the thesis; deep enough for two-point contact above 1.5° (§4.1 tilts),
+    // and the 4 in that puts the bottom on the tilt axis (plant_config.hpp). The can's
+    // bottom tapers from the 2.60 in body to a ~2.06 in standing ring over ~0.35 in: the
+    // lead-in that lets it find a mouth the tilt has swung up to 0.35 in aside. The 2-D
+    // model chamfers the hole, not the peg, so the taper is the mouth's chamfer here.
+    c.model.hole = {2.70, 4.0, 0.27, 0.35};
+    c.tilt_axis_depth = 4.0;
     // Can on aluminium; the thesis gives no coefficient. Friction ~10% of force (§3.1.3).
     c.model.friction = {0.25, 0.20, false, 0.10};
     c.model.compliance = {600.0, 2000.0, 300.0 * 180.0 / kPi, 3.45};
@@ -26,8 +31,13 @@ PlantConfig coke_can() {
 PlantConfig steel_peg() {
     PlantConfig c = coke_can();
     c.name = "steel_peg";
-    c.model.peg = {1.000, 4.0};
-    c.model.hole = {1.005, 2.0, 0.0, 0.0};         // clearance ratio 0.005
+    c.model.peg = {1.000, 3.0};  // §4.4: "a 3.0 inch long ... steel peg"
+    // "a 2.0 inch long, 1.005 inch in diameter aluminum hole", its bottom on the tilt axis
+    // as for the can. The lead-in (a 0.15 in chamfer) is not in the thesis: §4.4 says the
+    // algorithm "would typically correct for nearly all of the error before failing", so
+    // the peg found the mouth despite the up to 0.17 in the tilt swings it aside.
+    c.model.hole = {1.005, 2.0, 0.15, 0.15};  // clearance ratio 0.005
+    c.tilt_axis_depth = 2.0;
     c.model.friction = {0.35, 0.30, false, 0.10};  // steel on aluminium, dry
     c.model.stiffness = {1.0e5, 1.0e5};
     c.model.compliance.centre = 3.0;

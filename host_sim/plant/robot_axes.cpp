@@ -40,7 +40,11 @@ std::array<AxisParams, kAxisCount> mitpar_axes() {
             4000.0};
     a[3] = {"Spin", 0.010, 0.01, 1.0, 1.5, 6.0, 1.0, 10.0, 10.0, 1.0, 4000.0};
     a[4] = {"Pan", 0.003 + 0.5 / 100.0, 0.005, 1.0, 1.5, 7.2, 1.0, 10.0, 10.0, 1.0 / 10.0, 4000.0};
-    a[5] = {"Tilt", 0.003 + 0.3 / 225.0, 0.005, 1.0, 1.5, 7.2, 1.0, 10.0, 10.0, 1.0 / 15.0, 4000.0};
+    // Tilt: "the robot could make much finer moves in Θ than in X" (§2.4.2), i.e. well under
+    // the 0.001 rad step: 0.1 in·lb of stiction at the motor is 1.5 in·lb at the table,
+    // 0.0003 rad of dead band under the thesis's 0.5 in·lb/count.
+    a[5] = {"Tilt", 0.003 + 0.3 / 225.0, 0.005, 0.07, 0.1, 7.2, 1.0, 10.0,
+            10.0,   1.0 / 15.0,          4000.0};
     return a;
 }
 

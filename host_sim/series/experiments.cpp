@@ -31,6 +31,15 @@ void fit_z_to_cell(Experiment& e) {
     z.max = mouth;
 }
 
+// App. D moves X by 4 in per rad of every Θ step, so that the peg follows the mouth as the
+// table turns about its axis 4 in below it: the coupling is the plant's tilt axis depth, and
+// a bold move's Θ per inch of stored X minus its inverse (config.hpp).
+void fit_coupling_to_table(Experiment& e) {
+    const double depth = plant::preset(e.plant_preset).tilt_axis_depth;
+    e.learner.x_theta_coupling = depth;
+    e.learner.bold_theta_per_x = depth > 0.0 ? -1.0 / depth : 0.0;
+}
+
 std::vector<Experiment> make_table() {
     std::vector<Experiment> t;
     {
@@ -138,10 +147,7 @@ std::vector<Experiment> make_table() {
     }
     for (Experiment& e : t) {
         fit_z_to_cell(e);
-        // App. D couples 4 in of X to each rad of Θ so that a turn of the thesis robot's
-        // table keeps the peg on the mouth. The plant's Tilt already turns the table about
-        // the mouth (plant.hpp): the extra X pushed the tip 0.004 in across per 0.001 rad.
-        e.learner.x_theta_coupling = 0.0;
+        fit_coupling_to_table(e);
     }
     return t;
 }

@@ -62,10 +62,10 @@ TEST(Decisions, NewStateRollsTheDice) {
 }
 
 TEST(Decisions, BoldCorrectionIsTheWholeMean) {
-    LearnerConfig c;  // 0.010 in, 0.001 rad, 0.25 rad of Θ per inch of X
+    LearnerConfig c;  // 0.010 in, 0.001 rad, -0.25 rad of Θ per inch of X
     BoldCorrection b = bold_correction(-9.25, c);
     EXPECT_EQ(b.x_increments, -9);
-    EXPECT_EQ(b.theta_increments, -23);  // -0.09 in * 0.25 = -0.0225 rad
+    EXPECT_EQ(b.theta_increments, 23);  // -0.09 in * -0.25 = +0.0225 rad
     c.bold_theta_per_x = 0.0;
     b = bold_correction(17.6, c);
     EXPECT_EQ(b.x_increments, 18);

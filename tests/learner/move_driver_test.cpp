@@ -14,8 +14,10 @@ constexpr double kIncZ = 0.1;
 constexpr double kIncX = 0.01;
 constexpr double kIncT = 0.001;
 
+// The text's reading of a rejected step (undone); Appendix D's has its own tests below.
 LearnerConfig test_config() {
     LearnerConfig c;
+    c.keep_rejected_steps = false;
     c.increment_z = kIncZ;
     c.increment_x = kIncX;
     c.increment_theta = kIncT;
@@ -116,6 +118,71 @@ TEST_F(MoveDriverTest, SearchTreeOrderAndUndo) {
     const StepResult after = d.step(at(r.command, 9.0));
     expect_pose(after.command, 0, 0, 0.9);
     EXPECT_EQ(after.events, 0);
+}
+
+// Appendix D (the default): a rejected step stays made; Θ starts where it left the peg and a
+// Θ reversal turns round where it is; only the change of X direction undoes (arm 7).
+TEST_F(MoveDriverTest, AppendixDKeepsRejectedSteps) {
+    LearnerConfig c = test_config();
+    c.keep_rejected_steps = true;
+    MoveDriver d(c, table_, 1);
+    StepResult r = to_branch_point(d, 3.0);
+    const int x1 = d.current_branch_point().first_x_direction;
+    const int ta = d.current_branch_point().theta_direction_first_x;
+    const int tb = d.current_branch_point().theta_direction_second_x;
+    expect_pose(r.command, x1, 0, 0.9);
+    r = d.step(at(r.command, 2.5));  // fell: again
+    expect_pose(r.command, 2 * x1, 0, 0.9);
+
+    r = d.step(at(r.command, 2.7));  // rose: Θ from here (arm 3), the X step kept
+    EXPECT_EQ(r.branch, SearchBranch::kX1ThetaA);
+    expect_pose(r.command, 2 * x1, ta, 0.9);
+    r = d.step(at(r.command, 2.65));  // fell against the kept step's 2.7: again (arm 4)
+    EXPECT_EQ(r.branch, SearchBranch::kX1ThetaA);
+    expect_pose(r.command, 2 * x1, 2 * ta, 0.9);
+    r = d.step(at(r.command, 2.8));  // rose: turn round where it is (arm 5)
+    EXPECT_EQ(r.branch, SearchBranch::kX1ThetaB);
+    expect_pose(r.command, 2 * x1, ta, 0.9);
+    r = d.step(at(r.command, 2.9));  // rose again: undo all, the other X direction (arm 7)
+    EXPECT_EQ(r.branch, SearchBranch::kX2);
+    expect_pose(r.command, -x1, 0, 0.9);
+    r = d.step(at(r.command, 3.5));  // rose vs the origin's 3.0: Θ from here (arm 9)
+    EXPECT_EQ(r.branch, SearchBranch::kX2ThetaA);
+    expect_pose(r.command, -x1, tb, 0.9);
+    r = d.step(at(r.command, 3.6));  // rose: turn round (arm 11)
+    EXPECT_EQ(r.branch, SearchBranch::kX2ThetaB);
+    expect_pose(r.command, -x1, 0, 0.9);
+    r = d.step(at(r.command, 3.7));  // rose: the tree is searched, all undone
+    EXPECT_EQ(r.reason, Reason::kSearchExhausted);
+    expect_pose(r.command, 0, 0, 0.9);
+
+    const AssemblyMetrics& m = d.record().metrics;
+    EXPECT_EQ(m.total_x_moves, 6u);      // +1 +1, -3 to the second direction, +1 undo
+    EXPECT_EQ(m.total_theta_moves, 6u);  // +1 +1 -1, the -1 of arm 7's undo, +1 -1
+    EXPECT_EQ(d.record().points[0].net_x, 0);
+}
+
+TEST_F(MoveDriverTest, AppendixDRecordsTheKeptStepAsAMoveMade) {
+    // The X step that raised the forces is part of the branch point's correction: net X and
+    // the necessary and total X moves count it (Appendix D: move = first_x_direction ×
+    // x1_moves, x1_moves counting the rejected step).
+    LearnerConfig c = test_config();
+    c.keep_rejected_steps = true;
+    MoveDriver d(c, table_, 4);
+    StepResult r = to_branch_point(d, 3.0);
+    const int x1 = d.current_branch_point().first_x_direction;
+    const int ta = d.current_branch_point().theta_direction_first_x;
+    r = d.step(at(r.command, 3.2));  // X1 rose
+    expect_pose(r.command, x1, ta, 0.9);
+    r = d.step(at(r.command, 1.0));  // Θ brought it under the limit
+    EXPECT_TRUE(r.events & event::kBranchResolved);
+    expect_pose(r.command, x1, ta, 0.8);
+    const AssemblyRecord& rec = d.record();
+    ASSERT_EQ(rec.count, 1u);
+    EXPECT_EQ(rec.points[0].net_x, x1);
+    EXPECT_EQ(rec.points[0].net_theta, ta);
+    EXPECT_EQ(rec.metrics.total_x_moves, 1u);
+    EXPECT_EQ(rec.metrics.necessary_x_moves, 1u);
 }
 
 TEST_F(MoveDriverTest, EachBranchPointStartsFromZeroMoves) {
@@ -302,9 +369,10 @@ TEST_F(MoveDriverTest, BoldMoveMakesTheWholeCorrection) {
     StepResult r = to_branch_point(d, 3.0);
     EXPECT_TRUE(r.events & event::kBoldMove);
     EXPECT_EQ(r.branch, SearchBranch::kBold);
-    // 18 X increments and 0.18 in x 0.25 rad/in = 45 Θ increments, all at once.
-    EXPECT_NEAR(r.command.x, 0.18, 1e-12);
-    EXPECT_NEAR(r.command.theta, 0.045, 1e-12);
+    // 18 X increments and 0.18 in x -0.25 rad/in = -45 Θ increments, all at once, the Θ
+    // carrying its coupled X (4 in/rad) as a search's Θ steps do: X 0.18 - 0.18 = 0.
+    EXPECT_NEAR(r.command.x, 0.18 - 4.0 * 0.045, 1e-12);
+    EXPECT_NEAR(r.command.theta, -0.045, 1e-12);
     r = d.step(at(r.command, 1.0));
     EXPECT_TRUE(r.events & event::kBranchResolved);
     r = d.step(at(r.command, 1.0));  // on along the NAP
@@ -319,7 +387,7 @@ TEST_F(MoveDriverTest, BoldMoveMakesTheWholeCorrection) {
     EXPECT_EQ(m.total_x_moves, 18u);
     EXPECT_EQ(m.new_states, 0u);
     EXPECT_EQ(d.record().points[0].net_x, 18);
-    EXPECT_EQ(d.record().points[0].net_theta, 45);
+    EXPECT_EQ(d.record().points[0].net_theta, -45);
     EXPECT_TRUE(d.record().points[0].bold);
 }
 

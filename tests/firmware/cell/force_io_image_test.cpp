@@ -96,6 +96,22 @@ TEST(ForceIoImage, Jr3DisconnectAbortsOnBothRings) {
     EXPECT_EQ(to_learner[0].component, msg::Component::kLink);
 }
 
+TEST(ForceIoImage, SaturatedChannelAbortsAsAnOverload) {
+    // Full scale or more on a channel: the learner and servo treat it as the overload it is
+    // (the series goes on after the servo's reset), not as a sensor fault ending it.
+    ForceIoCell cell;
+    cell.scheduler.run_until(100 * kMillisecond);
+    EXPECT_TRUE(of_type<msg::Abort>(drain(cell.learner_events)).empty());
+    cell.scheduler.faults().saturate_jr3(cell.scheduler.now() + 1, 4);  // raw channel 4: My
+    cell.scheduler.run_until(300 * kMillisecond);
+    const auto to_learner = of_type<msg::Abort>(drain(cell.learner_events));
+    const auto to_servo = of_type<msg::Abort>(drain(cell.servo_aborts));
+    ASSERT_EQ(to_learner.size(), 1u);
+    ASSERT_EQ(to_servo.size(), 1u);
+    EXPECT_EQ(to_learner[0].reason, msg::AbortReason::kForceOverload);
+    EXPECT_EQ(to_learner[0].component, msg::Component::kMy);
+}
+
 TEST(ForceIoImage, ConsoleAnswersStatus) {
     ForceIoCell cell;
     cell.scheduler.run_until(20 * kMillisecond);

@@ -22,7 +22,8 @@ constexpr SimTime kTick = kMillisecond;  // the servo's 1 kHz
 constexpr SimTime kHeartbeatTimeout = 50 * kMillisecond;
 
 struct ServoCell : CellRig {
-    ServoCell() : image(cage.servo()), runner(engine::make_runner("servo", image, cage.servo())) {
+    explicit ServoCell(const servo::ServoImageConfig& config = {})
+        : image(cage.servo(), config), runner(engine::make_runner("servo", image, cage.servo())) {
         format_as(BoardId::kLearner, kLearnerDpram);
         format_as(BoardId::kForceIo, kForceIoDpram);
         scheduler.attach(BoardId::kServo, runner);
@@ -96,10 +97,10 @@ TEST(ServoImage, SetPointMovesThePlantAndReportsTheMoveDone) {
     cell.run_with_heartbeat(20 * kMillisecond);
     ASSERT_EQ(push(cell.set_points, cell.grip_move(7, 0.1f, -0.05f, 0.0f)), hal::Status::kOk);
     cell.run_with_heartbeat(400 * kMillisecond);
-    // The PD has no integral action: the plant's stiction stops X about 0.01 in and Z
-    // about 0.025 in short (see the report); the move still ends, at rest.
-    EXPECT_NEAR(cell.cage.plant().axis(plant::AxisId::kX).position(), 0.1, 0.02);
-    EXPECT_NEAR(cell.cage.plant().axis(plant::AxisId::kZ).position(), -0.05, 0.03);
+    // The thesis's acceptable servo error, 0.002 in, against the plant's stiction: the PD has
+    // no integral action, so only its stiffness holds it (axis_config.cpp).
+    EXPECT_NEAR(cell.cage.plant().axis(plant::AxisId::kX).position(), 0.1, 0.002);
+    EXPECT_NEAR(cell.cage.plant().axis(plant::AxisId::kZ).position(), -0.05, 0.002);
     EXPECT_EQ(cell.image.counters().set_points, 1u);
 
     const auto to_force_io = of_type<msg::MoveDone>(drain(cell.move_events));
@@ -117,13 +118,58 @@ TEST(ServoImage, SetPointMovesThePlantAndReportsTheMoveDone) {
     msg::ServoStatus status;
     ASSERT_TRUE(read_topic(cell, cell.dpram(BoardId::kLearner), kServoStatus, status));
     EXPECT_EQ(status.move_id, 7u);
-    EXPECT_FLOAT_EQ(status.position[0], to_learner[0].grip_x_in);
+    // A later status: the axis may have crept within the 3-count band that ended the move.
+    EXPECT_NEAR(status.position[0], to_learner[0].grip_x_in, 0.001);
     EXPECT_EQ(status.amplifiers_enabled, 0x3Fu);
     EXPECT_EQ(status.faults, 0u);
     msg::Heartbeat servo_beat;
     ASSERT_TRUE(read_topic(cell, cell.dpram(BoardId::kLearner), kServoHeartbeat, servo_beat));
     EXPECT_EQ(servo_beat.board, BoardId::kServo);
     EXPECT_GT(servo_beat.counter, 30u);
+}
+
+TEST(ServoImage, CorrectiveStepsArriveWithinTheServoErrorSpec) {
+    // One corrective move of each kind the learner makes (0.010 in of X, 0.001 rad of Θ,
+    // 0.025 in of Z): each ends within 0.002 in or rad of its target and is reported done.
+    ServoCell cell;
+    cell.run_with_heartbeat(20 * kMillisecond);
+    const float steps[][3] = {
+        {0.010f, 0.0f, 0.0f}, {0.010f, 0.0f, 0.001f}, {0.010f, -0.025f, 0.001f}};
+    std::uint32_t id = 20;
+    for (const auto& s : steps) {
+        ASSERT_EQ(push(cell.set_points, cell.grip_move(++id, s[0], s[1], s[2])), hal::Status::kOk);
+        cell.run_with_heartbeat(cell.scheduler.now() + 300 * kMillisecond);
+        plant::Plant& p = cell.cage.plant();
+        EXPECT_NEAR(p.axis(plant::AxisId::kX).position(), s[0], 0.002) << "move " << id;
+        EXPECT_NEAR(p.axis(plant::AxisId::kZ).position(), s[1], 0.002) << "move " << id;
+        EXPECT_NEAR(p.axis(plant::AxisId::kTilt).position(), s[2], 0.0005) << "move " << id;
+        const auto done = of_type<msg::MoveDone>(drain(cell.learner_events));
+        ASSERT_EQ(done.size(), 1u) << "move " << id;
+        EXPECT_EQ(done[0].move_id, id);
+        EXPECT_EQ(done[0].flags & msg::kMoveTimedOut, 0u);
+    }
+    EXPECT_EQ(cell.image.counters().moves_timed_out, 0u);
+}
+
+TEST(ServoImage, AMoveThatNeverComesToRestIsDoneAtTheTimeoutAndFlagged) {
+    // Tolerances nothing can meet stand in for an axis hunting for ever: the servo still
+    // reports the move done, timeout_ticks after its set point arrived, so the cell goes on.
+    servo::ServoImageConfig config;
+    config.move_done.position_in = 0.0f;
+    config.move_done.position_rad = 0.0f;
+    config.move_done.still_band_counts = -1.0f;
+    config.move_done.timeout_ticks = 500;
+    ServoCell cell(config);
+    cell.run_with_heartbeat(20 * kMillisecond);
+    ASSERT_EQ(push(cell.set_points, cell.grip_move(9, 0.01f, 0.0f, 0.0f)), hal::Status::kOk);
+    cell.run_with_heartbeat(cell.scheduler.now() + 400 * kMillisecond);
+    EXPECT_TRUE(of_type<msg::MoveDone>(drain(cell.learner_events)).empty());
+    cell.run_with_heartbeat(cell.scheduler.now() + 300 * kMillisecond);
+    const auto done = of_type<msg::MoveDone>(drain(cell.learner_events));
+    ASSERT_EQ(done.size(), 1u);
+    EXPECT_EQ(done[0].move_id, 9u);
+    EXPECT_EQ(done[0].flags, msg::kMoveTimedOut);
+    EXPECT_EQ(cell.image.counters().moves_timed_out, 1u);
 }
 
 TEST(ServoImage, SetPointOutsideTravelIsRejectedAndFlagged) {

@@ -189,7 +189,10 @@ TEST(LearnerService, OffsetAnswerOutsideAResetIsStale) {
     EXPECT_EQ(rig.service.status().stale_messages, 1u);
 }
 
-TEST(LearnerService, OverloadAbortEndsTheAssemblyWithARetractAndTheSeriesGoesOn) {
+// An overload trips the servo (amplifiers off, latched): the withdraw waits until the servo
+// has been seen tripped and then running again (the operator's `reset`), and the series
+// goes on after it.
+TEST(LearnerService, OverloadAbortWithdrawsOnceTheServoIsResetAndTheSeriesGoesOn) {
     Rig rig;
     ServiceSettings settings;
     settings.retract_z = 1.5;
@@ -197,6 +200,7 @@ TEST(LearnerService, OverloadAbortEndsTheAssemblyWithARetractAndTheSeriesGoesOn)
     ASSERT_EQ(rig.service.start(3), hal::Status::kOk);
     rig.pump(6);
     const msg::SetPoint last = rig.out.set_points.back();
+    const std::size_t sent = rig.out.set_points.size();
     rig.out.pending.clear();  // force_io aborted instead of settling
 
     msg::Abort abort;
@@ -204,20 +208,36 @@ TEST(LearnerService, OverloadAbortEndsTheAssemblyWithARetractAndTheSeriesGoesOn)
     abort.component = msg::Component::kFz;
     abort.move_id = last.move_id;
     rig.service.on_abort(abort);
+    const auto results = rig.out.results();
+    ASSERT_EQ(results.size(), 1u);
+    EXPECT_EQ(results[0].outcome, msg::AssemblyOutcome::kAborted);
+    EXPECT_EQ(results[0].reason, msg::AssemblyReason::kForceOverload);
+    EXPECT_TRUE(rig.service.running());
+    EXPECT_EQ(rig.service.status().state, SeriesState::kAwaitingServo);
 
-    ASSERT_GE(rig.out.set_points.size(), 2u);
+    msg::ServoStatus up;
+    up.amplifiers_enabled = 0x3F;
+    rig.service.on_servo_status(up);  // from before the trip: not yet a reset servo
+    msg::ServoStatus down;
+    down.amplifiers_enabled = 0;  // tripped: amplifiers off
+    rig.service.on_servo_status(down);
+    rig.service.on_abort(abort);  // the overload seen again meanwhile: still waiting
+    EXPECT_EQ(rig.out.set_points.size(), sent);
+    EXPECT_EQ(rig.service.status().state, SeriesState::kAwaitingServo);
+    msg::ServoStatus reset = up;
+    reset.trip_resets = 1;
+    reset.amplifiers_enabled = 0;  // reset, but not yet enabled by the next heartbeat
+    rig.service.on_servo_status(reset);
+    EXPECT_EQ(rig.out.set_points.size(), sent);
+
+    reset.amplifiers_enabled = 0x3F;
+    rig.service.on_servo_status(reset);  // reset and enabled: withdraw now
+    ASSERT_EQ(rig.out.set_points.size(), sent + 1);
     const msg::SetPoint retract = rig.out.set_points.back();
     EXPECT_GT(retract.move_id, last.move_id);
     EXPECT_FLOAT_EQ(retract.grip_z_in, 1.5F);
     EXPECT_FLOAT_EQ(retract.grip_x_in, last.grip_x_in);
     EXPECT_FLOAT_EQ(retract.grip_theta_rad, last.grip_theta_rad);
-    const auto results = rig.out.results();
-    ASSERT_EQ(results.size(), 1u);
-    EXPECT_EQ(results[0].outcome, msg::AssemblyOutcome::kAborted);
-    EXPECT_EQ(results[0].reason, msg::AssemblyReason::kForceOverload);
-    // The next assembly waits for the withdraw to settle.
-    EXPECT_EQ(rig.out.records.back().outcome, msg::AssemblyOutcome::kAborted);
-    EXPECT_TRUE(rig.service.running());
     EXPECT_EQ(rig.service.status().state, SeriesState::kWithdrawing);
 
     rig.pump(1);  // the retract's Settled

@@ -112,9 +112,10 @@ TEST_F(ServoControllerTest, RateLimiterSlewsAStepInTheTarget) {
         previous = sp;
     }
     EXPECT_EQ(ticks_to_target, static_cast<unsigned>(std::ceil(0.5f / step - 1e-3f)));
-    // The drive follows the ramp: it never saturates on a 2 in/s slew.
+    // The drive follows the ramp: it never saturates on a 2 in/s slew (the stiff X loop's
+    // kick at the start of the ramp is its largest drive, about 5 V).
     for (const DacWrite& w : rig_.dt1401().log) {
-        EXPECT_LT(std::abs(FakeDac::volts(w.counts)), x.limits.dac_volts * 0.5f);
+        EXPECT_LT(std::abs(FakeDac::volts(w.counts)), x.limits.dac_volts * 0.75f);
     }
 }
 

@@ -129,10 +129,11 @@ TEST_F(ServoSafetyTest, FrozenEncoderTurnsTheAmplifiersOff) {
 }
 
 TEST_F(ServoSafetyTest, FollowingErrorTurnsTheAmplifiersOff) {
-    // An axis too weak for its rate limit (a twentieth of the nominal amplifier): it
-    // moves, so its encoder changes, but it falls ever further behind the set point.
+    // An axis too weak for its rate limit (a two-hundredth of the nominal amplifier: 4 in/s²
+    // at full drive): it moves, so its encoder changes, but it falls ever further behind.
     const AxisConfig& x = rig_.config().axes[kX];
-    rig_.set_plant(kX, AxisPlant(kPlantAccelPerVolt / 20.0f, kPlantViscousPerS, x.counts_per_unit));
+    rig_.set_plant(kX,
+                   AxisPlant(kPlantAccelPerVolt / 200.0f, kPlantViscousPerS, x.counts_per_unit));
     rig_.run(20);
     move_x(0.9f);
     // Independently of the controller: the known ramp minus what the encoder will read.

@@ -4,3 +4,8 @@ mitpar_add_gtest(cell_test
 mitpar_add_benchmark(cell_step_bench
   SOURCES cell_bench.cpp
   LIBS mitpar_cell)
+# The system test runs from the optimised build only (./mitpar test: ctest -L system).
+mitpar_add_gtest(cell_system_test
+  SOURCES cell_system_test.cpp
+  LIBS mitpar_cell
+  LABELS system)

@@ -28,13 +28,14 @@ TEST(Presets, ThesisNumbers) {
 
 TEST(Config, OverridesAPreset) {
     const PlantConfig c = load_config_string(
-        "preset = \"steel_peg\"\n[friction]\nmu_static = 0.4\n[compliance]\nktheta = 2\n"
-        "[axes.tilt]\ncoulomb = 1.2\n",
+        "preset = \"steel_peg\"\ntilt_axis_depth = 3.5\n[friction]\nmu_static = 0.4\n"
+        "[compliance]\nktheta = 2\n[axes.tilt]\ncoulomb = 0.09\n",
         "t.toml");
     EXPECT_DOUBLE_EQ(c.model.peg.width, 1.0);
+    EXPECT_DOUBLE_EQ(c.tilt_axis_depth, 3.5);
     EXPECT_DOUBLE_EQ(c.model.friction.mu_static, 0.4);
     EXPECT_NEAR(c.model.compliance.ktheta * deg_to_rad(1.0), 2.0, 1e-12);
-    EXPECT_DOUBLE_EQ(c.axes[5].coulomb, 1.2);
+    EXPECT_DOUBLE_EQ(c.axes[5].coulomb, 0.09);
 }
 
 std::string error_of(const std::string& text) {

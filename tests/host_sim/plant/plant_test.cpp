@@ -46,7 +46,7 @@ TEST(Plant, NoContactReadsZeroAfterTare) {
 
 TEST(Plant, ContactSeenAtTheSensorWithTheLeverArm) {
     Plant plant(preset("coke_can"), 11);
-    plant.set_hole_error(0.0315, 0.0);  // hole tilted 1.8°
+    plant.set_hole_error(0.0315, -plant.mouth_shift(0.0315));  // 1.8°, the mouth under the peg
     const PlantConfig& c = plant.config();
     // Lower along the NAP until one-point contact loads the peg.
     double z = 0.0;
@@ -66,6 +66,33 @@ TEST(Plant, ContactSeenAtTheSensorWithTheLeverArm) {
     // Tip contact 3.45 in below the sensor: My / Fx ~ -sensor_offset (Figure 4.1 ratio).
     EXPECT_NEAR(w[4] / w[0], -c.sensor_offset, 0.25 * c.sensor_offset);
     EXPECT_GT(std::fabs(w[0]), 0.5);
+}
+
+// The coke can's table turns about its hole's bottom, 4 in under the mouth: the mouth swings
+// aside by depth x sin(angle), the bottom stays under the peg, and the Tilt axis feels the
+// contact force through that lever.
+TEST(Plant, TableTurnsAboutTheTiltAxisUnderTheMouth) {
+    const PlantConfig c = preset("coke_can");
+    ASSERT_DOUBLE_EQ(c.tilt_axis_depth, c.model.hole.depth);
+    Plant plant(c, 5);
+    const double tilt = 0.05;
+    plant.set_hole_error(tilt, 0.0);
+    EXPECT_NEAR(plant.mouth_shift(tilt), c.tilt_axis_depth * std::sin(tilt), 1e-12);
+    // The gripper's tip in the hole frame: at the mouth's height it sits off the mouth centre
+    // by the swing (less a second-order cos term); at the bottom, on the axis, it is centred.
+    plant.axis(AxisId::kZ).set_position(-c.start_height);
+    const Pose2 at_mouth = plant.gripper_from_axes();
+    EXPECT_NEAR(at_mouth.x, -c.tilt_axis_depth * std::sin(tilt), 1e-3);
+    EXPECT_DOUBLE_EQ(at_mouth.theta, -tilt);
+    plant.axis(AxisId::kZ).set_position(-c.start_height - c.tilt_axis_depth);
+    const Pose2 at_axis = plant.gripper_from_axes();
+    EXPECT_NEAR(at_axis.x, 0.0, 1e-12);
+    EXPECT_NEAR(at_axis.z, -c.tilt_axis_depth, 1e-12);
+    // Centring the mouth under the peg (what the probe does) puts the tip over the mouth
+    // centre, up to the mouth's second-order drop, depth x (1 - cos): here 0.005 in.
+    plant.set_hole_error(tilt, -plant.mouth_shift(tilt));
+    plant.axis(AxisId::kZ).set_position(-c.start_height);
+    EXPECT_NEAR(plant.gripper_from_axes().x, 0.0, 5e-4);
 }
 
 TEST(Plant, DacDrivesAxesAndContactLoadsThem) {
