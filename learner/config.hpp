@@ -10,7 +10,11 @@ namespace mitpar::learner {
 // the state ranges, like the thesis' (§2.3), are starting points to be tuned so that the
 // measurements span them. Units: inches, radians, lb, in·lb.
 struct LearnerConfig {
-    double increment_z = 0.025;      // NAP step (§4.1 tests used 0.025 in)
+    // NAP step. §2.4.1: "the increments were chosen so that the forces in X and Θ would never
+    // be more than 1 lb or 1 inch-lb above the maximum allowed by the force limit"; §4.1's
+    // probe used 0.025 in, which on the coke can's lead-in (600 lb/in across the peg) jumps
+    // past the JR3's limits on about 5% of assemblies; 0.020 in does not (measured, seeds 1-4).
+    double increment_z = 0.020;
     double increment_x = 0.010;      // corrective X move (§2.4.2)
     double increment_theta = 0.001;  // corrective Θ move, rad (§2.4.2)
     double x_theta_coupling = 4.0;   // X moved per rad of Θ move: 4 x INCREMENT_IN_T per step

@@ -40,6 +40,8 @@ msg::AssemblyReason wire_reason(msg::AbortReason reason) {
             return msg::AssemblyReason::kLinkLost;
         case msg::AbortReason::kOperator:
             return msg::AssemblyReason::kOperator;
+        case msg::AbortReason::kMoveRejected:
+            return msg::AssemblyReason::kMoveRejected;
     }
     return msg::AssemblyReason::kOperator;
 }
@@ -135,6 +137,7 @@ std::uint32_t LearnerService::take_move_id() {
 
 void LearnerService::send_move(const lrn::GripCommand& command) {
     move_id_ = take_move_id();
+    before_ = commanded_;
     commanded_ = command;
     reported_fresh_ = false;
     msg::SetPoint set_point;
@@ -225,6 +228,10 @@ void LearnerService::on_settled(const msg::Settled& settled) {
 void LearnerService::on_abort(const msg::Abort& abort) {
     if (!running()) {
         ++ignored_aborts_;
+        return;
+    }
+    if (abort.reason == msg::AbortReason::kMoveRejected) {
+        on_move_rejected(abort);
         return;
     }
     // Only an overload leaves the cell fit for the next assembly. It trips the servo
@@ -357,6 +364,25 @@ std::uint32_t LearnerService::send_retract() {
         return 0;
     }
     return retract.move_id;
+}
+
+// The servo refused a set point (outside an axis's travel): it holds where it was, still
+// running. A refused search move fails the assembly and the series goes on; a refused
+// withdraw leaves the peg where it is and ends the series.
+void LearnerService::on_move_rejected(const msg::Abort& abort) {
+    if (abort.move_id != move_id_) {
+        ++stale_;
+        return;
+    }
+    if (state_ == SeriesState::kMoving) {
+        commanded_ = before_;  // where the servo still is: the retract starts there
+        end_assembly(msg::AssemblyOutcome::kFailed, msg::AssemblyReason::kMoveRejected, true,
+                     false);
+    } else if (state_ == SeriesState::kWithdrawing) {
+        faulted_ = true;
+        state_ = SeriesState::kIdle;
+        move_id_ = 0;
+    }
 }
 
 void LearnerService::check_answer_timeout() {

@@ -110,6 +110,7 @@ class LearnerService {
     void withdraw();
     void await_servo();
     void check_answer_timeout();
+    void on_move_rejected(const hal::messaging::Abort& abort);
     void send_move(const mitpar::learner::GripCommand& command);
     void end_assembly(hal::messaging::AssemblyOutcome outcome,
                       hal::messaging::AssemblyReason reason, bool withdraw, bool end_series);
@@ -134,7 +135,8 @@ class LearnerService {
     std::uint32_t next_move_id_ = 0;
     std::uint32_t move_id_ = 0;  // the move in flight; 0: none
     mitpar::learner::GripCommand commanded_{};
-    bool reported_fresh_ = false;  // a ServoStatus for move_id_ arrived
+    mitpar::learner::GripCommand before_{};  // the move before commanded_ (a refused one's)
+    bool reported_fresh_ = false;            // a ServoStatus for move_id_ arrived
     mitpar::learner::GripCommand reported_{};
 
     hal::Microseconds now_ = 0;

@@ -61,6 +61,8 @@ const char* to_string(msg::AssemblyReason reason) {
             return "offset reset failed";
         case msg::AssemblyReason::kNoAnswer:
             return "no answer";
+        case msg::AssemblyReason::kMoveRejected:
+            return "move rejected";
     }
     return "unknown";
 }

@@ -218,6 +218,26 @@ void ServoImage::on_message(void* context, const msg::Message& message) {
     ++self.counters_.bad_messages;
 }
 
+// Tells the learner at once that a move will never be done, and why: the first axis whose
+// target is outside its travel (or none: the servo was not running).
+void ServoImage::refuse(std::uint32_t move_id, const AxisPositions& target) {
+    msg::Abort abort;
+    abort.reason = msg::AbortReason::kMoveRejected;
+    abort.source = BoardId::kServo;
+    abort.move_id = move_id;
+    for (unsigned i = 0; i < kAxisCount; ++i) {
+        const AxisLimits& l = config_.servo.axes[i].limits;
+        if (!(target[i] >= l.travel_min && target[i] <= l.travel_max)) {
+            abort.component =
+                static_cast<msg::Component>(static_cast<std::uint32_t>(msg::Component::kAxisX) + i);
+            abort.value = target[i];
+            abort.limit = target[i] < l.travel_min ? l.travel_min : l.travel_max;
+            break;
+        }
+    }
+    count(to_learner_.send(abort));
+}
+
 void ServoImage::apply(const msg::SetPoint& set_point) {
     const ServoStatus now = controller_.status();
     AxisPositions target{};
@@ -236,6 +256,7 @@ void ServoImage::apply(const msg::SetPoint& set_point) {
     if (controller_.set_target(target, set_point.move_id) != Status::kOk) {
         ++counters_.set_points_rejected;
         extra_faults_ |= msg::kFaultSetPointRejected;
+        refuse(set_point.move_id, target);
         return;
     }
     ++counters_.set_points;

@@ -128,6 +128,7 @@ class ServoImage {
     void try_attach();
     void read_heartbeat(hal::Microseconds now);
     void track_move(const ServoStatus& status);
+    void refuse(std::uint32_t move_id, const AxisPositions& target);
     void report_trip(const ServoStatus& status);
     void publish(const ServoStatus& status);
     void print_status();

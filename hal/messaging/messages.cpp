@@ -159,7 +159,7 @@ void fields(Io& io, M& m) requires std::is_same_v<std::remove_const_t<M>, Offset
 
 template <typename Io, typename M>
 void fields(Io& io, M& m) requires std::is_same_v<std::remove_const_t<M>, Abort> {
-    io.enumeration(m.reason, 1, 5);
+    io.enumeration(m.reason, 1, static_cast<std::uint32_t>(AbortReason::kMoveRejected));
     board(io, m.source);
     io.enumeration(m.component, 0, static_cast<std::uint32_t>(Component::kLink));
     io.f32(m.value);
@@ -178,7 +178,7 @@ template <typename Io, typename M>
 void fields(Io& io, M& m) requires std::is_same_v<std::remove_const_t<M>, AssemblyRecord> {
     io.u32(m.number);
     io.enumeration(m.outcome, 1, static_cast<std::uint32_t>(AssemblyOutcome::kStarted));
-    io.enumeration(m.reason, 0, static_cast<std::uint32_t>(AssemblyReason::kNoAnswer));
+    io.enumeration(m.reason, 0, static_cast<std::uint32_t>(AssemblyReason::kMoveRejected));
     io.u32(m.necessary_x_moves);
     io.u32(m.total_x_moves);
     io.u32(m.new_states);

@@ -143,6 +143,7 @@ enum class AbortReason : std::uint32_t {
     kServoFault = 3,
     kHeartbeatLost = 4,
     kOperator = 5,
+    kMoveRejected = 6,  // the servo refused a set point (outside travel, or not running)
 };
 enum class Component : std::uint32_t {
     kNone = 0,
@@ -207,6 +208,7 @@ enum class AssemblyReason : std::uint32_t {
     kInvalidConfig = 9,       // the learner configuration failed validation
     kOffsetResetFailed = 10,  // force_io could not zero the sensor before the assembly
     kNoAnswer = 11,           // no Settled (servo or force_io) within the answer timeout
+    kMoveRejected = 12,       // the servo refused a move (outside an axis's travel)
 };
 
 struct AssemblyRecord {

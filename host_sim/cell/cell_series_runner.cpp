@@ -182,8 +182,10 @@ bool run_phase(Cell& cell, Forwarder& forwarder, std::uint32_t count, engine::Si
             stop.message = "the learner ended the series at assembly " +
                            std::to_string(forwarder.last().number) + ": aborted, " +
                            fl::to_string(forwarder.last().reason) + " (servo " +
-                           status_lines(cell, BoardId::kServo, "trip") + "; force_io " +
-                           status_lines(cell, BoardId::kForceIo, "overload") + ")";
+                           status_lines(cell, BoardId::kServo, "trip") + "; " +
+                           status_lines(cell, BoardId::kServo, "move") + "; force_io " +
+                           status_lines(cell, BoardId::kForceIo, "overload") + "; " +
+                           status_lines(cell, BoardId::kForceIo, "settle") + ")";
             return false;
         }
     }

@@ -182,6 +182,15 @@ TEST(ServoImage, SetPointOutsideTravelIsRejectedAndFlagged) {
     msg::ServoStatus status;
     ASSERT_TRUE(read_topic(cell, cell.dpram(BoardId::kLearner), kServoStatus, status));
     EXPECT_NE(status.faults & msg::kFaultSetPointRejected, 0u);
+    // The learner hears at once that move 3 will never be done, and why.
+    const auto refused = of_type<msg::Abort>(drain(cell.learner_events));
+    ASSERT_EQ(refused.size(), 1u);
+    EXPECT_EQ(refused[0].reason, msg::AbortReason::kMoveRejected);
+    EXPECT_EQ(refused[0].source, BoardId::kServo);
+    EXPECT_EQ(refused[0].move_id, 3u);
+    EXPECT_EQ(refused[0].component, msg::Component::kAxisX);
+    EXPECT_FLOAT_EQ(refused[0].value, 50.0f);
+    EXPECT_FLOAT_EQ(refused[0].limit, 6.0f);
 }
 
 TEST(ServoImage, LearnerHeartbeatStoppedTurnsTheAmplifiersOffWithinTwoTicks) {

@@ -247,6 +247,40 @@ TEST(LearnerService, OverloadAbortWithdrawsOnceTheServoIsResetAndTheSeriesGoesOn
     EXPECT_EQ(rig.out.results().size(), 3u);
 }
 
+// The servo refused a search move (outside an axis's travel): the assembly fails, the
+// retract starts from the last pose the servo accepted, and the series goes on.
+TEST(LearnerService, ARefusedMoveFailsTheAssemblyAndRetractsFromTheLastAcceptedPose) {
+    Rig rig;
+    ASSERT_EQ(rig.service.start(2), hal::Status::kOk);
+    rig.pump(6);
+    ASSERT_GE(rig.out.set_points.size(), 2u);
+    const msg::SetPoint accepted = rig.out.set_points[rig.out.set_points.size() - 2];
+    const msg::SetPoint refused = rig.out.set_points.back();
+    rig.out.pending.clear();  // the servo never moves to it
+
+    msg::Abort abort;
+    abort.reason = msg::AbortReason::kMoveRejected;
+    abort.source = hal::BoardId::kServo;
+    abort.component = msg::Component::kAxisTilt;
+    abort.move_id = refused.move_id + 1;  // not the move in flight: stale
+    rig.service.on_abort(abort);
+    EXPECT_TRUE(rig.out.results().empty());
+    EXPECT_EQ(rig.service.status().stale_messages, 1u);
+
+    abort.move_id = refused.move_id;
+    rig.service.on_abort(abort);
+    const auto results = rig.out.results();
+    ASSERT_EQ(results.size(), 1u);
+    EXPECT_EQ(results[0].outcome, msg::AssemblyOutcome::kFailed);
+    EXPECT_EQ(results[0].reason, msg::AssemblyReason::kMoveRejected);
+    const msg::SetPoint retract = rig.out.set_points.back();
+    EXPECT_FLOAT_EQ(retract.grip_x_in, accepted.grip_x_in);
+    EXPECT_FLOAT_EQ(retract.grip_theta_rad, accepted.grip_theta_rad);
+    EXPECT_EQ(rig.service.status().state, SeriesState::kWithdrawing);
+    rig.pump();
+    EXPECT_EQ(rig.out.results().size(), 2u);
+}
+
 TEST(LearnerService, FaultAbortsEndTheSeriesAndFlagTheHeartbeat) {
     const std::pair<msg::AbortReason, msg::AssemblyReason> cases[] = {
         {msg::AbortReason::kSensorFault, msg::AssemblyReason::kSensorFault},
