@@ -39,7 +39,7 @@ TEST(CellSystem, BasicExperimentLearnsToInsert) {
     ASSERT_TRUE(run.outcome.completed) << run.outcome.error;
     ASSERT_TRUE(run.summary.success_rate_after_50.has_value());
     ASSERT_TRUE(run.summary.pi1_after_50.has_value());
-    EXPECT_GE(*run.summary.success_rate_after_50, 0.85);
+    EXPECT_GE(*run.summary.success_rate_after_50, 0.9);
     EXPECT_GE(*run.summary.pi1_after_50, 0.6);
     EXPECT_GT(run.summary.distinct_states, 20u);
     EXPECT_LE(run.summary.distinct_states, 600u);
