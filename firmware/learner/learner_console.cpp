@@ -161,6 +161,9 @@ void LearnerConsole::status() {
         print("series: %u of %u done, %u inserted\n", static_cast<unsigned>(s.completed),
               static_cast<unsigned>(s.series_length), static_cast<unsigned>(s.inserted));
     }
+    if (s.stopped_between != hal::messaging::AssemblyReason::kNone) {
+        print("stopped: between assemblies (%s)\n", to_string(s.stopped_between));
+    }
     print("branch: %s (move %u)\n", to_string(s.branch), static_cast<unsigned>(s.move_id));
     print("table: %u of %u states, stored generation %u\n", static_cast<unsigned>(s.table_size),
           static_cast<unsigned>(s.table_capacity), static_cast<unsigned>(s.table_generation));

@@ -79,6 +79,7 @@ hal::Status LearnerService::start(std::uint32_t assemblies) {
         return hal::Status::kInvalidArgument;
     }
     series_length_ = assemblies;
+    stopped_between_ = msg::AssemblyReason::kNone;
     assembly_ = 0;
     completed_ = 0;
     inserted_ = 0;
@@ -379,10 +380,15 @@ void LearnerService::on_move_rejected(const msg::Abort& abort) {
         end_assembly(msg::AssemblyOutcome::kFailed, msg::AssemblyReason::kMoveRejected, true,
                      false);
     } else if (state_ == SeriesState::kWithdrawing) {
-        faulted_ = true;
-        state_ = SeriesState::kIdle;
-        move_id_ = 0;
+        stop_between_assemblies(msg::AssemblyReason::kMoveRejected);
     }
+}
+
+void LearnerService::stop_between_assemblies(msg::AssemblyReason reason) {
+    faulted_ = true;
+    stopped_between_ = reason;
+    state_ = SeriesState::kIdle;
+    move_id_ = 0;
 }
 
 void LearnerService::check_answer_timeout() {
@@ -391,12 +397,11 @@ void LearnerService::check_answer_timeout() {
     if (!awaiting || now_ - waiting_since_ < settings_.answer_timeout) {
         return;
     }
-    faulted_ = true;
     if (state_ == SeriesState::kWithdrawing) {  // no assembly left to end
-        state_ = SeriesState::kIdle;
-        move_id_ = 0;
+        stop_between_assemblies(msg::AssemblyReason::kNoAnswer);
         return;
     }
+    faulted_ = true;
     end_assembly(msg::AssemblyOutcome::kAborted, msg::AssemblyReason::kNoAnswer, false, true);
 }
 
@@ -453,6 +458,7 @@ LearnerStatus LearnerService::status() const {
     s.save_failures = save_failures_;
     s.states_rejected = states_rejected_;
     s.heartbeats = heartbeat_counter_;
+    s.stopped_between = stopped_between_;
     return s;
 }
 

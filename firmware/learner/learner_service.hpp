@@ -63,6 +63,9 @@ struct LearnerStatus {
     std::uint32_t save_failures = 0;
     std::uint32_t states_rejected = 0;  // new states that did not fit the table
     std::uint32_t heartbeats = 0;
+    // Why the last series stopped between assemblies (a refused or unanswered withdraw),
+    // kNone if it did not.
+    hal::messaging::AssemblyReason stopped_between = hal::messaging::AssemblyReason::kNone;
 };
 
 class LearnerService {
@@ -111,6 +114,7 @@ class LearnerService {
     void await_servo();
     void check_answer_timeout();
     void on_move_rejected(const hal::messaging::Abort& abort);
+    void stop_between_assemblies(hal::messaging::AssemblyReason reason);
     void send_move(const mitpar::learner::GripCommand& command);
     void end_assembly(hal::messaging::AssemblyOutcome outcome,
                       hal::messaging::AssemblyReason reason, bool withdraw, bool end_series);
@@ -147,6 +151,7 @@ class LearnerService {
     bool faulted_ = false;
     std::uint32_t servo_resets_ = 0;       // the servo's trip_resets before the last trip
     hal::Microseconds waiting_since_ = 0;  // when the awaited Settled was asked for
+    hal::messaging::AssemblyReason stopped_between_ = hal::messaging::AssemblyReason::kNone;
 
     bool have_last_ = false;
     hal::messaging::AssemblyOutcome last_outcome_ = hal::messaging::AssemblyOutcome::kInserted;

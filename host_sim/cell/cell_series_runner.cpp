@@ -130,11 +130,14 @@ bool await_idle(Cell& cell, engine::SimTime limit, Stop& stop) {
 // The operator's look at the cage: an overload tripped the servo and the learner waits to
 // withdraw. They acknowledge force_io's latched abort and reset the servo, as at the cage
 // once the peg is seen to be free (the amplifiers were off: the contact backdrove the axes).
-void attend_to_overload(Cell& cell) {
-    if (cell.command(BoardId::kLearner, "status").find("awaiting the servo") != std::string::npos) {
+// Returns false if the learner has stopped the series between two assemblies.
+bool attend_to_cell(Cell& cell) {
+    const std::string status = cell.command(BoardId::kLearner, "status");
+    if (status.find("awaiting the servo") != std::string::npos) {
         cell.command(BoardId::kForceIo, "ack");  // re-arms its overload abort
         cell.command(BoardId::kServo, "reset");
     }
+    return status.find("stopped: between assemblies") == std::string::npos;
 }
 
 // How often the operator looks while an assembly runs (a withdraw can overload too, and
@@ -155,7 +158,13 @@ bool run_phase(Cell& cell, Forwarder& forwarder, std::uint32_t count, engine::Si
             if (result.reason != engine::StopReason::kTimeLimit || cell.now() >= deadline) {
                 break;
             }
-            attend_to_overload(cell);
+            if (!attend_to_cell(cell)) {
+                stop.message = "the learner stopped the series after assembly " +
+                               std::to_string(forwarder.results()) + " (" +
+                               status_lines(cell, BoardId::kLearner, "stopped") + "; servo " +
+                               status_lines(cell, BoardId::kServo, "trip") + ")";
+                return false;
+            }
         }
         if (result.reason == engine::StopReason::kTimeLimit) {
             stop.message = "assembly " + std::to_string(forwarder.results() + 1) +
@@ -174,7 +183,7 @@ bool run_phase(Cell& cell, Forwarder& forwarder, std::uint32_t count, engine::Si
         }
         if (forwarder.last().outcome == msg::AssemblyOutcome::kAborted &&
             forwarder.last().reason == msg::AssemblyReason::kForceOverload) {
-            attend_to_overload(cell);
+            attend_to_cell(cell);
         }
         // A fault abort ends the learner's series: the cell needs the operator.
         if (forwarder.last().outcome == msg::AssemblyOutcome::kAborted &&

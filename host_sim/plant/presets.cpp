@@ -50,6 +50,10 @@ PlantConfig test7_wrist() {
     c.name = "test7_wrist";
     c.model.compliance.kx = 5.0;
     c.model.compliance.ktheta = 1.0 * 180.0 / kPi;
+    // Not in the thesis: a sandwich mount is much stiffer in compression than in shear (20x
+    // the 5 lb/in assumed), so that the bottom still gives the 10 lb finish force within the
+    // Z error; the rigid peg's 2000 lb/in would meet the lead-in at 400 lb per 0.200 in step.
+    c.model.compliance.kz = 100.0;
     return c;
 }
 
