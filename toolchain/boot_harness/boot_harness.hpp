@@ -1,11 +1,27 @@
 // A minimal 68020 + 68881 machine on Unicorn for boot smoke tests of the IV-3201A
-// images: 1 MB of RAM, the console DUART and a stand-in ROM monitor, nothing else.
-// It proves start-up code, linker script and newlib on a real 68020 instruction
-// stream; the full cage emulator is a separate, later piece.
+// images: 1 MB of RAM, the console DUART and a stand-in ROM monitor, and whatever
+// devices a test attaches (HarnessDevices: the host simulation's models, say). It
+// proves start-up code, linker script, newlib, interrupt entries and the images' own
+// loops on a real 68020 instruction stream.
 //
 // Unicorn reports exceptions without taking them, so the harness does the 68020's
 // exception processing itself (format-0 frame, vector fetch through VBR), tracking VBR
-// from MOVEC instructions because Unicorn does not expose it.
+// from MOVEC instructions because Unicorn does not expose it, and RTE, which Unicorn
+// hands to its interrupt hook too. Unicorn's SR register has no condition codes (QEMU
+// keeps them as lazy flags), so both run as 68020 code in a stub page of the harness's
+// own: only the CPU can stack the condition codes and take them back. Interrupts
+// likewise: where each translation block starts (QEMU has the condition codes' makings
+// stored only there; a block ends at the next branch) it asks the devices for their
+// request and takes it when its level is above the SR mask (format-0 frame, the mask
+// raised to the level, the vector the devices' acknowledge returns). Level 7's edge is
+// not modelled.
+//
+// Unicorn's 68020 has no FSAVE/FRESTORE (QEMU implements them for the 68040 only): the
+// harness stands in for the 68881's. FSAVE -(An)/(An) writes a null frame until the
+// 68881 has run an instruction, then its 28-byte idle frame (0x1F180000, 20 zero bytes,
+// 0x70000000, as MAME's 68881 model writes it); FRESTORE (An)+/(An) takes a frame by its
+// size byte, a null one putting the 68881 back to null. The registers themselves are
+// Unicorn's (FMOVEM works), so what an interrupt entry saves and restores is real.
 #pragma once
 
 #include <cstdint>
@@ -27,7 +43,7 @@ struct BootHarnessLayout {
 
 enum class BootStop {
     kReturnedToMonitor,    // TRAP #15 .RETURN reached the monitor
-    kMonitorCaughtVector,  // some other vector the monitor owns was taken
+    kMonitorCaughtVector,  // some other vector the monitor owns was taken, or its code reached
     kInstructionLimit,
     kCpuStopped,  // STOP, or emulation ended without a monitor return
     kEmulationError,
@@ -40,6 +56,34 @@ struct BootResult {
     std::string console;            // everything the image wrote to the console
     std::string error;              // for kEmulationError
     unsigned exceptions_taken = 0;  // vectored into the image's own table
+    unsigned interrupts_taken = 0;  // device interrupts, likewise
+    unsigned fsaves = 0;            // FSAVE / FRESTORE the harness stood in for
+    unsigned frestores = 0;
+    std::uint64_t instructions = 0;
+};
+
+// What the interrupt acknowledge of the highest pending request returns.
+struct InterruptRequest {
+    unsigned level = 0;  // 1-7; 0: nothing pending
+    std::uint8_t vector = 0;
+};
+
+// Devices beyond RAM, the console and the monitor, in the windows they are attached at.
+class HarnessDevices {
+  public:
+    virtual ~HarnessDevices() = default;
+    // size: 1, 2 or 4 bytes; the address is the CPU's.
+    virtual std::uint32_t read(std::uint32_t address, unsigned size) = 0;
+    virtual void write(std::uint32_t address, unsigned size, std::uint32_t value) = 0;
+    // Between instructions (where a translation block starts), with the count of
+    // instructions so far (the devices' time base: the test says what one is worth):
+    // the highest request pending.
+    virtual InterruptRequest poll(std::uint64_t instructions) = 0;
+};
+
+struct DeviceWindow {
+    std::uint32_t base;  // 4 KB aligned, as Unicorn maps
+    std::uint32_t size;
 };
 
 class BootHarness {
@@ -51,31 +95,61 @@ class BootHarness {
 
     // Copies bytes into RAM; throws std::out_of_range naming the address outside RAM.
     void load(std::uint32_t address, std::span<const std::uint8_t> bytes);
-    void queue_console_input(const std::string& text);
+    // What the program has written to the console so far (during a run, for devices).
+    const std::string& console() const { return result_.console; }
+    // A big-endian long word of memory, after a run (what a program left there).
+    std::uint32_t peek32(std::uint32_t address) { return read_u32(address); }
+    // The text becomes readable once `not_before` instructions have run.
+    void queue_console_input(const std::string& text, std::uint64_t not_before = 0);
+    // Answers every access in the windows (which must miss RAM, the console and the
+    // monitor) and asks it for interrupts; it must outlive the harness's runs.
+    void attach_devices(HarnessDevices& devices, std::span<const DeviceWindow> windows);
     // Starts at entry as the monitor's 'G' would: supervisor mode, interrupts masked,
     // VBR at the monitor's table, SP on the monitor's stack.
     BootResult run(std::uint32_t entry, std::uint64_t instruction_limit);
 
     // Called from the Unicorn hooks.
     void on_code(std::uint64_t address);
+    void on_block(std::uint64_t address);
     void on_interrupt(std::uint32_t vector);
     std::uint64_t on_duart_read(std::uint64_t offset);
     void on_duart_write(std::uint64_t offset, std::uint64_t value);
+    std::uint64_t on_device_read(std::uint64_t address, unsigned size);
+    void on_device_write(std::uint64_t address, unsigned size, std::uint64_t value);
+    // What a device window's callbacks are given.
+    struct DeviceMapping {
+        BootHarness* harness;
+        std::uint32_t base;
+    };
 
   private:
+    struct InputChar {
+        char c;
+        std::uint64_t not_before;
+    };
+
+    bool console_input_ready() const;
+    bool take_interrupt(std::uint32_t pc);
+    void return_from_exception();
+    bool emulate_fpu_state_frame(std::uint32_t pc);
     std::uint32_t read_u32(std::uint32_t address);
     std::uint16_t read_u16(std::uint32_t address);
     void write_u16(std::uint32_t address, std::uint16_t value);
     void write_u32(std::uint32_t address, std::uint32_t value);
     std::uint32_t reg(int id);
     void set_reg(int id, std::uint32_t value);
-    void take_exception(std::uint32_t vector, std::uint32_t stacked_pc);
+    // False (and the run finished) when the CPU was not in supervisor mode. level: an
+    // interrupt's, which becomes the mask; 0 for an exception (the mask stays).
+    bool take_exception(std::uint32_t vector, std::uint32_t stacked_pc, unsigned level = 0);
     void finish(BootStop stop, unsigned vector = 0);
 
     BootHarnessLayout layout_;
     uc_struct* uc_ = nullptr;
     std::uint32_t vbr_ = 0;
-    std::deque<char> console_input_;
+    std::deque<InputChar> console_input_;
+    HarnessDevices* devices_ = nullptr;
+    std::deque<DeviceMapping> mappings_;  // stable addresses for Unicorn's callbacks
+    bool fpu_null_ = true;                // no 68881 instruction since the run began
     BootResult result_;
     bool finished_ = false;
     std::uint64_t instruction_limit_ = 0;
