@@ -8,3 +8,6 @@ foreach(vme_board ironics_iv3273 dt1401 dt1406 whedco_encoder mvme340)
     add_subdirectory(${vme_board})
   endif()
 endforeach()
+
+# The cage as wired, and the boards' platform builders (after the boards they use).
+add_subdirectory(cage)

@@ -7,7 +7,8 @@ if(NOT MITPAR_BOARD_BUILD)
   return()
 endif()
 
-add_library(mitpar_iv3201a_startup OBJECT start.S startup.cpp exceptions.cpp syscalls.cpp)
+add_library(mitpar_iv3201a_startup OBJECT start.S isr_entry.S startup.cpp exceptions.cpp syscalls.cpp
+            interrupts.cpp)
 target_link_libraries(mitpar_iv3201a_startup PUBLIC mitpar_freestanding mitpar_hal)
 target_include_directories(mitpar_iv3201a_startup PUBLIC ${PROJECT_SOURCE_DIR})
 target_include_directories(mitpar_iv3201a_startup PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

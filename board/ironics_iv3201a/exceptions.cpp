@@ -19,6 +19,9 @@ struct [[gnu::packed]] ExceptionFrame {
 constinit MmioBus board_bus;
 constinit BoardConsole board_console{board_bus, kDuartBase};
 constinit SafeStateHook safe_state_hook = nullptr;
+// Once: the hook may itself fault (a dead board's bus error), and the fault's handler
+// comes back here; the second time it goes straight on to the report.
+constinit volatile bool safe_state_entered = false;
 
 void write_hex(std::uint32_t value, unsigned digits) {
     char text[9] = {};
@@ -88,6 +91,10 @@ void set_safe_state_hook(SafeStateHook hook) {
 }
 
 void enter_safe_state() {
+    if (safe_state_entered) {
+        return;
+    }
+    safe_state_entered = true;
     if (safe_state_hook != nullptr) {
         safe_state_hook();
     }

@@ -45,6 +45,14 @@ class LocationMonitorMailbox final : public hal::Mailbox {
         return bus_status(bus_);
     }
 
+    // The doorbell interrupt off and any pending ring cleared (the board leaving for its
+    // monitor, whose vector table knows nothing of it).
+    hal::Status shutdown() {
+        set(mailbox::reg::kControl, 0);
+        set(mailbox::reg::kStatus, mailbox::kStatusPending | mailbox::kStatusRungAgain);
+        return bus_status(bus_);
+    }
+
     hal::Status ring(hal::BoardId board) override {
         const unsigned index = hal::index_of(board);
         if (index >= hal::kBoardCount) {

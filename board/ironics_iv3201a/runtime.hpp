@@ -11,8 +11,9 @@ using BoardConsole = DuartConsole<MmioBus>;
 BoardConsole& console();
 
 // Called, with interrupts masked, before an unhandled exception or a fatal stop
-// prints and returns to the monitor: an image sets this to reach a safe state
-// (the servo image turns the amplifiers off). It must not use the FPU.
+// prints and returns to the monitor, and when an image returns: a board sets this to
+// reach a safe state (the servo board turns the amplifiers off). It runs once, the
+// first of those times; it must not use the FPU.
 using SafeStateHook = void (*)();
 void set_safe_state_hook(SafeStateHook hook);
 void enter_safe_state();

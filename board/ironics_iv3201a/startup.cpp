@@ -1,10 +1,12 @@
 // Board start-up after start.S: vectors, .bss, console, 68881 check, static
-// constructors, then the image's firmware_main, then back to the monitor.
+// constructors, then the image's firmware_main, then its board's safe state and back
+// to the monitor.
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
 
 #include "board/ironics_iv3201a/board_table.hpp"
+#include "board/ironics_iv3201a/interrupts.hpp"
 #include "board/ironics_iv3201a/runtime.hpp"
 #include "hal/boot_info.hpp"
 
@@ -91,5 +93,7 @@ extern "C" void board_start() {
                                      sizeof regions / sizeof regions[0], fpu};
     seal_heap();
     const int status = firmware_main(boot);
+    mitpar::board::iv3201a::CpuInterruptControl().disable();
+    enter_safe_state();
     std::printf("image finished (status %d); returning to the monitor\n", status);
 }

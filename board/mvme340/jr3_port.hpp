@@ -31,6 +31,13 @@ class Mc68230Jr3Port final : public hal::ParallelInput {
         return bus_status(bus_);
     }
 
+    // Handshakes and the port interrupt off (the board leaving for its monitor).
+    hal::Status shutdown() {
+        set(reg::kPgcr, kPgcrMode16Bit);
+        set(kJr3HandshakeControl, kPcrSubmode00 | kPcrH2Interlocked);
+        return bus_status(bus_);
+    }
+
     hal::Status read_word(std::uint16_t& word) override {
         const std::uint8_t status = get(reg::kPsr);
         if (bus_.take_bus_error()) {

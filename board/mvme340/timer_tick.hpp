@@ -57,12 +57,16 @@ class Mc68230Tick final : public hal::PeriodicTick {
     void handle_interrupt() {
         set(reg::kTsr, kTsrZeroDetect);
         ++expiries_;
+        elapsed_ += period_;
         if (handler_ != nullptr) {
             handler_(context_);
         }
     }
 
     std::uint64_t expiries() const { return expiries_; }
+    // The time the expiries so far have covered (each at the period it ran at). Written
+    // by the ISR: read it with the tick masked where the read could be torn.
+    hal::Microseconds elapsed() const { return elapsed_; }
 
   private:
     static constexpr hal::Microseconds kLongestSanePeriodUs = hal::Microseconds{1} << 32;
@@ -83,6 +87,7 @@ class Mc68230Tick final : public hal::PeriodicTick {
     void* context_ = nullptr;
     hal::Microseconds period_ = 0;
     std::uint64_t expiries_ = 0;
+    hal::Microseconds elapsed_ = 0;
 };
 
 }  // namespace mitpar::board::mvme340

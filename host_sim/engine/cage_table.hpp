@@ -1,57 +1,32 @@
-// How the MITPAR cage is populated: which processor board owns which I/O board, where
-// each axis is wired, where interrupts go, and the one board with no table of its own
-// (the 2 MB memory board). Addresses come from the board tables; what is here is what
-// those tables do not say. Assumptions from the thesis' description of the cage (three
-// IV-3201A, one each for servo, force/IO and learner); check against the real wiring,
-// only this file changes.
+// How the MITPAR cage is populated, as the host simulates it: the wiring every board
+// sees (board/cage/cage_table.hpp, shared with the boards' platforms), where interrupts
+// go, and the models' time bases. Assumptions from the thesis' description of the cage
+// (three IV-3201A, one each for servo, force/IO and learner); check against the real
+// wiring, only these two files change.
 #pragma once
 
 #include <cstdint>
 
-#include "board/dt1401/board_table.hpp"
+#include "board/cage/cage_table.hpp"
 #include "board/ironics_iv3201a/board_table.hpp"
 #include "board/mvme340/board_table.hpp"
-#include "board/whedco_encoder/board_table.hpp"
 #include "hal/board_id.hpp"
-#include "hal/platform.hpp"
 
 namespace mitpar::engine::cage {
 
-// The 2 MB dual-ported memory board: no manual or part number known. A plain A24 D32
-// memory slave answering AM 0x39/0x3D, jumpered below the IV-3201A DPRAM windows.
-inline constexpr std::uint32_t kMemoryBoardA24Base = 0x200000;
-inline constexpr std::uint32_t kMemoryBoardSize = 0x200000;
-static_assert(kMemoryBoardA24Base + kMemoryBoardSize <= board::iv3201a::dpram::kA24Base[0]);
+// The wiring both the host's cage and the boards' platforms read (board/cage).
+using board::cage::axis_wiring;
+using board::cage::kForceIoDigitalConfig;
+using board::cage::kForceIoTickConfig;
+using board::cage::kForceIoTickPit;
+using board::cage::kForceIoTickVector;
+using board::cage::kJr3PortPit;
+using board::cage::kMemoryBoardA24Base;
+using board::cage::kMemoryBoardSize;
+using board::cage::kServoTickPit;
 
 // Each CPU's MC68681 console DUART: 16 registers on the odd byte lane.
 inline constexpr std::uint32_t kDuartWindowSize = 0x20;
-
-// MVME340 PI/Ts: 0 = servo tick timer, 1 = JR3 port (force/IO), 2 = force/IO tick timer.
-inline constexpr unsigned kServoTickPit = board::mvme340::kTickPit;
-inline constexpr unsigned kJr3PortPit = board::mvme340::kJr3Pit;
-inline constexpr unsigned kForceIoTickPit = 2;
-inline constexpr std::uint8_t kForceIoTickVector = 0x50;  // user vector 80
-static_assert(kServoTickPit != kJr3PortPit && kForceIoTickPit != kJr3PortPit &&
-              kForceIoTickPit != kServoTickPit && kForceIoTickPit < board::mvme340::kPits);
-
-inline constexpr board::mvme340::TickConfig kForceIoTickConfig{
-    board::mvme340::pit_base(kForceIoTickPit), board::mvme340::kPitClockHz, kForceIoTickVector,
-    true};
-
-// Servo axes X Y Z Spin Pan Tilt: axis n on Whedco card n / 2 channel n % 2, DT1406
-// channel n, DT1401 amplifier-enable line n (board/dt1401/board_table.hpp).
-constexpr hal::AxisWiring axis_wiring(unsigned axis) {
-    return {axis / board::whedco::kChannelsPerCard, axis % board::whedco::kChannelsPerCard, axis,
-            static_cast<std::uint16_t>(1U << axis)};
-}
-static_assert(hal::kServoEncoderBanks == board::whedco::kCards);
-static_assert(((1U << hal::kServoAxes) - 1) == board::dt1401::kAmplifierEnableLines);
-
-// The DT1401 digital lines are one latch: the servo board drives it (amplifier enables);
-// the force/IO board reads the inputs through a driver with no output lines and never
-// initialises it (an init would clear the servo's enables).
-inline constexpr board::dt1401::Config kForceIoDigitalConfig{
-    board::dt1401::kConfig.base, board::dt1401::kConfig.conversion_poll_limit, 0};
 
 // Interrupt sources, and the board and level each is jumpered to.
 enum class IrqSource : std::uint8_t { kServoTick, kForceIoTick, kJr3Port, kMailbox };

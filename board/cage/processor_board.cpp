@@ -1,0 +1,45 @@
+#include "board/cage/processor_board.hpp"
+
+#include "board/cage/cage_table.hpp"
+#include "board/ironics_iv3201a/dpram_window.hpp"
+#include "board/ironics_iv3201a/runtime.hpp"
+
+namespace mitpar::board::cage {
+
+namespace iv = iv3201a;
+
+hal::Status ProcessorBoard::init() {
+    if (const hal::Status status = mailbox.init(); status != hal::Status::kOk) {
+        return status;
+    }
+    return iv::install_driver_isr(iv::mailbox::kVector, mailbox, iv::FpuContext::kUntouched);
+}
+
+hal::ProcessorPlatform ProcessorBoard::platform(hal::Clock& clock) {
+    using hal::BoardId;
+    return {clock,
+            interrupts,
+            mailbox,
+            iv::console(),
+            iv::to_shared_window(iv::local_dpram_window()),
+            {iv::to_shared_window(iv::peer_dpram_window(BoardId::kServo)),
+             iv::to_shared_window(iv::peer_dpram_window(BoardId::kForceIo)),
+             iv::to_shared_window(iv::peer_dpram_window(BoardId::kLearner))},
+            iv::to_shared_window({iv::a24_local(kMemoryBoardA24Base), kMemoryBoardSize})};
+}
+
+bool initialised(const char* board, const char* what, hal::Status status) {
+    if (status == hal::Status::kOk) {
+        return true;
+    }
+    iv::BoardConsole& console = iv::console();
+    console.write(board);
+    console.write(" board: ");
+    console.write(what);
+    console.write(" failed (");
+    console.write(hal::to_string(status));
+    console.write(")\n");
+    return false;
+}
+
+}  // namespace mitpar::board::cage
