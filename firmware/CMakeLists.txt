@@ -1,5 +1,6 @@
 # firmware/<image>/: composition roots. They know hal/ interfaces, never a board:
-# mitpar_add_image comes from the board selected for this build.
+# mitpar_add_image comes from the board selected for this build, and the platform each
+# image runs on from the board's builders (hal/board_platforms.hpp, board/cage).
 mitpar_firmware_library(mitpar_firmware_common common/banner.cpp common/line_reader.cpp common/command_console.cpp common/links.cpp)
 target_link_libraries(mitpar_firmware_common PUBLIC mitpar_messaging mitpar_hal)
 target_compile_definitions(mitpar_firmware_common PRIVATE MITPAR_VERSION="${MITPAR_VERSION_STRING}")
@@ -10,6 +11,7 @@ add_subdirectory(learner)
 
 if(MITPAR_BOARD_BUILD)
   foreach(image servo force_io learner)
-    mitpar_add_image(${image} SOURCES ${image}/main.cpp LIBS mitpar_firmware_common)
+    mitpar_add_image(${image} SOURCES ${image}/main.cpp
+                     LIBS mitpar_${image}_image mitpar_cage_platforms mitpar_firmware_common)
   endforeach()
 endif()

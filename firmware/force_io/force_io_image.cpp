@@ -218,10 +218,14 @@ void ForceIoImage::on_command(void* context, const char* line, std::size_t lengt
     } else if (CommandConsole::is(line, length, "ack")) {
         self.service_.acknowledge_abort();
         self.console_.write("abort acknowledged\n");
+    } else if (CommandConsole::is(line, length, "exit")) {
+        self.exit_requested_ = true;
+        self.console_.write("back to the monitor\n");
     } else if (CommandConsole::is(line, length, "help")) {
         self.console_.write(
             "status  forces, offsets, abort, stream health\n"
             "ack     acknowledge a latched abort\n"
+            "exit    leave the image for the ROM monitor\n"
             "help    this list\n");
     } else {
         self.console_.write("error: unknown command (help lists them)\n");

@@ -7,7 +7,10 @@
 //   on_tick()            (1 kHz) and on_doorbell(): only latch flags; no FPU in the ISRs.
 //   run_background_once  everything else: the capture into ForceIoService, the receive
 //                        rings (kForceCommands, kMoveEvents), the liveness poll, events,
-//                        the heartbeat topic, attach retries, the console.
+//                        the heartbeat topic, attach retries, the console (`status`,
+//                        `ack`, `exit`, `help`). `exit` leaves for the ROM monitor on the
+//                        board (firmware/common/board_image.hpp); on the host it only
+//                        answers.
 //
 // Settled (kForceEvents): mean and dF/dZ in the task frame as the learner reads them
 // (mean.fx = Fx, mean.fz = Fz, mean.my = Fθ; the other components are the sensor's),
@@ -65,6 +68,7 @@ class ForceIoImage {
     void on_doorbell() { ++counters_.doorbells; }
     void run_background_once();
     std::uint64_t progress() const { return progress_; }
+    bool exit_requested() const { return exit_requested_; }
 
     const ForceIoService& service() const { return service_; }
     const ForceIoImageCounters& counters() const { return counters_; }
@@ -96,6 +100,7 @@ class ForceIoImage {
     std::uint32_t offset_assembly_ = 0;
     bool offset_pending_ = false;
     bool settle_pending_ = false;
+    bool exit_requested_ = false;
     hal::messaging::MoveDone move_{};
     bool have_last_z_ = false;
     float last_z_ = 0.0F;

@@ -1,12 +1,12 @@
-// The force_io image. Until its services land it only proves the board start-up:
-// it prints its banner and returns to the monitor.
-#include <cstdio>
-
-#include "firmware/common/banner.hpp"
+// The force_io image on its board: the JR3 service on the platform the board start-up
+// builds (hal/board_platforms.hpp), until the console's `exit` returns to the monitor.
+#include "firmware/common/board_image.hpp"
+#include "firmware/force_io/force_io_image.hpp"
+#include "hal/board_platforms.hpp"
 #include "hal/boot_info.hpp"
 
 int firmware_main(const mitpar::hal::BootInfo& boot) {
-    mitpar::firmware::print_banner("force_io", boot);
-    std::printf("JR3 force sensing and digital I/O: nothing is read yet\n");
-    return 0;
+    using namespace mitpar;
+    return firmware::run_board_image<firmware::force_io::ForceIoImage>(
+        "force_io", boot, &hal::board_force_io_platform);
 }

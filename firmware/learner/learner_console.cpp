@@ -122,6 +122,8 @@ void LearnerConsole::execute(const Token* t, std::size_t count) {
         start(t, count);
     } else if (is(verb.text, verb.length, "stop") && count == 1) {
         stop();
+    } else if (is(verb.text, verb.length, "exit") && count == 1) {
+        exit();
     } else if (is(verb.text, verb.length, "set")) {
         set(t, count);
     } else if (table && count == 2 && is(t[1].text, t[1].length, "dump")) {
@@ -133,7 +135,7 @@ void LearnerConsole::execute(const Token* t, std::size_t count) {
     } else {
         print(
             "error: unknown command '%.*s'; commands: status, start N, stop, set KEY VALUE, "
-            "table dump, table load, help\n",
+            "table dump, table load, exit, help\n",
             static_cast<int>(verb.length), verb.text);
     }
 }
@@ -147,6 +149,7 @@ void LearnerConsole::help() {
     print("table dump      the table as Figure 2.5 rows, then 'end'\n");
     print(
         "table load      Figure 2.5 rows up to a line 'end'; replaces the table if all are good\n");
+    print("exit            leave the image for the ROM monitor (not while a series runs)\n");
 }
 
 void LearnerConsole::status() {
@@ -225,6 +228,16 @@ void LearnerConsole::stop() {
     const std::uint32_t assembly = service_.status().assembly;
     service_.stop();
     print("stopped during assembly %u\n", static_cast<unsigned>(assembly));
+}
+
+void LearnerConsole::exit() {
+    if (service_.running()) {
+        print("error: a series is running (assembly %u); stop it first\n",
+              static_cast<unsigned>(service_.status().assembly));
+        return;
+    }
+    exit_requested_ = true;
+    print("back to the monitor\n");
 }
 
 void LearnerConsole::list_keys() {

@@ -11,6 +11,8 @@
 //   table dump          the table as Figure 2.5 rows, then a line `end`
 //   table load          Figure 2.5 rows up to a line `end` (prompt "table> "); the table
 //                       is replaced only if every row is good, and saved
+//   exit                leave the image for the ROM monitor (on the board:
+//                       firmware/common/board_image.hpp); refused while a series runs
 //   help                the list above
 //
 // Every refusal starts with "error: " and leaves the learner's state as it was.
@@ -39,6 +41,8 @@ class LearnerConsole {
     void begin();
     // Reads up to `budget` waiting characters and answers every line they complete.
     void poll(std::size_t budget = 256);
+    // `exit` was accepted.
+    bool exit_requested() const { return exit_requested_; }
 
   private:
     struct Token {
@@ -53,6 +57,7 @@ class LearnerConsole {
     void status();
     void start(const Token* tokens, std::size_t count);
     void stop();
+    void exit();
     void set(const Token* tokens, std::size_t count);
     void list_keys();
     void dump();
@@ -70,6 +75,7 @@ class LearnerConsole {
     LineReader reader_{};
     TableLoader loader_{};
     bool loading_ = false;
+    bool exit_requested_ = false;
 };
 
 }  // namespace mitpar::firmware::learner

@@ -59,6 +59,7 @@ class LearnerImage {
     void on_doorbell() { ++counters_.doorbells; }
     void run_background_once();
     std::uint64_t progress() const { return progress_; }
+    bool exit_requested() const { return console_.exit_requested(); }
 
     const LearnerService& service() const { return service_; }
     const LearnerImageCounters& counters() const { return counters_; }

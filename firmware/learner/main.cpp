@@ -1,12 +1,13 @@
-// The learner image. Until its services land it only proves the board start-up:
-// it prints its banner and returns to the monitor.
-#include <cstdio>
-
-#include "firmware/common/banner.hpp"
+// The learner image on its board: the series service on the platform the board
+// start-up builds (hal/board_platforms.hpp), until the console's `exit` returns to the
+// monitor.
+#include "firmware/common/board_image.hpp"
+#include "firmware/learner/learner_image.hpp"
+#include "hal/board_platforms.hpp"
 #include "hal/boot_info.hpp"
 
 int firmware_main(const mitpar::hal::BootInfo& boot) {
-    mitpar::firmware::print_banner("learner", boot);
-    std::printf("logic-branching learner: not running yet\n");
-    return 0;
+    using namespace mitpar;
+    return firmware::run_board_image<firmware::learner::LearnerImage>("learner", boot,
+                                                                      &hal::board_learner_platform);
 }

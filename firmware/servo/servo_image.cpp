@@ -353,10 +353,14 @@ void ServoImage::on_command(void* context, const char* line, std::size_t length)
         self.console_.write(
             "trip cleared at the next tick; amplifiers on with the next "
             "learner heartbeat\n");
+    } else if (CommandConsole::is(line, length, "exit")) {
+        self.exit_requested_ = true;
+        self.console_.write("amplifiers off; back to the monitor\n");
     } else if (CommandConsole::is(line, length, "help")) {
         self.console_.write(
             "status  the servo's state, axes and trip\n"
             "reset   clear a latched trip\n"
+            "exit    amplifiers off, leave the image for the ROM monitor\n"
             "help    this list\n");
     } else {
         self.console_.write("error: unknown command (help lists them)\n");

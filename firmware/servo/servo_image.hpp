@@ -11,8 +11,11 @@
 //                        this ISR must save the 68881 context (servo_controller.hpp).
 //   on_doorbell()        mailbox interrupt: only counted; the tick drains within 1 ms,
 //                        and draining here could preempt (or be preempted by) the tick.
-//   run_background_once  the console (`status`, `reset`, `help`), with the tick masked
-//                        for the snapshot it prints.
+//   run_background_once  the console (`status`, `reset`, `exit`, `help`), with the tick
+//                        masked for the snapshot it prints.
+//   stop()               after `exit`, the tick stopped (firmware/common/board_image.hpp):
+//                        amplifiers off, DACs 0 V, before the board returns to its monitor.
+//                        The host's scheduler does not leave: there `exit` only answers.
 //
 // Amplifiers: off at start; on (holding position) at the first tick that reads a new
 // learner heartbeat. A trip latches them off until the console's `reset`; they come on
@@ -106,6 +109,8 @@ class ServoImage {
     void on_doorbell() { ++counters_.doorbells; }
     void run_background_once();
     std::uint64_t progress() const { return progress_; }
+    bool exit_requested() const { return exit_requested_; }
+    void stop() { controller_.disable(); }
 
     // For tests and the cell: read with the tick masked, or between scheduler instants.
     const ServoController& controller() const { return controller_; }
@@ -146,6 +151,7 @@ class ServoImage {
     std::uint32_t resting_ticks_ = 0;
     bool trip_reported_ = false;
     bool reset_requested_ = false;  // console -> tick
+    bool exit_requested_ = false;
     std::uint32_t extra_faults_ = 0;
     std::uint32_t heartbeat_counter_ = 0;
     std::uint64_t progress_ = 0;

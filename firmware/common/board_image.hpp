@@ -1,0 +1,81 @@
+// How an image runs on its board, from the firmware_main the board start-up calls
+// (hal/boot_info.hpp): the banner, the platform the board built
+// (hal/board_platforms.hpp), the image on it in static storage, then its start, its
+// tick and doorbell handlers and its background loop until the console's `exit`.
+// host_sim/engine/image_runner.hpp is the same contract run by the host's scheduler.
+//
+// The image contract of image_runner.hpp, and for the board:
+//   bool exit_requested() const    the console asked to leave for the monitor
+//   void stop()                    (optional) after the loop, interrupts masked and the
+//                                  tick stopped: the image's own safe state
+// The image returns to the monitor masked: its board's safe-state hook runs on the way
+// (board start-up), so nothing of the board interrupts the monitor.
+#pragma once
+
+#include <cstdio>
+#include <new>
+
+#include "firmware/common/banner.hpp"
+#include "hal/boot_info.hpp"
+#include "hal/platform.hpp"
+#include "hal/status.hpp"
+
+namespace mitpar::firmware {
+
+inline hal::PeriodicTick* tick_of(hal::ServoPlatform& platform) {
+    return &platform.tick;
+}
+inline hal::PeriodicTick* tick_of(hal::ForceIoPlatform& platform) {
+    return &platform.tick;
+}
+inline hal::PeriodicTick* tick_of(hal::LearnerPlatform&) {
+    return nullptr;
+}
+
+// 0 after `exit`; 1 when the image could not start (it says why on the console).
+template <typename Image>
+int run_on_board(const char* name, Image& image, hal::ProcessorPlatform& platform,
+                 hal::PeriodicTick* tick) {
+    platform.mailbox.on_doorbell([](void* i) { static_cast<Image*>(i)->on_doorbell(); }, &image);
+    hal::Status status = image.start();
+    const hal::Microseconds period = image.tick_period();
+    if (status == hal::Status::kOk && period != 0) {
+        status = tick == nullptr
+                     ? hal::Status::kInvalidArgument
+                     : tick->start(
+                           period, [](void* i) { static_cast<Image*>(i)->on_tick(); }, &image);
+    }
+    if (status != hal::Status::kOk) {
+        std::printf("%s: the image did not start (%s)\n", name, hal::to_string(status));
+        return 1;
+    }
+    while (!image.exit_requested()) {
+        image.run_background_once();
+    }
+    platform.interrupts.disable();  // for good: the image leaves masked
+    if (tick != nullptr) {
+        tick->stop();
+    }
+    if constexpr (requires { image.stop(); }) {
+        image.stop();
+    }
+    return 0;
+}
+
+// The whole of an image's firmware_main: build_platform is its board's
+// hal::board_*_platform.
+template <typename Image, typename Platform>
+int run_board_image(const char* name, const hal::BootInfo& boot, Platform* (*build_platform)()) {
+    print_banner(name, boot);
+    Platform* platform = build_platform();
+    if (platform == nullptr) {
+        std::printf("%s: the board's drivers did not initialise: not started\n", name);
+        return 1;
+    }
+    // Static storage, not the heap, and never destroyed: the image runs until the monitor.
+    alignas(Image) static unsigned char storage[sizeof(Image)];
+    Image& image = *new (storage) Image(*platform);
+    return run_on_board(name, image, *platform, tick_of(*platform));
+}
+
+}  // namespace mitpar::firmware
