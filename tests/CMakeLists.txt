@@ -2,6 +2,7 @@
 if(MITPAR_BOARD_BUILD)
   # Board-side pieces of the tests: images built only to be run by host tests.
   add_subdirectory(firmware/boot_check)
+  add_subdirectory(firmware/isr_check)
   return()
 endif()
 

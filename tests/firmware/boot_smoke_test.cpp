@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -297,6 +298,58 @@ TEST(ServoImage, UnexpectedInterruptTurnsTheAmplifiersOffBeforeTheReport) {
     EXPECT_EQ(largest_dac_volts(run.cage()), 0.0);
     ASSERT_TRUE(learner.console_when_off().has_value()) << "the amplifiers never came on";
     EXPECT_EQ(learner.console_when_off()->find(report), std::string::npos);
+}
+
+struct IsrPhase {
+    unsigned ticks = 0;
+    unsigned changed = 0;
+    bool fpcr_clean = false;
+};
+
+std::optional<IsrPhase> isr_phase(const std::string& console, const std::string& name) {
+    const auto at = console.find(name + ": ");
+    if (at == std::string::npos) {
+        return std::nullopt;
+    }
+    IsrPhase phase;
+    char fpcr[8] = {};
+    if (std::sscanf(console.c_str() + at + name.size() + 2,
+                    "%u ticks, %u of 9 68881 registers changed, FPCR in the ISR %3s", &phase.ticks,
+                    &phase.changed, fpcr) != 3) {
+        return std::nullopt;
+    }
+    phase.fpcr_clean = std::string(fpcr) == "0";
+    return phase;
+}
+
+TEST(IsrCheckImage, TheFpuEntryKeepsThe68881ForTheInterruptedCodeAndTheIntegerOneDoesNot) {
+    BoardRun run(BoardId::kServo);  // PI/T 0's timer interrupts the servo board
+    const BootResult result = run.run("isr_check", {});
+    const std::optional<IsrPhase> saved = isr_phase(result.console, "saved");
+    const std::optional<IsrPhase> untouched = isr_phase(result.console, "untouched");
+    ASSERT_TRUE(saved && untouched) << result.console;
+    EXPECT_GT(saved->ticks, 10u);
+    EXPECT_EQ(saved->changed, 0u) << result.console;
+    EXPECT_TRUE(saved->fpcr_clean);
+    EXPECT_EQ(result.fsaves, saved->ticks);  // only the FPU entry saves
+    EXPECT_EQ(result.frestores, saved->ticks);
+    // The control: the same body through the integer entry clobbers the background's
+    // FP0/FP1 and runs in its rounding mode.
+    EXPECT_GT(untouched->ticks, 10u);
+    EXPECT_GT(untouched->changed, 0u) << result.console;
+    EXPECT_FALSE(untouched->fpcr_clean);
+}
+
+TEST(IsrCheckImage, ABreakpointReachesTheMonitorsHandlerThroughTheSafeState) {
+    BoardRun run(BoardId::kServo);
+    const BootResult result = run.run("isr_check", {});
+    EXPECT_EQ(result.stop, BootStop::kMonitorCaughtVector) << result.console;
+    EXPECT_EQ(result.vector, 46u);  // TRAP #14, the monitor's breakpoint
+    const auto breakpoint = result.console.find("breakpoint");
+    ASSERT_NE(breakpoint, std::string::npos) << result.console;
+    EXPECT_NE(result.console.find("safe state reached", breakpoint), std::string::npos)
+        << result.console;
+    EXPECT_EQ(result.console.find("back from the monitor"), std::string::npos);
 }
 
 TEST(BootCheckImage, StaticConstructorsNewlibMathsAndFloatPrintfRunOnThe68881) {

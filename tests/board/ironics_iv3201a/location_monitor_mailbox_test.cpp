@@ -91,6 +91,18 @@ TEST_F(MailboxTest, DisabledMailboxLatchesTheDoorbellWithoutInterrupting) {
     EXPECT_FALSE(boards_[0].irq_asserted());
 }
 
+TEST_F(MailboxTest, ShutdownTurnsTheInterruptOffAndClearsAPendingDoorbell) {
+    LocationMonitorMailbox mailbox_driver(bus_);
+    ASSERT_EQ(mailbox_driver.init(), hal::Status::kOk);
+    ASSERT_EQ(mailbox_driver.ring(BoardId::kServo), hal::Status::kOk);
+    ASSERT_TRUE(boards_[0].irq_asserted());
+    ASSERT_EQ(mailbox_driver.shutdown(), hal::Status::kOk);
+    EXPECT_FALSE(boards_[0].irq_asserted());
+    EXPECT_FALSE(boards_[0].pending());
+    ASSERT_EQ(mailbox_driver.ring(BoardId::kServo), hal::Status::kOk);  // rung after leaving
+    EXPECT_FALSE(boards_[0].irq_asserted());
+}
+
 TEST_F(MailboxTest, RingingAnAbsentBoardIsABusError) {
     MailboxConfig config = default_mailbox_config();
     config.ring_address[hal::index_of(BoardId::kForceIo)] = a16_local(0x0F01);  // nobody there

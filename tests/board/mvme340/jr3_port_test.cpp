@@ -140,6 +140,16 @@ TEST_F(Jr3PortTest, HandshakeHoldsTheSenderUntilTheWordIsTaken) {
     EXPECT_EQ(word, 0x2222);
 }
 
+TEST_F(Jr3PortTest, ShutdownStopsTheHandshakeAndThePortInterrupt) {
+    Mc68230Jr3Port port(bus_);
+    ASSERT_EQ(port.init(), Status::kOk);
+    ASSERT_EQ(port.shutdown(), Status::kOk);
+    pit_.push_word(0x1234);
+    pit_.advance(100);
+    EXPECT_FALSE(pit_.port_irq_asserted());
+    EXPECT_EQ(pit_.words_waiting(), 1u);  // the sender is no longer strobed in
+}
+
 TEST_F(Jr3PortTest, NoStrobesBeforeInitAndUnhandledWordsAreDroppedNotStuck) {
     Mc68230Jr3Port port(bus_);
     pit_.push_word(0x4242);

@@ -215,5 +215,27 @@ TEST(ServoImage, ConsoleAnswersStatusAndReset) {
     EXPECT_NE(duart.transmitted().find("error: unknown command"), std::string::npos);
 }
 
+// What the board's loop does on `exit` (firmware/common/board_image.hpp): the tick
+// stopped, then the image's stop().
+TEST(ServoImage, ExitAsksToLeaveAndStopTurnsTheAmplifiersOffAndTheDacsToZero) {
+    ServoCell cell;
+    cell.run_with_heartbeat(30 * kMillisecond);
+    ASSERT_TRUE(cell.amplifiers_on());
+    ASSERT_EQ(push(cell.set_points, cell.grip_move(1, 0.1f, 0.0f, 0.0f)), hal::Status::kOk);
+    auto& duart = cell.cage.console(BoardId::kServo);
+    duart.push_input("exit\n");
+    cell.run_with_heartbeat(35 * kMillisecond);
+    EXPECT_NE(duart.transmitted().find("amplifiers off; back to the monitor"), std::string::npos);
+    ASSERT_TRUE(cell.image.exit_requested());
+    EXPECT_TRUE(cell.amplifiers_on());            // until the board's loop stops the image
+    EXPECT_NE(cell.cage.dt1406().volts(0), 0.0);  // X drives towards its new target
+    cell.cage.servo().tick.stop();
+    cell.image.stop();
+    EXPECT_FALSE(cell.amplifiers_on());
+    for (unsigned channel = 0; channel < hal::kServoAxes; ++channel) {
+        EXPECT_EQ(cell.cage.dt1406().volts(channel), 0.0) << "channel " << channel;
+    }
+}
+
 }  // namespace
 }  // namespace mitpar::firmware::cell::test

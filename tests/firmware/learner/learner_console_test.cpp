@@ -91,6 +91,21 @@ TEST(LearnerConsole, UnknownCommandsAndWrongArgumentsAreNamed) {
     EXPECT_THAT(t.type("help"), HasSubstr("table load"));
 }
 
+TEST(LearnerConsole, ExitIsRefusedWhileASeriesRunsAndAcceptedWhenIdle) {
+    Terminal t;
+    ASSERT_THAT(t.type("start 30"), HasSubstr("started a series of 30 assemblies"));
+    EXPECT_THAT(t.type("exit"),
+                HasSubstr("error: a series is running (assembly 1); stop it first"));
+    EXPECT_FALSE(t.console.exit_requested());
+    ASSERT_THAT(t.type("stop"), HasSubstr("stopped during assembly 1"));
+    EXPECT_THAT(t.type("exit now"), HasSubstr("error: unknown command 'exit'"));
+    EXPECT_FALSE(t.console.exit_requested());
+    const std::string reply = t.type("exit");
+    EXPECT_THAT(reply, HasSubstr("back to the monitor"));
+    EXPECT_TRUE(t.console.exit_requested());
+    EXPECT_THAT(t.type("help"), HasSubstr("exit "));
+}
+
 TEST(LearnerConsole, StartChecksItsNumber) {
     Terminal t;
     EXPECT_THAT(t.type("start"), HasSubstr("error: start needs N"));
