@@ -59,9 +59,5 @@ bool init_force_io_board() {
 
 mitpar::hal::ForceIoPlatform* mitpar::hal::board_force_io_platform() {
     using namespace mitpar::board::cage;
-    if (!init_force_io_board()) {
-        return nullptr;
-    }
-    mitpar::board::iv3201a::open_interrupts();
-    return &force_io.platform;
+    return platform_or_null(init_force_io_board(), force_io.platform);
 }

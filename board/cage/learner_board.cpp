@@ -40,9 +40,5 @@ bool init_learner_board() {
 
 mitpar::hal::LearnerPlatform* mitpar::hal::board_learner_platform() {
     using namespace mitpar::board::cage;
-    if (!init_learner_board()) {
-        return nullptr;
-    }
-    mitpar::board::iv3201a::open_interrupts();
-    return &learner.platform;
+    return platform_or_null(init_learner_board(), learner.platform);
 }

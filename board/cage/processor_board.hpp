@@ -29,4 +29,15 @@ struct ProcessorBoard {
 // and returns false.
 bool initialised(const char* board, const char* what, hal::Status status);
 
+// What a hal::board_*_platform returns: the platform with the interrupts let in once its
+// board initialised, else null.
+template <class Platform>
+Platform* platform_or_null(bool board_initialised, Platform& platform) {
+    if (!board_initialised) {
+        return nullptr;
+    }
+    iv3201a::open_interrupts();
+    return &platform;
+}
+
 }  // namespace mitpar::board::cage

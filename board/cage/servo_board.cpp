@@ -100,9 +100,5 @@ bool init_servo_board() {
 
 mitpar::hal::ServoPlatform* mitpar::hal::board_servo_platform() {
     using namespace mitpar::board::cage;
-    if (!init_servo_board()) {
-        return nullptr;
-    }
-    mitpar::board::iv3201a::open_interrupts();
-    return &servo.platform;
+    return platform_or_null(init_servo_board(), servo.platform);
 }

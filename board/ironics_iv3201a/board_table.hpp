@@ -137,7 +137,8 @@ inline constexpr unsigned kCount = 256;
 
 // Vectors that stay the monitor's during bring-up, so a debugger still works on a
 // downloaded image: bus error, trace, TRAP #14 (the assumed breakpoint trap) and the
-// TRAP #15 system calls.
+// TRAP #15 system calls. The servo board reaches its safe state before the first three
+// go on to the monitor (interrupts.hpp).
 inline constexpr unsigned kMonitorVectors[] = {vector::kBusError, vector::kTrace,
                                                vector::kTrapBase + 14, vector::kTrap15};
 

@@ -2,10 +2,10 @@
 // the PI/T clock, reload on zero, an interrupt per period (vector from TIVR).
 //
 // handle_interrupt() is the ISR body: it clears TSR bit 0 (which drops the request)
-// and calls the registered handler. The IV-3201A interrupt entry saves only the
-// integer registers, so the handler must not touch the 68881 unless the entry is
-// changed to save it (FSAVE / FMOVEM, DESIGN.md §4); run the control maths outside
-// the ISR or save the FPU context first.
+// and calls the registered handler. An IV-3201A interrupt entry saves only the integer
+// registers unless it is the 68881-saving one (board/ironics_iv3201a/interrupts.hpp,
+// FpuContext::kSaved, DESIGN.md §4): a handler that uses floating point needs that one
+// (the servo board's tick has it).
 #pragma once
 
 #include <cstdint>

@@ -8,7 +8,8 @@
 //                        tick, move-done detection, trip reports, status and heartbeat
 //                        topics. Everything the controller sees happens here, so the
 //                        controller needs no locking (its header's rule). On the board
-//                        this ISR must save the 68881 context (servo_controller.hpp).
+//                        this ISR must save the 68881 context (servo_controller.hpp);
+//                        the board's tick entry does.
 //   on_doorbell()        mailbox interrupt: only counted; the tick drains within 1 ms,
 //                        and draining here could preempt (or be preempted by) the tick.
 //   run_background_once  the console (`status`, `reset`, `exit`, `help`), with the tick

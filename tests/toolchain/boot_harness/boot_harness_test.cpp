@@ -116,19 +116,16 @@ class OneShotInterrupt final : public HarnessDevices {
         acknowledged_ = address == kDevice;
     }
     InterruptRequest poll(std::uint64_t instructions) override {
-        last_poll_ = instructions;
         return acknowledged_ || instructions < from_ ? InterruptRequest{}
                                                      : InterruptRequest{3, 0x40};
     }
     bool acknowledged() const { return acknowledged_; }
-    std::uint64_t last_poll() const { return last_poll_; }
 
     static constexpr std::uint32_t kDevice = 0xFFFF0000;
 
   private:
     std::uint64_t from_;
     bool acknowledged_ = false;
-    std::uint64_t last_poll_ = 0;
 };
 
 std::vector<std::uint8_t> vector_table(std::uint32_t handler_at_0x40) {
@@ -142,28 +139,33 @@ std::vector<std::uint8_t> vector_table(std::uint32_t handler_at_0x40) {
     return table;
 }
 
-TEST(BootHarness, DeviceInterruptWaitsForTheMaskAndReturnsThroughRte) {
+// Runs main (which sets VBR to kTable) with the device attached; the device's handler
+// acknowledges it (a byte write, which clears Z), puts 'I' and returns with RTE.
+BootResult run_with_device(OneShotInterrupt& device, const std::vector<std::uint8_t>& main) {
     BootHarness harness;
-    OneShotInterrupt device;
-    const DeviceWindow window{0xFFFF0000, 0x1000};
+    const DeviceWindow window{OneShotInterrupt::kDevice, 0x1000};
     harness.attach_devices(device, std::span(&window, 1));
-    // move.l #kTable, d0; movec d0, vbr; move.w #0x2300, sr (mask 3); moveq #20, d0;
-    // dbra d0, *; put 'A'; move.w #0x2004, sr (mask 0, Z set: the interrupt comes here);
-    // beq.s over the 'X'; put 'X'; put 'B'; .RETURN
-    harness.load(kCode, program({{0x203C, 0x0002, 0x0000},
-                                 {0x4E7B, 0x0801},
-                                 {0x46FC, 0x2300},
-                                 {0x7014, 0x51C8, 0xFFFE},
-                                 put_char('A'),
-                                 {0x46FC, 0x2004, 0x6708},
-                                 put_char('X'),
-                                 put_char('B'),
-                                 kMonitorReturn}));
-    // handler: move.b #1, (0xFFFF0000).l (acknowledge, Z clear); put 'I'; rte
+    harness.load(kCode, main);
+    // move.b #1, (0xFFFF0000).l; put 'I'; rte
     harness.load(kHandler, program({{0x13FC, 0x0001, 0xFFFF, 0x0000}, put_char('I'), {0x4E73}}));
     harness.load(kTable, vector_table(kHandler));
+    return harness.run(kCode, 1000);
+}
 
-    const BootResult result = harness.run(kCode, 1000);
+const std::vector<std::uint16_t> kSetVbrToTable = {0x203C, 0x0002, 0x0000, 0x4E7B, 0x0801};
+
+TEST(BootHarness, DeviceInterruptWaitsForTheMaskAndReturnsThroughRte) {
+    OneShotInterrupt device;
+    // move.w #0x2300, sr (mask 3); moveq #20, d0; dbra d0, *; put 'A'; move.w #0x2004, sr
+    // (mask 0, Z set: the interrupt comes here); beq.s over the 'X'; put 'X'; put 'B'
+    const BootResult result = run_with_device(device, program({kSetVbrToTable,
+                                                               {0x46FC, 0x2300},
+                                                               {0x7014, 0x51C8, 0xFFFE},
+                                                               put_char('A'),
+                                                               {0x46FC, 0x2004, 0x6708},
+                                                               put_char('X'),
+                                                               put_char('B'),
+                                                               kMonitorReturn}));
     EXPECT_EQ(result.stop, BootStop::kReturnedToMonitor);
     // Masked at level 3 through the loop, taken between the SR write and the branch,
     // which still sees Z.
@@ -174,25 +176,16 @@ TEST(BootHarness, DeviceInterruptWaitsForTheMaskAndReturnsThroughRte) {
 }
 
 TEST(BootHarness, InterruptBetweenACompareAndItsBranchKeepsTheConditionCodes) {
-    BootHarness harness;
     OneShotInterrupt device(7);  // from the BRA on: the interrupt comes before the BEQ
-    const DeviceWindow window{0xFFFF0000, 0x1000};
-    harness.attach_devices(device, std::span(&window, 1));
-    // move.l #kTable, d0; movec d0, vbr; move.w #0x2000, sr; moveq #5, d0; moveq #5, d1;
-    // cmp.l d0, d1 (Z); bra.s over a nop (a new block); beq.s over the 'X'; put 'X';
-    // put 'B'; .RETURN
-    harness.load(kCode, program({{0x203C, 0x0002, 0x0000},
-                                 {0x4E7B, 0x0801},
-                                 {0x46FC, 0x2000},
-                                 {0x7005, 0x7205, 0xB280, 0x6002, 0x4E71},
-                                 {0x6708},
-                                 put_char('X'),
-                                 put_char('B'),
-                                 kMonitorReturn}));
-    harness.load(kHandler, program({{0x13FC, 0x0001, 0xFFFF, 0x0000}, put_char('I'), {0x4E73}}));
-    harness.load(kTable, vector_table(kHandler));
-
-    const BootResult result = harness.run(kCode, 1000);
+    // move.w #0x2000, sr; moveq #5, d0; moveq #5, d1; cmp.l d0, d1 (Z); bra.s over a nop
+    // (a new block); beq.s over the 'X'; put 'X'; put 'B'
+    const BootResult result =
+        run_with_device(device, program({kSetVbrToTable,
+                                         {0x46FC, 0x2000},
+                                         {0x7005, 0x7205, 0xB280, 0x6002, 0x4E71, 0x6708},
+                                         put_char('X'),
+                                         put_char('B'),
+                                         kMonitorReturn}));
     EXPECT_EQ(result.stop, BootStop::kReturnedToMonitor);
     EXPECT_EQ(result.console, "IB");
     EXPECT_EQ(result.interrupts_taken, 1u);
