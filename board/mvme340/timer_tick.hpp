@@ -2,10 +2,10 @@
 // the PI/T clock, reload on zero, an interrupt per period (vector from TIVR).
 //
 // handle_interrupt() is the ISR body: it clears TSR bit 0 (which drops the request)
-// and calls the registered handler. The IV-3201A interrupt entry saves only the
-// integer registers, so the handler must not touch the 68881 unless the entry is
-// changed to save it (FSAVE / FMOVEM, DESIGN.md §4); run the control maths outside
-// the ISR or save the FPU context first.
+// and calls the registered handler. An IV-3201A interrupt entry saves only the integer
+// registers unless it is the 68881-saving one (board/ironics_iv3201a/interrupts.hpp,
+// FpuContext::kSaved, DESIGN.md §4): a handler that uses floating point needs that one
+// (the servo board's tick has it).
 #pragma once
 
 #include <cstdint>
@@ -57,12 +57,16 @@ class Mc68230Tick final : public hal::PeriodicTick {
     void handle_interrupt() {
         set(reg::kTsr, kTsrZeroDetect);
         ++expiries_;
+        elapsed_ += period_;
         if (handler_ != nullptr) {
             handler_(context_);
         }
     }
 
     std::uint64_t expiries() const { return expiries_; }
+    // The time the expiries so far have covered (each at the period it ran at). Written
+    // by the ISR: read it with the tick masked where the read could be torn.
+    hal::Microseconds elapsed() const { return elapsed_; }
 
   private:
     static constexpr hal::Microseconds kLongestSanePeriodUs = hal::Microseconds{1} << 32;
@@ -83,6 +87,7 @@ class Mc68230Tick final : public hal::PeriodicTick {
     void* context_ = nullptr;
     hal::Microseconds period_ = 0;
     std::uint64_t expiries_ = 0;
+    hal::Microseconds elapsed_ = 0;
 };
 
 }  // namespace mitpar::board::mvme340
