@@ -27,7 +27,7 @@ enum ChannelId : std::uint16_t {
     kServoHeartbeat = 0x0304,    // topic servo -> learner: Heartbeat
     kForceIoHeartbeat = 0x0305,  // topic force_io -> learner: Heartbeat
     // The memory board.
-    kAssemblyLog = 0x0401,  // ring  learner -> host: AssemblyRecord, BranchPointRecord
+    kAssemblyLog = 0x0401,  // ring  learner -> host: Assembly-, BranchPoint-, ProbeRecord
 };
 
 // Payload room for the largest message in the catalogue, in words.

@@ -106,6 +106,7 @@ constexpr ConfigKey kKeys[] = {
     MITPAR_REAL("start_z", -kTravel, kTravel, false, settings.start_z),
     MITPAR_REAL("start_theta", -1.0, 1.0, false, settings.start_theta),
     MITPAR_REAL("retract_z", -kTravel, kTravel, false, settings.retract_z),
+    MITPAR_REAL("probe_travel", 0.001, 2.0 * kTravel, false, settings.probe_travel),
     {"seed", KeyKind::kInteger, 0, 4294967295.0, false,
      [](const Parameters& p) { return static_cast<double>(p.settings.seed); },
      [](Parameters& p, double v) { p.settings.seed = static_cast<std::uint64_t>(v); }},

@@ -8,7 +8,8 @@
 //   ranges.<q>.min / .max / .levels for q in fx fz ftheta dfx_dz dfz_dz dftheta_dz z,
 //   flexible_range, use_experience, bold_move, bold_theta_per_x,
 //   max_moves_per_branch_point,
-//   start_x, start_z, start_theta, retract_z, seed, heartbeat_ms
+//   start_x, start_z, start_theta, retract_z, probe_travel, seed, answer_timeout_s,
+//   heartbeat_ms
 //
 // Flags take 0/1, on/off, true/false or yes/no. Keys marked live may change while a
 // series runs (they take effect from the next assembly); the others would change the

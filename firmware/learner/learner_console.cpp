@@ -11,6 +11,7 @@
 namespace mitpar::firmware::learner {
 
 namespace lrn = mitpar::learner;
+namespace msg = hal::messaging;
 
 namespace {
 
@@ -122,6 +123,11 @@ void LearnerConsole::execute(const Token* t, std::size_t count) {
         start(t, count);
     } else if (is(verb.text, verb.length, "stop") && count == 1) {
         stop();
+    } else if (is(verb.text, verb.length, "probe") && count == 2 &&
+               is(t[1].text, t[1].length, "results")) {
+        probe_results();
+    } else if (is(verb.text, verb.length, "probe")) {
+        probe(t, count);
     } else if (is(verb.text, verb.length, "set")) {
         set(t, count);
     } else if (table && count == 2 && is(t[1].text, t[1].length, "dump")) {
@@ -132,8 +138,8 @@ void LearnerConsole::execute(const Token* t, std::size_t count) {
         help();
     } else {
         print(
-            "error: unknown command '%.*s'; commands: status, start N, stop, set KEY VALUE, "
-            "table dump, table load, help\n",
+            "error: unknown command '%.*s'; commands: status, start N, stop, probe N, "
+            "probe results, set KEY VALUE, table dump, table load, help\n",
             static_cast<int>(verb.length), verb.text);
     }
 }
@@ -141,7 +147,10 @@ void LearnerConsole::execute(const Token* t, std::size_t count) {
 void LearnerConsole::help() {
     print("status          series state, assembly, branch, table, last outcome, PI1/PI2\n");
     print("start N         run N assemblies (1..%u)\n", static_cast<unsigned>(kMaxSeriesLength));
-    print("stop            end the running assembly and the series\n");
+    print("stop            end the running assembly and the series (or the probe)\n");
+    print("probe N         N approaches to the force limit, the sec. 4.1 probe (1..%u)\n",
+          static_cast<unsigned>(kMaxProbeApproaches));
+    print("probe results   the last probe's results, one line per approach\n");
     print("set             list the keys, their values and allowed ranges\n");
     print("set KEY VALUE   change one key\n");
     print("table dump      the table as Figure 2.5 rows, then 'end'\n");
@@ -152,7 +161,16 @@ void LearnerConsole::help() {
 void LearnerConsole::status() {
     const LearnerStatus s = service_.status();
     print("state: %s\n", s.state == SeriesState::kIdle ? "idle" : "running");
-    if (s.state != SeriesState::kIdle) {
+    if (s.kind == RunKind::kProbe) {
+        if (s.state != SeriesState::kIdle) {
+            print("probe: approach %u of %u (%s), %u done\n", static_cast<unsigned>(s.assembly),
+                  static_cast<unsigned>(s.series_length), to_string(s.state),
+                  static_cast<unsigned>(s.completed));
+        } else {
+            print("probe: %u of %u done\n", static_cast<unsigned>(s.completed),
+                  static_cast<unsigned>(s.series_length));
+        }
+    } else if (s.state != SeriesState::kIdle) {
         print("series: assembly %u of %u (%s), %u done, %u inserted\n",
               static_cast<unsigned>(s.assembly), static_cast<unsigned>(s.series_length),
               to_string(s.state), static_cast<unsigned>(s.completed),
@@ -203,10 +221,7 @@ void LearnerConsole::start(const Token* t, std::size_t count) {
               static_cast<int>(t[1].length), t[1].text, most);
         return;
     }
-    if (service_.running()) {
-        const LearnerStatus s = service_.status();
-        print("error: a series is running (assembly %u of %u); stop it first\n",
-              static_cast<unsigned>(s.assembly), static_cast<unsigned>(s.series_length));
+    if (refuse_while_running()) {
         return;
     }
     if (service_.start(n) != hal::Status::kOk) {
@@ -217,14 +232,61 @@ void LearnerConsole::start(const Token* t, std::size_t count) {
     print("started a series of %u assemblies\n", static_cast<unsigned>(n));
 }
 
+bool LearnerConsole::refuse_while_running() {
+    if (!service_.running()) {
+        return false;
+    }
+    const LearnerStatus s = service_.status();
+    const bool probe = s.kind == RunKind::kProbe;
+    print("error: a %s is running (%s %u of %u); stop it first\n", probe ? "probe" : "series",
+          probe ? "approach" : "assembly", static_cast<unsigned>(s.assembly),
+          static_cast<unsigned>(s.series_length));
+    return true;
+}
+
 void LearnerConsole::stop() {
     if (!service_.running()) {
-        print("error: no series is running\n");
+        print("error: no series is running (nor a probe)\n");
         return;
     }
-    const std::uint32_t assembly = service_.status().assembly;
+    const LearnerStatus s = service_.status();
     service_.stop();
-    print("stopped during assembly %u\n", static_cast<unsigned>(assembly));
+    print("stopped during %s %u\n", s.kind == RunKind::kProbe ? "approach" : "assembly",
+          static_cast<unsigned>(s.assembly));
+}
+
+void LearnerConsole::probe(const Token* t, std::size_t count) {
+    const auto most = static_cast<unsigned>(kMaxProbeApproaches);
+    std::uint32_t n = 0;
+    if (count != 2 || !parse_count(t[1].text, t[1].length, &n)) {
+        print("error: probe takes N, the number of approaches (1..%u), or 'results'\n", most);
+        return;
+    }
+    if (refuse_while_running()) {
+        return;
+    }
+    if (service_.probe(n) != hal::Status::kOk) {
+        print("error: probe %u is out of range: N must be in 1..%u\n", static_cast<unsigned>(n),
+              most);
+        return;
+    }
+    print("started a probe of %u approaches (increment %g in, force limit %g lb, travel %g in)\n",
+          static_cast<unsigned>(n), service_.config().increment_z, service_.config().force_limit,
+          service_.settings().probe_travel);
+}
+
+void LearnerConsole::probe_results() {
+    const std::size_t n = service_.status().probe_results;
+    for (std::size_t i = 0; i < n; ++i) {
+        const msg::ProbeRecord& r = service_.probe_result(i);
+        print("approach %u: %s (%s), step %u, Z %.4f, F %.6f %.6f %.6f, dF/dZ %.6f %.6f %.6f\n",
+              static_cast<unsigned>(r.number), to_string(r.outcome), to_string(r.reason),
+              static_cast<unsigned>(r.step), static_cast<double>(r.z_in), static_cast<double>(r.fx),
+              static_cast<double>(r.fz), static_cast<double>(r.ftheta),
+              static_cast<double>(r.dfx_dz), static_cast<double>(r.dfz_dz),
+              static_cast<double>(r.dftheta_dz));
+    }
+    print("%u results\n", static_cast<unsigned>(n));
 }
 
 void LearnerConsole::list_keys() {

@@ -4,7 +4,13 @@
 //
 //   status              series state, assembly, branch, table, last outcome, PI1/PI2
 //   start N             run N assemblies (1..10000)
-//   stop                end the running assembly (aborted, operator) and the series
+//   stop                end the running assembly (aborted, operator) and the series, or
+//                       the running probe approach and the probe
+//   probe N             the §4.1 state-resolution probe: N approaches (1..100) down the
+//                       NAP to the force limit, each started like an assembly and
+//                       withdrawn after it; each approach's records go to the assembly log
+//   probe results       the running (or last) probe's results, one line per approach:
+//                       approach, outcome, step, Z, Fx Fz Fθ, ΔFx/ΔZ ΔFz/ΔZ ΔFθ/ΔZ
 //   set                 list every key with its value and allowed range
 //   set KEY VALUE       change one key (config_keys.hpp); refused while a series runs
 //                       unless the key is live
@@ -53,6 +59,10 @@ class LearnerConsole {
     void status();
     void start(const Token* tokens, std::size_t count);
     void stop();
+    void probe(const Token* tokens, std::size_t count);
+    void probe_results();
+    // The refusal for a command that needs the learner idle; false if it is.
+    bool refuse_while_running();
     void set(const Token* tokens, std::size_t count);
     void list_keys();
     void dump();

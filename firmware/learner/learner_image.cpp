@@ -38,6 +38,10 @@ Status LearnerImage::Links::send_branch_point(const msg::BranchPointRecord& poin
     return log.send(point);
 }
 
+Status LearnerImage::Links::send_probe_record(const msg::ProbeRecord& record) {
+    return log.send(record);
+}
+
 Status LearnerImage::Links::send_heartbeat(const msg::Heartbeat& beat) {
     return heartbeat.publish(beat);
 }

@@ -72,6 +72,7 @@ class LearnerImage {
         hal::Status request_offset_reset(std::uint32_t assembly) override;
         hal::Status send_assembly_record(const hal::messaging::AssemblyRecord& record) override;
         hal::Status send_branch_point(const hal::messaging::BranchPointRecord& point) override;
+        hal::Status send_probe_record(const hal::messaging::ProbeRecord& record) override;
         hal::Status send_heartbeat(const hal::messaging::Heartbeat& heartbeat) override;
 
         RingLink to_servo;     // kSetPoints

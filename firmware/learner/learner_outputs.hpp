@@ -20,6 +20,8 @@ class LearnerOutputs {
     virtual hal::Status send_assembly_record(const hal::messaging::AssemblyRecord& record) = 0;
     // -> memory board, after the assembly's result record, one per branch point.
     virtual hal::Status send_branch_point(const hal::messaging::BranchPointRecord& point) = 0;
+    // -> memory board, for the host: a probe approach's announcement, steps and result.
+    virtual hal::Status send_probe_record(const hal::messaging::ProbeRecord& record) = 0;
     // -> every board's heartbeat topic (the servo watchdog).
     virtual hal::Status send_heartbeat(const hal::messaging::Heartbeat& heartbeat) = 0;
 

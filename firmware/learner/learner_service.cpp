@@ -70,16 +70,26 @@ hal::Status LearnerService::configure(const lrn::LearnerConfig& config, lrn::Con
 }
 
 hal::Status LearnerService::start(std::uint32_t assemblies) {
+    return begin_run(RunKind::kSeries, assemblies, kMaxSeriesLength);
+}
+
+hal::Status LearnerService::probe(std::uint32_t approaches) {
+    return begin_run(RunKind::kProbe, approaches, kMaxProbeApproaches);
+}
+
+hal::Status LearnerService::begin_run(RunKind kind, std::uint32_t count, std::uint32_t most) {
     if (running()) {
         return hal::Status::kNotReady;
     }
-    if (assemblies == 0 || assemblies > kMaxSeriesLength) {
+    if (count == 0 || count > most) {
         return hal::Status::kInvalidArgument;
     }
-    series_length_ = assemblies;
+    kind_ = kind;
+    series_length_ = count;
     assembly_ = 0;
     completed_ = 0;
     inserted_ = 0;
+    probe_result_count_ = 0;
     faulted_ = false;
     begin_assembly();
     return hal::Status::kOk;
@@ -108,14 +118,19 @@ void LearnerService::count(hal::Status status) {
 
 void LearnerService::begin_assembly() {
     ++assembly_;
-    driver_ = lrn::MoveDriver(config_, table_, seed_for(settings_.seed, assembly_));
     branch_ = lrn::SearchBranch::kNone;
     assembly_started_ = now_;
     move_id_ = 0;
-    msg::AssemblyRecord started;
-    started.number = assembly_;
-    started.outcome = msg::AssemblyOutcome::kStarted;
-    count(out_.send_assembly_record(started));
+    if (kind_ == RunKind::kProbe) {
+        probe_ = ProbeDriver(config_, settings_.probe_travel);
+        report_probe(msg::ProbeOutcome::kStarted, msg::AssemblyReason::kNone);
+    } else {
+        driver_ = lrn::MoveDriver(config_, table_, seed_for(settings_.seed, assembly_));
+        msg::AssemblyRecord started;
+        started.number = assembly_;
+        started.outcome = msg::AssemblyOutcome::kStarted;
+        count(out_.send_assembly_record(started));
+    }
     state_ = SeriesState::kResetting;
     waiting_since_ = now_;
     if (out_.request_offset_reset(assembly_) != hal::Status::kOk) {
@@ -206,6 +221,10 @@ void LearnerService::on_settled(const msg::Settled& settled) {
     m.x = grip.x;
     m.z = grip.z;
     m.theta = grip.theta;
+    if (kind_ == RunKind::kProbe) {
+        probe_step(m);
+        return;
+    }
     const lrn::StepResult step = driver_.step(m);
     branch_ = step.branch;
     switch (step.outcome) {
@@ -321,6 +340,10 @@ void LearnerService::report(msg::AssemblyOutcome outcome, msg::AssemblyReason re
 
 void LearnerService::end_assembly(msg::AssemblyOutcome outcome, msg::AssemblyReason reason,
                                   bool withdraw, bool end_series) {
+    if (kind_ == RunKind::kProbe) {
+        end_approach(msg::ProbeOutcome::kAborted, reason, withdraw, end_series);
+        return;
+    }
     if (!driver_.done()) {
         driver_.abort();
     }
@@ -329,19 +352,53 @@ void LearnerService::end_assembly(msg::AssemblyOutcome outcome, msg::AssemblyRea
         learn();
     }
     const std::uint32_t retract_id = withdraw ? send_retract() : 0;
-    move_id_ = 0;  // nothing in flight the learner waits for: its Settled is stale
-    ++completed_;
     window_.add(driver_.record().metrics);
     have_last_ = true;
     last_outcome_ = outcome;
     last_reason_ = reason;
     report(outcome, reason);
+    after_end(retract_id, end_series);
+}
+
+void LearnerService::end_approach(msg::ProbeOutcome outcome, msg::AssemblyReason reason,
+                                  bool withdraw, bool end_series) {
+    const std::uint32_t retract_id = withdraw ? send_retract() : 0;
+    report_probe(outcome, reason);
+    after_end(retract_id, end_series);
+}
+
+void LearnerService::after_end(std::uint32_t retract_id, bool end_series) {
+    move_id_ = 0;  // nothing in flight the learner waits for: its Settled is stale
+    ++completed_;
     state_ = SeriesState::kIdle;
     if (!end_series && retract_id != 0) {
         state_ = SeriesState::kWithdrawing;
         move_id_ = retract_id;  // its Settled begins the next assembly or ends the series
     } else if (!end_series && completed_ < series_length_) {
         begin_assembly();
+    }
+}
+
+void LearnerService::probe_step(const lrn::Measurement& m) {
+    const ProbeStep step = probe_.step(m);
+    if (step.outcome != msg::ProbeOutcome::kStep) {
+        end_approach(step.outcome, step.reason, true, false);
+        return;
+    }
+    report_probe(msg::ProbeOutcome::kStep, msg::AssemblyReason::kNone);
+    send_move(step.next);
+}
+
+void LearnerService::report_probe(msg::ProbeOutcome outcome, msg::AssemblyReason reason) {
+    msg::ProbeRecord record = probe_.values();
+    record.number = assembly_;
+    record.outcome = outcome;
+    record.reason = reason;
+    count(out_.send_probe_record(record));
+    const bool result =
+        outcome != msg::ProbeOutcome::kStarted && outcome != msg::ProbeOutcome::kStep;
+    if (result && probe_result_count_ < kMaxProbeApproaches) {
+        probe_results_[probe_result_count_++] = record;
     }
 }
 
@@ -407,6 +464,7 @@ hal::Status LearnerService::replace_table(const lrn::StateTable& staged, bool* s
 LearnerStatus LearnerService::status() const {
     LearnerStatus s;
     s.state = state_;
+    s.kind = kind_;
     s.series_length = series_length_;
     s.assembly = assembly_;
     s.completed = completed_;
@@ -421,6 +479,7 @@ LearnerStatus LearnerService::status() const {
     s.last_reason = last_reason_;
     s.have_window = window_.window(&s.window);
     s.window_assemblies = window_.counted();
+    s.probe_results = probe_result_count_;
     s.stale_messages = stale_;
     s.ignored_aborts = ignored_aborts_;
     s.send_failures = send_failures_;

@@ -14,6 +14,14 @@
 //   then the next assembly, until N are done, stop() or a fault Abort (sensor, servo,
 //   heartbeat: the cell needs the operator; an overload only ends its assembly).
 //
+// The §4.1 probe (probe(N)) runs through the same machine: each approach is announced
+// (ProbeRecord{kStarted}: the host presents the tilted hole), starts like an assembly
+// (offset reset, start pose), then ProbeDriver steps down the NAP, one ProbeRecord{kStep}
+// per increment under the force limit, until its result record (reached the limit, gave up
+// after probe_travel, or aborted: the same aborts, timeouts and overload wait end it as
+// they end an assembly); then the withdraw, and the next approach. It learns nothing.
+// A series and a probe exclude each other: running() covers both.
+//
 // A Settled (or offset answer) for anything but the move in flight is counted and ignored.
 // The grip pose of a measurement is the servo's report for that move (ServoStatus with
 // its id: axes X, Z, Tilt) when one came, else the commanded grip. The forces are the
@@ -22,10 +30,12 @@
 // Time only enters through tick(now); durations use the latest tick.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 
 #include "firmware/learner/learner_outputs.hpp"
 #include "firmware/learner/names.hpp"
+#include "firmware/learner/probe_driver.hpp"
 #include "firmware/learner/series_window.hpp"
 #include "firmware/learner/service_settings.hpp"
 #include "firmware/learner/table_store.hpp"
@@ -42,6 +52,7 @@ std::uint64_t seed_for(std::uint64_t seed, std::uint32_t assembly);
 
 struct LearnerStatus {
     SeriesState state = SeriesState::kIdle;
+    RunKind kind = RunKind::kSeries;  // of the running (or last) run; the counts below are its
     std::uint32_t series_length = 0;
     std::uint32_t assembly = 0;  // current (running) or last (idle), 1-based; 0: none yet
     std::uint32_t completed = 0;
@@ -57,6 +68,7 @@ struct LearnerStatus {
     bool have_window = false;
     mitpar::learner::PerformanceWindow window{};
     std::size_t window_assemblies = 0;
+    std::size_t probe_results = 0;  // results of the running (or last) probe kept
     std::uint32_t stale_messages = 0;
     std::uint32_t ignored_aborts = 0;
     std::uint32_t send_failures = 0;
@@ -81,11 +93,20 @@ class LearnerService {
     const mitpar::learner::LearnerConfig& config() const { return config_; }
     const ServiceSettings& settings() const { return settings_; }
 
-    // kNotReady while a series runs, kInvalidArgument for N outside 1..kMaxSeriesLength.
+    // kNotReady while a series or probe runs, kInvalidArgument for N outside
+    // 1..kMaxSeriesLength.
     hal::Status start(std::uint32_t assemblies);
-    // Ends the running assembly (aborted, operator) and the series. False when idle.
+    // N probe approaches; kNotReady while a series or probe runs, kInvalidArgument for N
+    // outside 1..kMaxProbeApproaches.
+    hal::Status probe(std::uint32_t approaches);
+    // Ends the running assembly or approach (aborted, operator) and the run. False when idle.
     bool stop();
     bool running() const { return state_ != SeriesState::kIdle; }
+    RunKind kind() const { return kind_; }
+    // The result records of the running (or last) probe, in order (status().probe_results).
+    const hal::messaging::ProbeRecord& probe_result(std::size_t index) const {
+        return probe_results_[index];
+    }
 
     void on_offsets_reset(bool ok);
     void on_settled(const hal::messaging::Settled& settled);
@@ -103,6 +124,7 @@ class LearnerService {
     LearnerStatus status() const;
 
   private:
+    hal::Status begin_run(RunKind kind, std::uint32_t count, std::uint32_t most);
     void begin_assembly();
     std::uint32_t take_move_id();
     // The retract straight up to retract_z: its move id, or 0 if it could not be sent.
@@ -111,8 +133,15 @@ class LearnerService {
     void await_servo();
     void check_answer_timeout();
     void send_move(const mitpar::learner::GripCommand& command);
+    // Ends the running assembly, or (a probe) the approach as aborted with `reason`.
     void end_assembly(hal::messaging::AssemblyOutcome outcome,
                       hal::messaging::AssemblyReason reason, bool withdraw, bool end_series);
+    void end_approach(hal::messaging::ProbeOutcome outcome, hal::messaging::AssemblyReason reason,
+                      bool withdraw, bool end_series);
+    // After either end's record: the withdraw to wait for, the next one, or idle.
+    void after_end(std::uint32_t retract_id, bool end_series);
+    void probe_step(const mitpar::learner::Measurement& m);
+    void report_probe(hal::messaging::ProbeOutcome outcome, hal::messaging::AssemblyReason reason);
     void learn();
     void report(hal::messaging::AssemblyOutcome outcome, hal::messaging::AssemblyReason reason);
     void count(hal::Status status);
@@ -125,6 +154,7 @@ class LearnerService {
     mitpar::learner::MoveDriver driver_;
 
     SeriesState state_ = SeriesState::kIdle;
+    RunKind kind_ = RunKind::kSeries;
     std::uint32_t series_length_ = 0;
     std::uint32_t assembly_ = 0;
     std::uint32_t completed_ = 0;
@@ -150,6 +180,10 @@ class LearnerService {
     hal::messaging::AssemblyOutcome last_outcome_ = hal::messaging::AssemblyOutcome::kInserted;
     hal::messaging::AssemblyReason last_reason_ = hal::messaging::AssemblyReason::kNone;
     SeriesWindow window_{};
+
+    ProbeDriver probe_{};
+    hal::messaging::ProbeRecord probe_results_[kMaxProbeApproaches] = {};
+    std::size_t probe_result_count_ = 0;
 
     std::uint32_t stale_ = 0;
     std::uint32_t ignored_aborts_ = 0;

@@ -65,6 +65,22 @@ const char* to_string(msg::AssemblyReason reason) {
     return "unknown";
 }
 
+const char* to_string(msg::ProbeOutcome outcome) {
+    switch (outcome) {
+        case msg::ProbeOutcome::kStarted:
+            return "started";
+        case msg::ProbeOutcome::kStep:
+            return "step";
+        case msg::ProbeOutcome::kReachedLimit:
+            return "reached the limit";
+        case msg::ProbeOutcome::kGaveUp:
+            return "gave up";
+        case msg::ProbeOutcome::kAborted:
+            return "aborted";
+    }
+    return "unknown";
+}
+
 const char* to_string(SearchBranch branch) {
     switch (branch) {
         case SearchBranch::kNone:

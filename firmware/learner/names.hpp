@@ -13,9 +13,14 @@ namespace mitpar::firmware::learner {
 // kAwaitingServo: a force overload tripped the servo; the withdraw waits for its `reset`.
 enum class SeriesState : std::uint8_t { kIdle, kResetting, kMoving, kWithdrawing, kAwaitingServo };
 
+// What the learner runs: a series of assemblies (`start N`) or the §4.1 probe (`probe N`),
+// which shares a series' start, withdraw and abort handling.
+enum class RunKind : std::uint8_t { kSeries, kProbe };
+
 const char* to_string(SeriesState state);
 const char* to_string(hal::messaging::AssemblyOutcome outcome);
 const char* to_string(hal::messaging::AssemblyReason reason);
+const char* to_string(hal::messaging::ProbeOutcome outcome);
 const char* to_string(mitpar::learner::SearchBranch branch);
 
 }  // namespace mitpar::firmware::learner

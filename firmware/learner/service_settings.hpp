@@ -15,6 +15,9 @@ struct ServiceSettings {
     double start_theta = 0.0;
     // The withdraw move after a failed or aborted assembly goes straight up to here.
     double retract_z = 1.0;
+    // A `probe` approach that has gone this far down the NAP without meeting the force
+    // limit gives up (in).
+    double probe_travel = 8.0;
     // Assembly k of a series draws with seed_for(seed, k): same seed, same series.
     std::uint64_t seed = 1;
     // The servo's watchdog trips on a heartbeat older than 50 ms (servo axis_config.cpp):
@@ -27,5 +30,6 @@ struct ServiceSettings {
 };
 
 inline constexpr std::uint32_t kMaxSeriesLength = 10000;
+inline constexpr std::uint32_t kMaxProbeApproaches = 100;
 
 }  // namespace mitpar::firmware::learner

@@ -188,6 +188,23 @@ void fields(Io& io, M& m) requires std::is_same_v<std::remove_const_t<M>, Assemb
 }
 
 template <typename Io, typename M>
+void fields(Io& io, M& m) requires std::is_same_v<std::remove_const_t<M>, ProbeRecord> {
+    io.u32(m.number);
+    io.u32(m.step);
+    io.enumeration(m.outcome, 1, static_cast<std::uint32_t>(ProbeOutcome::kAborted));
+    io.enumeration(m.reason, 0, static_cast<std::uint32_t>(AssemblyReason::kNoAnswer));
+    io.f32(m.x_in);
+    io.f32(m.z_in);
+    io.f32(m.theta_rad);
+    io.f32(m.fx);
+    io.f32(m.fz);
+    io.f32(m.ftheta);
+    io.f32(m.dfx_dz);
+    io.f32(m.dfz_dz);
+    io.f32(m.dftheta_dz);
+}
+
+template <typename Io, typename M>
 void fields(Io& io, M& m) requires std::is_same_v<std::remove_const_t<M>, TableChunk> {
     io.enumeration(m.op, 1, 4);
     io.u32(m.generation);
@@ -281,6 +298,9 @@ void encode(const ForceCommand& in, Message& out) {
 void encode(const OffsetResetDone& in, Message& out) {
     encode_fields(in, out);
 }
+void encode(const ProbeRecord& in, Message& out) {
+    encode_fields(in, out);
+}
 
 Status decode(const Message& in, SetPoint& out) {
     return decode_fields(in, out);
@@ -310,6 +330,9 @@ Status decode(const Message& in, ForceCommand& out) {
     return decode_fields(in, out);
 }
 Status decode(const Message& in, OffsetResetDone& out) {
+    return decode_fields(in, out);
+}
+Status decode(const Message& in, ProbeRecord& out) {
     return decode_fields(in, out);
 }
 Status decode(const Message& in, BranchPointRecord& out) {

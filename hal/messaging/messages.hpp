@@ -27,6 +27,7 @@ enum class MessageType : std::uint16_t {
     kAssemblyRecord = 0x0401,     // learner -> memory board, for the host (ring)
     kTableChunk = 0x0402,         // learner <-> memory board (rings, one per direction)
     kBranchPointRecord = 0x0403,  // learner -> memory board, for the host (ring)
+    kProbeRecord = 0x0404,        // learner -> memory board, for the host (ring)
 };
 
 inline constexpr std::size_t kAxisCount = 6;
@@ -248,6 +249,34 @@ struct BranchPointRecord {
     bool operator==(const BranchPointRecord&) const = default;
 };
 
+// The §4.1 state-resolution probe (the learner's `probe N`): per approach a kStarted
+// announcement (the host presents the tilted hole then), a kStep after every NAP increment
+// that settled under the force limit, and one result: kReachedLimit (eq. 2.1 met: the
+// values are the §4.1 measurement), kGaveUp (probe_travel of NAP without meeting it) or
+// kAborted (reason says why; the values are the last settled step's).
+enum class ProbeOutcome : std::uint32_t {
+    kStarted = 1,
+    kStep = 2,
+    kReachedLimit = 3,
+    kGaveUp = 4,
+    kAborted = 5,
+};
+
+struct ProbeRecord {
+    static constexpr MessageType kType = MessageType::kProbeRecord;
+    static constexpr std::uint16_t kWords = 13;
+    std::uint32_t number = 0;  // approach of the running `probe N`, 1-based
+    std::uint32_t step = 0;    // NAP increments made (0: the start pose)
+    ProbeOutcome outcome = ProbeOutcome::kStarted;
+    AssemblyReason reason = AssemblyReason::kNone;
+    float x_in = 0, z_in = 0, theta_rad = 0;  // grip pose the servo reported
+    float fx = 0, fz = 0, ftheta = 0;         // settled mean, lb and in·lb
+    // Over the last increment, per inch of signed Z (dZ < 0 going in, as Figure 4.1); 0 at
+    // the start pose.
+    float dfx_dz = 0, dfz_dz = 0, dftheta_dz = 0;
+    bool operator==(const ProbeRecord&) const = default;
+};
+
 enum class TableOp : std::uint32_t {
     kStore = 1,        // learner -> memory board: bytes at offset
     kLoadRequest = 2,  // learner -> memory board: send me the chunk at offset
@@ -285,6 +314,7 @@ void encode(const BranchPointRecord& in, Message& out);
 void encode(const OffsetResetDone& in, Message& out);
 void encode(const ForceCommand& in, Message& out);
 void encode(const MoveDone& in, Message& out);
+void encode(const ProbeRecord& in, Message& out);
 Status decode(const Message& in, SetPoint& out);
 Status decode(const Message& in, ServoStatus& out);
 Status decode(const Message& in, ForceSample& out);
@@ -297,5 +327,6 @@ Status decode(const Message& in, BranchPointRecord& out);
 Status decode(const Message& in, OffsetResetDone& out);
 Status decode(const Message& in, ForceCommand& out);
 Status decode(const Message& in, MoveDone& out);
+Status decode(const Message& in, ProbeRecord& out);
 
 }  // namespace mitpar::hal::messaging

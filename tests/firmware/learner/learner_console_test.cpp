@@ -3,6 +3,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <deque>
 #include <string>
 
@@ -119,6 +120,52 @@ TEST(LearnerConsole, StopEndsTheSeries) {
     EXPECT_THAT(t.type("stop"), HasSubstr("stopped during assembly " + std::to_string(assembly)));
     EXPECT_FALSE(t.rig.service.running());
     EXPECT_THAT(t.type("status"), HasSubstr("last: aborted (operator)"));
+}
+
+TEST(LearnerConsole, ProbeRunsApproachesAndListsTheirResults) {
+    Terminal t;
+    t.rig.out.on_probe_started = [&](std::uint32_t) { t.rig.goal = 0.05; };
+    EXPECT_THAT(t.type("probe"), HasSubstr("error: probe takes N, the number of approaches"));
+    EXPECT_THAT(t.type("probe many"), HasSubstr("error: probe takes N"));
+    EXPECT_THAT(t.type("probe 0"),
+                HasSubstr("error: probe 0 is out of range: N must be in 1..100"));
+    EXPECT_THAT(t.type("probe 101"), HasSubstr("error: probe 101 is out of range"));
+    EXPECT_FALSE(t.rig.service.running());
+    EXPECT_EQ(t.type("probe results"), std::string("0 results\n") + kPrompt);
+
+    EXPECT_THAT(t.type("set probe_travel 5"), HasSubstr("probe_travel = 5"));
+    EXPECT_THAT(t.type("probe 3"),
+                HasSubstr("started a probe of 3 approaches (increment 0.1 in, force limit 2 lb, "
+                          "travel 5 in)"));
+    EXPECT_THAT(t.type("status"), HasSubstr("probe: approach 1 of 3 (resetting offsets), 0 done"));
+    EXPECT_THAT(t.type("start 2"),
+                HasSubstr("error: a probe is running (approach 1 of 3); stop it first"));
+    EXPECT_THAT(t.type("probe 2"), HasSubstr("error: a probe is running"));
+    EXPECT_THAT(t.type("set probe_travel 4"), HasSubstr("cannot change while"));
+    t.rig.pump();
+    EXPECT_THAT(t.type("status"), HasSubstr("probe: 3 of 3 done"));
+
+    const std::string results = t.type("probe results");
+    const auto r = t.rig.out.probe_results();
+    ASSERT_EQ(r.size(), 3u);
+    char line[200];
+    std::snprintf(line, sizeof line,
+                  "approach 1: reached the limit (none), step %u, Z %.4f, F %.6f %.6f %.6f, "
+                  "dF/dZ %.6f %.6f %.6f\n",
+                  static_cast<unsigned>(r[0].step), r[0].z_in, r[0].fx, r[0].fz, r[0].ftheta,
+                  r[0].dfx_dz, r[0].dfz_dz, r[0].dftheta_dz);
+    EXPECT_EQ(results.rfind(line, 0), 0u) << results;
+    EXPECT_THAT(results, HasSubstr("approach 3: reached the limit"));
+    EXPECT_TRUE(ends_with(results, std::string("3 results\n") + kPrompt));
+
+    // A series may follow, and refuses a probe while it runs; stop names what it stopped.
+    ASSERT_THAT(t.type("start 2"), HasSubstr("started a series of 2"));
+    EXPECT_THAT(t.type("probe 1"), HasSubstr("error: a series is running (assembly 1 of 2)"));
+    EXPECT_THAT(t.type("stop"), HasSubstr("stopped during assembly 1"));
+    t.type("probe 2");
+    t.rig.pump(3);
+    EXPECT_THAT(t.type("stop"), HasSubstr("stopped during approach 1"));
+    EXPECT_THAT(t.type("probe results"), HasSubstr("approach 1: aborted (operator)"));
 }
 
 TEST(LearnerConsole, SetChangesAKeyAndNamesItsRangeWhenRefused) {

@@ -1,7 +1,8 @@
 // A learner service wired to a scripted force_io and servo: a toy peg and hole (the one
 // tests/learner/learning_series_test.cpp uses) answers every set point with the Settled
 // message force_io would send, every offset request with success. The host simulation's
-// part is played too: each kStarted record presents a new hole with a new X error.
+// part is played too: each kStarted record presents a new hole with a new X error (a
+// probe's kStarted changes nothing unless a test says so: on_probe_started).
 #pragma once
 
 #include <cstdint>
@@ -84,6 +85,13 @@ class CaptureOutputs final : public LearnerOutputs {
         branch_points.push_back(p);
         return hal::Status::kOk;
     }
+    hal::Status send_probe_record(const msg::ProbeRecord& r) override {
+        probes.push_back(r);
+        if (r.outcome == msg::ProbeOutcome::kStarted && on_probe_started) {
+            on_probe_started(r.number);
+        }
+        return hal::Status::kOk;
+    }
     hal::Status send_heartbeat(const msg::Heartbeat& h) override {
         heartbeats.push_back(h);
         return hal::Status::kOk;
@@ -99,13 +107,26 @@ class CaptureOutputs final : public LearnerOutputs {
         return out;
     }
 
+    // The probe's result records (neither kStarted nor kStep).
+    std::vector<msg::ProbeRecord> probe_results() const {
+        std::vector<msg::ProbeRecord> out;
+        for (const auto& r : probes) {
+            if (r.outcome != msg::ProbeOutcome::kStarted && r.outcome != msg::ProbeOutcome::kStep) {
+                out.push_back(r);
+            }
+        }
+        return out;
+    }
+
     std::vector<msg::SetPoint> set_points;
     std::vector<std::uint32_t> offset_requests;
     std::vector<msg::AssemblyRecord> records;
     std::vector<msg::BranchPointRecord> branch_points;
+    std::vector<msg::ProbeRecord> probes;
     std::vector<msg::Heartbeat> heartbeats;
     std::deque<Pending> pending;
     std::function<void(std::uint32_t)> on_started;
+    std::function<void(std::uint32_t)> on_probe_started;
     hal::Status set_point_status = hal::Status::kOk;
 };
 

@@ -115,6 +115,45 @@ TEST(Messages, BranchPointRecordRoundTripsWithSignedFields) {
     EXPECT_EQ(round_trip(started), started);
 }
 
+TEST(Messages, ProbeRecordRoundTripsAndRefusesUnknownOutcomes) {
+    ProbeRecord probe;
+    probe.number = 4;
+    probe.step = 117;
+    probe.outcome = ProbeOutcome::kReachedLimit;
+    probe.x_in = 0.001f;
+    probe.z_in = -2.925f;
+    probe.theta_rad = -1e-4f;
+    probe.fx = -0.63f;
+    probe.fz = -0.004f;
+    probe.ftheta = 2.18f;
+    probe.dfx_dz = 7.17f;
+    probe.dfz_dz = 0.09f;
+    probe.dftheta_dz = -24.5f;
+    EXPECT_EQ(round_trip(probe), probe);
+    ProbeRecord aborted;
+    aborted.outcome = ProbeOutcome::kAborted;
+    aborted.reason = AssemblyReason::kForceOverload;
+    EXPECT_EQ(round_trip(aborted), aborted);
+
+    Message wire;
+    encode(probe, wire);
+    EXPECT_EQ(wire.payload[1], 117u);
+    EXPECT_EQ(wire.payload[5], std::bit_cast<std::uint32_t>(-2.925f));  // Z after the pose's X
+    ProbeRecord out;
+    for (const std::uint32_t outcome : {0u, 6u}) {
+        Message bad = wire;
+        bad.payload[2] = outcome;
+        EXPECT_EQ(decode(bad, out), Status::kCorrupt) << outcome;
+    }
+    Message bad_reason = wire;
+    bad_reason.payload[3] = static_cast<std::uint32_t>(AssemblyReason::kNoAnswer) + 1;
+    EXPECT_EQ(decode(bad_reason, out), Status::kCorrupt);
+    // An assembly record is not a probe record, whatever its length.
+    AssemblyRecord record;
+    encode(record, wire);
+    EXPECT_EQ(decode(wire, out), Status::kCorrupt);
+}
+
 TEST(Messages, WireLayoutIsFixedWordByWord) {
     // The layout is the contract between boards and host: field order, float bits,
     // 64-bit values high word first, bytes first-in-the-top.
