@@ -51,6 +51,13 @@ unsigned AssemblyLogReader::poll(AssemblyLogListener& listener) {
                     listener.on_branch_point(point);
                     return;
                 }
+            } else if (m.type == static_cast<std::uint16_t>(msg::MessageType::kProbeRecord)) {
+                msg::ProbeRecord probe;
+                if (msg::decode(m, probe) == hal::Status::kOk) {
+                    ++stats_.probe_records;
+                    listener.on_probe(probe);
+                    return;
+                }
             }
             ++stats_.undecodable;
         },

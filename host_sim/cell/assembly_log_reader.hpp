@@ -16,6 +16,8 @@ class AssemblyLogListener {
   public:
     virtual void on_assembly(const hal::messaging::AssemblyRecord& record) = 0;
     virtual void on_branch_point(const hal::messaging::BranchPointRecord& point) = 0;
+    // The learner's `probe` (messages.hpp ProbeRecord); a series has no use for it.
+    virtual void on_probe(const hal::messaging::ProbeRecord& /*record*/) {}
 
   protected:
     ~AssemblyLogListener() = default;
@@ -24,6 +26,7 @@ class AssemblyLogListener {
 struct AssemblyLogStats {
     std::uint32_t records = 0;
     std::uint32_t branch_points = 0;
+    std::uint32_t probe_records = 0;
     std::uint32_t undecodable = 0;  // verified by the ring but not a valid log message
     std::uint32_t attach_attempts = 0;
 };

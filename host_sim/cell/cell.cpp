@@ -188,4 +188,14 @@ void Cell::on_branch_point(const hal::messaging::BranchPointRecord& point) {
     }
 }
 
+void Cell::on_probe(const hal::messaging::ProbeRecord& record) {
+    if (record.outcome == hal::messaging::ProbeOutcome::kStarted) {
+        parts_.begin_probe(probe_hole_);
+        parts_.present_if_clear();
+    }
+    if (listener_ != nullptr) {
+        listener_->on_probe(record);
+    }
+}
+
 }  // namespace mitpar::cell

@@ -1,7 +1,8 @@
 // The whole cell in software: the cage of device models with the real drivers, the
 // lockstep scheduler, one image per board, and the host's side of the cell — the operator
 // at each board's terminal (command), the reader of the learner's assembly log on the
-// memory board, and the part change between assemblies (part_changer.hpp).
+// memory board, and the part change between assemblies and probe approaches
+// (part_changer.hpp).
 //
 // The host acts between simulated instants: after each one it looks at the log ring's
 // head word (a single load) and drains the ring when it moved, so a kStarted reaches the
@@ -71,6 +72,8 @@ class Cell final : private AssemblyLogListener {
 
     // Receives every assembly log message (after the cell's own part change on kStarted).
     void set_log_listener(AssemblyLogListener* listener) { listener_ = listener; }
+    // The hole each probe approach's kStarted presents (PartChanger::begin_probe).
+    void set_probe_hole(const plant::InitialErrors& errors) { probe_hole_ = errors; }
 
     engine::Cage& cage() { return *cage_; }
     engine::Scheduler& scheduler() { return *scheduler_; }
@@ -89,6 +92,7 @@ class Cell final : private AssemblyLogListener {
                       const std::string& line);
     void on_assembly(const hal::messaging::AssemblyRecord& record) override;
     void on_branch_point(const hal::messaging::BranchPointRecord& point) override;
+    void on_probe(const hal::messaging::ProbeRecord& record) override;
 
     CellConfig config_;
     std::unique_ptr<engine::Cage> cage_;
@@ -97,6 +101,7 @@ class Cell final : private AssemblyLogListener {
     AssemblyLogReader log_;
     PartChanger parts_;
     AssemblyLogListener* listener_ = nullptr;
+    plant::InitialErrors probe_hole_{};
 
     const Done* done_ = nullptr;
     const devices::Mc68681Model* watched_ = nullptr;

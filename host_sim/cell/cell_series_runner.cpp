@@ -7,6 +7,7 @@
 
 #include "firmware/learner/config_keys.hpp"
 #include "firmware/learner/names.hpp"
+#include "host_sim/cell/cell_operator.hpp"
 #include "host_sim/cell/firmware_images.hpp"
 #include "host_sim/plant/rng.hpp"
 #include "learner/state_table.hpp"
@@ -55,108 +56,14 @@ class Forwarder final : public AssemblyLogListener {
     msg::AssemblyRecord last_{};
 };
 
-// Why a phase did not finish.
-struct Stop {
-    bool cell_stopped = false;  // the scheduler stopped: the consoles are gone with it
-    std::string message;
-};
-
-std::string type(Cell& cell, const std::string& line) {
-    const std::string answer = cell.command(BoardId::kLearner, line);
-    if (answer.rfind("error:", 0) == 0) {
-        throw CellError("cell: the learner refused `" + line + "`: " + answer);
-    }
-    return answer;
-}
-
-std::string value_text(const fl::ConfigKey& key, double value) {
-    char text[40];
-    if (key.kind == fl::KeyKind::kReal) {
-        std::snprintf(text, sizeof text, "%.17g", value);  // every bit of the plan's double
-    } else {
-        fl::format_value(key, value, text, sizeof text);
-    }
-    return text;
-}
-
-// Types `set` for every key whose value differs from what the learner holds.
-void configure(Cell& cell, const fl::Parameters& want, fl::Parameters& held, bool all) {
-    for (const fl::ConfigKey& key : fl::config_keys()) {
-        const double value = key.get(want);
-        if (all || value != key.get(held)) {
-            type(cell, std::string("set ") + key.name + " " + value_text(key, value));
-            key.set(held, value);
-        }
-    }
-}
-
-// The lines of a board's `status` that start with `prefix`, joined.
-std::string status_lines(Cell& cell, BoardId board, const std::string& prefix) {
-    const std::string status = cell.command(board, "status");
-    std::string found;
-    std::size_t at = 0;
-    while (at < status.size()) {
-        const std::size_t end = std::min(status.find('\n', at), status.size());
-        if (status.compare(at, prefix.size(), prefix) == 0) {
-            found += (found.empty() ? "" : "; ") + status.substr(at, end - at);
-        }
-        at = end + 1;
-    }
-    return found;
-}
-
-bool learner_idle(Cell& cell) {
-    return cell.command(BoardId::kLearner, "status").find("state: idle") != std::string::npos;
-}
-
-// A series ends when its last withdraw settled: wait for that before the next `start`.
-bool await_idle(Cell& cell, engine::SimTime limit, Stop& stop) {
-    const engine::SimTime until = cell.now() + limit;
-    while (!learner_idle(cell)) {
-        if (cell.now() >= until) {
-            stop.message = "the learner did not go idle after its series";
-            return false;
-        }
-        const engine::RunResult result = cell.run_until(cell.now() + 100 * engine::kMillisecond);
-        if (result.reason != engine::StopReason::kTimeLimit) {
-            stop.cell_stopped = true;
-            stop.message = result.message;
-            return false;
-        }
-    }
-    return true;
-}
-
-// The operator's look at the cage: an overload tripped the servo and the learner waits to
-// withdraw. They acknowledge force_io's latched abort and reset the servo, as at the cage
-// once the peg is seen to be free (the amplifiers were off: the contact backdrove the axes).
-void attend_to_overload(Cell& cell) {
-    if (cell.command(BoardId::kLearner, "status").find("awaiting the servo") != std::string::npos) {
-        cell.command(BoardId::kForceIo, "ack");  // re-arms its overload abort
-        cell.command(BoardId::kServo, "reset");
-    }
-}
-
-// How often the operator looks while an assembly runs (a withdraw can overload too, and
-// ends no assembly to be told about).
-constexpr engine::SimTime kOperatorRound = 2 * engine::kSecond;
-
 bool run_phase(Cell& cell, Forwarder& forwarder, std::uint32_t count, engine::SimTime limit,
                Stop& stop) {
     const std::uint32_t target = forwarder.results() + count;
     type(cell, "start " + std::to_string(count));
     while (forwarder.results() < target) {
         const std::uint32_t seen = forwarder.results();
-        const engine::SimTime deadline = cell.now() + limit;
-        engine::RunResult result;
-        for (;;) {
-            result = cell.run_until(std::min(deadline, cell.now() + kOperatorRound),
-                                    [&] { return forwarder.results() != seen; });
-            if (result.reason != engine::StopReason::kTimeLimit || cell.now() >= deadline) {
-                break;
-            }
-            attend_to_overload(cell);
-        }
+        const engine::RunResult result =
+            run_attended(cell, cell.now() + limit, [&] { return forwarder.results() != seen; });
         if (result.reason == engine::StopReason::kTimeLimit) {
             stop.message = "assembly " + std::to_string(forwarder.results() + 1) +
                            " did not finish within " + std::to_string(limit / engine::kSecond) +

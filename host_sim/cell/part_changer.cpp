@@ -17,9 +17,17 @@ void PartChanger::begin_assembly() {
     ++assemblies_;
     const plant::PlantConfig& config = plant_.config();
     const double clearance = config.model.hole.width - config.model.peg.width;
-    current_.assembly = assemblies_;
-    current_.errors = plant::draw_initial_errors(
-        config.initial_errors, clearance, plant::derive_seed(seed_, kErrorStream + assemblies_));
+    change({assemblies_,
+            plant::draw_initial_errors(config.initial_errors, clearance,
+                                       plant::derive_seed(seed_, kErrorStream + assemblies_))});
+}
+
+void PartChanger::begin_probe(const plant::InitialErrors& errors) {
+    change({0, errors});
+}
+
+void PartChanger::change(const PartChange& next) {
+    current_ = next;
     plant_.remove_hole();
     waiting_ = true;
 }

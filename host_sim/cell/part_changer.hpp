@@ -3,7 +3,8 @@
 // where the robot left it, so force/IO zeroes its sensor with no contact), and a new hole,
 // with initial errors drawn from the cell's seed for that assembly (Θ clipped Gaussian,
 // X up to half the clearance: plant initial_errors), is put under the peg once the peg is
-// clear above the mouth, on its way to the start pose.
+// clear above the mouth, on its way to the start pose. A probe approach (the learner's
+// `probe`) gets the same change with the errors its runner chose.
 #pragma once
 
 #include <cstdint>
@@ -24,6 +25,9 @@ class PartChanger {
 
     // kStarted seen: removes the hole and draws the next errors.
     void begin_assembly();
+    // A probe approach's kStarted: removes the hole; the next one has `errors`, not a draw
+    // (and counts as no assembly).
+    void begin_probe(const plant::InitialErrors& errors);
     // Presents the waiting hole if the peg is now clear of it; true when it did.
     bool present_if_clear();
     bool waiting() const { return waiting_; }
@@ -31,6 +35,8 @@ class PartChanger {
     const PartChange& current() const { return current_; }
 
   private:
+    void change(const PartChange& next);
+
     plant::Plant& plant_;
     std::uint64_t seed_;
     std::uint64_t assemblies_ = 0;

@@ -1,16 +1,16 @@
 # mitpar-sim, the host CLI (CLI11). One file per subcommand; the work each does lives in a
 # library so the tests can run it without a process. cell_runner.cpp is where the
-# simulated cell plugs its SeriesRunner in.
+# simulated cell plugs its SeriesRunner in; `probe` runs the cell itself (mitpar_cell).
 find_package(CLI11 CONFIG REQUIRED)
 
 mitpar_host_library(mitpar_sim_cli
   plant_choice.cpp
-  probe.cpp
+  figure_4_1.cpp
   probe_command.cpp
   run_command.cpp
   table_command.cpp
 )
-target_link_libraries(mitpar_sim_cli PUBLIC mitpar_plant mitpar_series CLI11::CLI11)
+target_link_libraries(mitpar_sim_cli PUBLIC mitpar_plant mitpar_series mitpar_cell CLI11::CLI11)
 
 add_executable(mitpar-sim main.cpp cell_runner.cpp)
 target_link_libraries(mitpar-sim PRIVATE mitpar_sim_cli mitpar_cell mitpar_warnings)

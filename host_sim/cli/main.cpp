@@ -15,7 +15,7 @@ int main(int argc, char** argv) {
     mitpar::sim::PlantChoice plant;
     plant.add_options(app);
     int status = 0;
-    mitpar::sim::add_probe_command(app, plant);
+    mitpar::sim::add_probe_command(app, plant, status);
     mitpar::sim::add_run_command(app, mitpar::sim::make_cell_runner, status);
     mitpar::sim::add_table_command(app, status);
     try {

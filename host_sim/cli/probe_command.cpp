@@ -1,14 +1,26 @@
 #include "host_sim/cli/probe_command.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <iomanip>
 #include <iostream>
 #include <map>
+#include <string>
+#include <vector>
 
+#include "firmware/learner/names.hpp"
+#include "host_sim/cell/cell.hpp"
+#include "host_sim/cli/figure_4_1.hpp"
 #include "host_sim/cli/plant_choice.hpp"
 
 namespace mitpar::sim {
+
+using cell::ProbeOptions;
+using cell::ProbeResult;
+using cell::ProbeSample;
+namespace msg = hal::messaging;
+
 namespace {
 
 struct Stats {
@@ -32,10 +44,34 @@ Stats stats_of(const std::vector<double>& v) {
     return s;
 }
 
-constexpr const char* kNames[6] = {"Fx", "Fz", "Ft", "DFx/DZ", "DFz/DZ", "DFt/DZ"};
+constexpr std::size_t kColumns = 6;
+constexpr const char* kNames[kColumns] = {"Fx", "Fz", "Ft", "DFx/DZ", "DFz/DZ", "DFt/DZ"};
+using Columns = std::array<std::vector<double>, kColumns>;
 
-std::array<double, 6> values(const ProbeSample& s) {
+std::array<double, kColumns> values(const ProbeSample& s) {
     return {s.fx, s.fz, s.ft, s.dfx, s.dfz, s.dft};
+}
+
+// The mean and sd rows of `cols`, labelled `what` ("mean" / "sd" after it).
+void print_stats(const Columns& cols, const std::string& what, std::ostream& out) {
+    for (const bool mean : {true, false}) {
+        for (const std::vector<double>& col : cols) {
+            const Stats st = stats_of(col);
+            out << std::setw(12) << std::setprecision(6) << (mean ? st.mean : st.sd);
+        }
+        out << "  " << what << (mean ? "mean" : "sd") << "\n";
+    }
+}
+
+std::string annotation(const ProbeSample& s) {
+    if (s.reached_limit()) {
+        return "";
+    }
+    std::string text = std::string(" (") + firmware::learner::to_string(s.outcome);
+    if (s.reason != msg::AssemblyReason::kNone) {
+        text += std::string(": ") + firmware::learner::to_string(s.reason);
+    }
+    return text + ")";
 }
 
 }  // namespace
@@ -46,10 +82,11 @@ void print_probe_table(const ProbeResult& result, const ProbeOptions& o, std::os
         by_angle[s.angle_deg].push_back(&s);
     }
     out << std::fixed;
-    // Largest repeat spread (per quantity, over angles) and the overall span.
-    std::array<double, 6> worst_sd{};
-    std::array<double, 6> lo;
-    std::array<double, 6> hi;
+    // Largest repeat spread (per quantity, over angles) and the overall span, of the
+    // approaches that reached the limit.
+    std::array<double, kColumns> worst_sd{};
+    std::array<double, kColumns> lo;
+    std::array<double, kColumns> hi;
     lo.fill(1e300);
     hi.fill(-1e300);
     for (const auto& [deg, samples] : by_angle) {
@@ -60,34 +97,42 @@ void print_probe_table(const ProbeResult& result, const ProbeOptions& o, std::os
             out << std::setw(12) << n;
         }
         out << "  mode\n";
-        std::array<std::vector<double>, 6> cols;
+        Columns cols;
         for (const ProbeSample* s : samples) {
             const auto v = values(*s);
-            for (int i = 0; i < 6; ++i) {
+            for (std::size_t i = 0; i < kColumns; ++i) {
                 out << std::setw(12) << std::setprecision(6) << v[i];
-                cols[i].push_back(v[i]);
-            }
-            out << "  " << plant::to_string(s->mode) << (s->reached_limit ? "" : " (no limit)")
-                << "\n";
-        }
-        for (const char* label : {"mean", "sd"}) {
-            for (int i = 0; i < 6; ++i) {
-                const Stats st = stats_of(cols[i]);
-                out << std::setw(12) << std::setprecision(6) << (label[0] == 'm' ? st.mean : st.sd);
-                if (label[0] == 's') {
-                    worst_sd[i] = std::max(worst_sd[i], st.sd);
-                    lo[i] = std::min(lo[i], st.lo);
-                    hi[i] = std::max(hi[i], st.hi);
+                if (s->reached_limit()) {
+                    cols[i].push_back(v[i]);
                 }
             }
-            out << "  " << label << "\n";
+            out << "  " << plant::to_string(s->mode) << annotation(*s) << "\n";
+        }
+        if (!cols[0].empty()) {
+            print_stats(cols, "", out);
+            for (std::size_t i = 0; i < kColumns; ++i) {
+                const Stats st = stats_of(cols[i]);
+                worst_sd[i] = std::max(worst_sd[i], st.sd);
+                lo[i] = std::min(lo[i], st.lo);
+                hi[i] = std::max(hi[i], st.hi);
+            }
+        }
+        const auto thesis = figure_4_1(deg);
+        if (!thesis.empty()) {
+            Columns fig;
+            for (const Figure41Row& row : thesis) {
+                for (std::size_t i = 0; i < kColumns; ++i) {
+                    fig[i].push_back(row[i]);
+                }
+            }
+            print_stats(fig, "Figure 4.1 ", out);
         }
         out << "\n";
     }
     // A state must be wider than the repeat scatter (±2 sd) to be reproducible; that bounds
     // the discretisation level from above (§4.1, §4.6: "around 5 to 10").
     out << "Suggested state ranges for discretisation (bin >= 4 x worst repeat sd):\n";
-    for (int i = 0; i < 6; ++i) {
+    for (std::size_t i = 0; i < kColumns; ++i) {
         const double bin = std::max(4.0 * worst_sd[i], 1e-9);
         const double span = hi[i] - lo[i];
         const int levels = std::clamp(static_cast<int>(std::floor(span / bin)), 2, 10);
@@ -98,27 +143,29 @@ void print_probe_table(const ProbeResult& result, const ProbeOptions& o, std::os
 }
 
 void print_probe_csv_header(std::ostream& out) {
-    out << "kind,angle_deg,repeat,z,fx,fz,ft,dfx_dz,dfz_dz,dft_dz,mode,limit\n";
+    out << "kind,angle_deg,repeat,z,fx,fz,ft,dfx_dz,dfz_dz,dft_dz,mode,limit,step,outcome\n";
 }
 
 void print_probe_csv_row(const char* kind, const ProbeSample& s, std::ostream& out) {
     out << kind << "," << s.angle_deg << "," << s.repeat << "," << s.z << "," << s.fx << "," << s.fz
         << "," << s.ft << "," << s.dfx << "," << s.dfz << "," << s.dft << ","
-        << plant::to_string(s.mode) << "," << (s.reached_limit ? 1 : 0) << "\n";
+        << plant::to_string(s.mode) << "," << (s.reached_limit() ? 1 : 0) << "," << s.step << ","
+        << firmware::learner::to_string(s.outcome) << "\n";
 }
 
 void print_trace_line(const ProbeSample& s, std::ostream& out) {
     out << std::fixed << std::setprecision(1) << "angle " << s.angle_deg << " rep " << s.repeat
-        << std::setprecision(4) << "  Z " << std::setw(8) << s.z << "  Fx " << std::setw(8) << s.fx
-        << "  Fz " << std::setw(8) << s.fz << "  Ft " << std::setw(8) << s.ft << "  "
-        << plant::to_string(s.mode) << "\n";
+        << " step " << s.step << std::setprecision(4) << "  Z " << std::setw(8) << s.z << "  Fx "
+        << std::setw(8) << s.fx << "  Fz " << std::setw(8) << s.fz << "  Ft " << std::setw(8)
+        << s.ft << "  " << plant::to_string(s.mode) << annotation(s) << "\n";
 }
 
-void add_probe_command(CLI::App& app, PlantChoice& plant_choice) {
+void add_probe_command(CLI::App& app, PlantChoice& plant_choice, int& status) {
     auto* cmd = app.add_subcommand(
         "probe",
-        "State-resolution test of thesis §4.1 (Figure 4.1): forces and derivatives "
-        "at the force limit for hole tilts from 1 to 5 degrees");
+        "State-resolution test of thesis §4.1 (Figure 4.1) on the simulated cell: the learner's "
+        "`probe` through the servo and force_io, forces and derivatives at the force limit for "
+        "hole tilts from 1 to 5 degrees");
     auto options = std::make_shared<ProbeOptions>();
     auto csv = std::make_shared<bool>(false);
     auto trace = std::make_shared<bool>(false);
@@ -132,38 +179,52 @@ void add_probe_command(CLI::App& app, PlantChoice& plant_choice) {
     cmd->add_option("--repeats", options->repeats, "Approaches per angle")
         ->check(CLI::PositiveNumber)
         ->capture_default_str();
-    cmd->add_option("--increment", options->increment, "Move along the NAP, in")
+    cmd->add_option("--increment", options->increment, "Move along the NAP, in (increment_z)")
         ->check(CLI::PositiveNumber)
         ->capture_default_str();
-    cmd->add_option("--force-limit", options->force_limit, "Eq. 2.1 limit, lb")
+    cmd->add_option("--force-limit", options->force_limit, "Eq. 2.1 limit, lb (force_limit)")
         ->check(CLI::PositiveNumber)
+        ->capture_default_str();
+    cmd->add_option("--z-error", options->z_error,
+                    "Random start Z error per approach, in (uniform +-)")
+        ->check(CLI::NonNegativeNumber)
         ->capture_default_str();
     cmd->add_flag("--csv", *csv, "Machine-readable output");
-    cmd->add_flag("--trace", *trace, "Print every step (Z, forces, contact mode)");
-    cmd->callback([options, csv, trace, &plant_choice] {
+    cmd->add_flag("--trace", *trace,
+                  "Print every NAP step the learner reports (Z, forces, the plant's contact)");
+    cmd->callback([options, csv, trace, &plant_choice, &status] {
         ProbeOptions o = *options;
         o.seed = plant_choice.seed;
         const plant::PlantConfig config = plant_choice.load();
         if (*csv) {
             print_probe_csv_header(std::cout);
         }
-        ProbeTrace tracer = nullptr;
+        cell::ProbeTrace tracer = nullptr;
         if (*trace) {
             tracer = [csv](const ProbeSample& s) {
                 if (*csv) {
-                    print_probe_csv_row("step", s, std::cout);
+                    print_probe_csv_row(s.outcome == msg::ProbeOutcome::kStep ? "step" : "last", s,
+                                        std::cout);
                 } else {
                     print_trace_line(s, std::cout);
                 }
             };
         }
-        const ProbeResult r = run_probe(config, o, tracer);
+        ProbeResult r;
+        try {
+            r = cell::run_cell_probe(config, o, tracer);
+        } catch (const cell::CellError& e) {
+            std::cerr << "mitpar-sim probe: " << e.what() << "\n";
+            status = 1;
+            return;
+        }
         if (*csv) {
             for (const ProbeSample& s : r.results) {
                 print_probe_csv_row("result", s, std::cout);
             }
         } else {
-            std::cout << "plant " << config.name << ", seed " << o.seed << "\n\n";
+            std::cout << "plant " << config.name << ", seed " << o.seed << ", cell "
+                      << std::setprecision(1) << std::fixed << r.sim_seconds << " s simulated\n\n";
             print_probe_table(r, o, std::cout);
         }
     });

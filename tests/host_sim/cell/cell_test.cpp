@@ -19,7 +19,9 @@ using engine::kSecond;
 struct Recorder final : AssemblyLogListener {
     void on_assembly(const msg::AssemblyRecord& record) override { records.push_back(record); }
     void on_branch_point(const msg::BranchPointRecord&) override { ++points; }
+    void on_probe(const msg::ProbeRecord& record) override { probes.push_back(record); }
     std::vector<msg::AssemblyRecord> records;
+    std::vector<msg::ProbeRecord> probes;
     unsigned points = 0;
 };
 
@@ -103,6 +105,39 @@ TEST(Cell, EveryAssemblyGetsAFreshSeededHoleOnceThePegIsClear) {
     other.command(hal::BoardId::kLearner, "start 1");
     other.run_until(other.now() + kSecond, [&] { return other.parts().assemblies() == 1; });
     EXPECT_NE(other.parts().current().errors.theta, first[0].theta);
+}
+
+// A probe approach's kStarted presents the hole its runner asked for (no draw, no assembly
+// counted), under the same rule: once the peg is clear of it.
+TEST(Cell, EveryProbeApproachGetsTheProbeHoleOnceThePegIsClear) {
+    CellConfig config = script_config(7);
+    config.plant.model.hole.width = 10.0;  // a peg that hangs in it touches nothing
+    Cell cell(config);
+    Recorder recorder;
+    cell.set_log_listener(&recorder);
+    const plant::InitialErrors hole{0.05, -0.2};
+    cell.set_probe_hole(hole);
+    cell.cage().plant().axis(plant::AxisId::kZ).set_position(-1.0);
+    cell.command(hal::BoardId::kLearner, "probe 2");
+    for (std::size_t i = 0; i < 2; ++i) {
+        cell.run_until(cell.now() + kSecond, [&] { return recorder.probes.size() > 2 * i; });
+        EXPECT_FALSE(cell.cage().plant().hole_present()) << "approach " << i;
+        cell.cage().plant().axis(plant::AxisId::kZ).set_position(5.0);
+        cell.run_until(cell.now() + 2 * kMillisecond);
+        EXPECT_TRUE(cell.cage().plant().hole_present());
+        EXPECT_EQ(cell.parts().current().errors.theta, hole.theta);
+        EXPECT_EQ(cell.parts().current().errors.x, hole.x);
+        cell.cage().plant().axis(plant::AxisId::kZ).set_position(-1.0);
+    }
+    cell.run_until(cell.now() + kSecond, [&] { return recorder.probes.size() == 4; });
+    ASSERT_EQ(recorder.probes.size(), 4u);
+    EXPECT_EQ(recorder.probes[0].outcome, msg::ProbeOutcome::kStarted);
+    EXPECT_EQ(recorder.probes[3].number, 2u);
+    EXPECT_EQ(recorder.probes[3].outcome, msg::ProbeOutcome::kReachedLimit);
+    EXPECT_TRUE(recorder.records.empty());
+    EXPECT_EQ(cell.parts().assemblies(), 0u);
+    EXPECT_EQ(cell.log().stats().probe_records, 4u);
+    EXPECT_EQ(cell.log().stats().undecodable, 0u);
 }
 
 }  // namespace

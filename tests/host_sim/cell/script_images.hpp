@@ -1,7 +1,8 @@
 // A stand-in learner for the cell's own tests (the firmware images have their own): it
 // formats the memory board as the learner does, answers `status` and `start N` at its
 // console with the learner's prompt, and logs each assembly as kStarted and, 50 ms later,
-// kInserted.
+// kInserted (`probe N`: each approach as a ProbeRecord kStarted and, 50 ms later,
+// kReachedLimit).
 #pragma once
 
 #include <cstdio>
@@ -54,13 +55,14 @@ class ScriptLearner {
         }
         const hal::Microseconds now = p_.clock.now();
         if (in_assembly_ && now >= ends_at_) {
-            send(hal::messaging::AssemblyOutcome::kInserted);
+            send(hal::messaging::AssemblyOutcome::kInserted,
+                 hal::messaging::ProbeOutcome::kReachedLimit);
             in_assembly_ = false;
         }
         if (!in_assembly_ && remaining_ > 0) {
             --remaining_;
             ++number_;
-            send(hal::messaging::AssemblyOutcome::kStarted);
+            send(hal::messaging::AssemblyOutcome::kStarted, hal::messaging::ProbeOutcome::kStarted);
             in_assembly_ = true;
             ends_at_ = now + 50000;
         }
@@ -73,7 +75,12 @@ class ScriptLearner {
             print("idle, ", number_, " assemblies\n");
         } else if (std::sscanf(line_, "start %u", &n) == 1) {
             remaining_ = n;
+            probing_ = false;
             print("started ", n, "\n");
+        } else if (std::sscanf(line_, "probe %u", &n) == 1) {
+            remaining_ = n;
+            probing_ = true;
+            print("probing ", n, "\n");
         } else if (std::strcmp(line_, "mute") == 0) {
             return;  // never answers: the host must give up
         } else {
@@ -86,12 +93,19 @@ class ScriptLearner {
         const int n = std::snprintf(text, sizeof text, "%s%u%s", before, value, after);
         p_.console.write(text, static_cast<std::size_t>(n));
     }
-    void send(hal::messaging::AssemblyOutcome outcome) {
-        hal::messaging::AssemblyRecord record;
-        record.number = number_;
-        record.outcome = outcome;
+    void send(hal::messaging::AssemblyOutcome outcome, hal::messaging::ProbeOutcome probe) {
         hal::messaging::Message m;
-        hal::messaging::encode(record, m);
+        if (probing_) {
+            hal::messaging::ProbeRecord record;
+            record.number = number_;
+            record.outcome = probe;
+            hal::messaging::encode(record, m);
+        } else {
+            hal::messaging::AssemblyRecord record;
+            record.number = number_;
+            record.outcome = outcome;
+            hal::messaging::encode(record, m);
+        }
         log_.send(m);
     }
 
@@ -102,6 +116,7 @@ class ScriptLearner {
     unsigned remaining_ = 0;
     unsigned number_ = 0;
     bool in_assembly_ = false;
+    bool probing_ = false;
     hal::Microseconds ends_at_ = 0;
     unsigned passes_ = 0;
 };

@@ -1,12 +1,12 @@
-// The §4.1 state-resolution test against analysis and the thesis' Figure 4.1 trend.
-#include "host_sim/cli/probe.hpp"
-
+// The §4.1 state-resolution test through the simulated cell (the learner's `probe` driving the
+// servo and taking force_io's settled measurements) against the thesis' Figure 4.1 trends.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <sstream>
 #include <vector>
 
+#include "host_sim/cell/cell_probe.hpp"
 #include "host_sim/cli/probe_command.hpp"
 #include "host_sim/plant/presets.hpp"
 #include "host_sim/plant/units.hpp"
@@ -14,120 +14,206 @@
 namespace mitpar::sim {
 namespace {
 
-ProbeSample mean_at(double deg) {
+namespace msg = hal::messaging;
+using cell::ProbeOptions;
+using cell::ProbeResult;
+using cell::ProbeSample;
+
+ProbeOptions options(double from, double to, double step, int repeats) {
     ProbeOptions o;
-    o.angle_from_deg = o.angle_to_deg = deg;
-    o.repeats = 3;
-    const ProbeResult r = run_probe(plant::preset("coke_can"), o);
-    ProbeSample m;
-    for (const ProbeSample& s : r.results) {
-        EXPECT_TRUE(s.reached_limit);
-        EXPECT_EQ(s.mode, plant::ContactMode::kOnePoint);
-        m.dfx += s.dfx / r.results.size();
-        m.dft += s.dft / r.results.size();
-        m.fx += s.fx / r.results.size();
-        m.ft += s.ft / r.results.size();
-    }
-    return m;
+    o.angle_from_deg = from;
+    o.angle_to_deg = to;
+    o.angle_step_deg = step;
+    o.repeats = repeats;
+    return o;
 }
 
-TEST(Probe, Figure41DerivativesScaleWithTanTheta) {
-    const ProbeSample one = mean_at(1.0);
-    const ProbeSample one_half = mean_at(1.5);
-    const double expected = std::tan(plant::deg_to_rad(1.5)) / std::tan(plant::deg_to_rad(1.0));
-    EXPECT_NEAR(one_half.dfx / one.dfx, expected, 0.15 * expected);
-    EXPECT_NEAR(one_half.dft / one.dft, expected, 0.15 * expected);
-    // The thesis' signs: Fx < 0, Ft > 0, dFx/dZ > 0, dFt/dZ < 0 (Z up positive).
-    EXPECT_LT(one.fx, 0.0);
-    EXPECT_GT(one.ft, 0.0);
-    EXPECT_GT(one.dfx, 0.0);
-    EXPECT_LT(one.dft, 0.0);
-}
-
-// One probe approach at 3°, where two-point contact starts within the stroke (at 1° and
-// 1.5° the peg meets the force limit, and the hole's bottom, long before), past the
-// sensor's rating and without stick-slip chatter; the derivatives of the one-point steps
-// just before the onset and of the two-point steps after it, each averaged over 4 steps.
-struct Onset {
-    ProbeSample before;
-    ProbeSample after;
+// One approach: the learner's step records, then its result.
+struct Approach {
+    std::vector<ProbeSample> steps;
+    ProbeSample result;
 };
 
-Onset two_point_onset() {
-    plant::PlantConfig c = plant::preset("coke_can");
-    c.sensor.full_scale = {500, 500, 500, 500, 500, 500};      // see past the rating
-    c.model.friction.mu_static = c.model.friction.mu_kinetic;  // no stick-slip chatter
-    ProbeOptions o;
-    o.angle_from_deg = o.angle_to_deg = 3.0;
-    o.repeats = 1;
-    o.force_limit = 1e4;
-    std::vector<ProbeSample> steps;
-    run_probe(c, o, [&](const ProbeSample& s) { steps.push_back(s); });
-    size_t onset = 0;
-    while (onset < steps.size() && steps[onset].mode != plant::ContactMode::kTwoPoint) {
-        ++onset;
-    }
-    EXPECT_LT(onset + 5, steps.size());
-    EXPECT_GE(onset, 5u);
-    Onset r;
-    if (onset + 5 >= steps.size() || onset < 5) {
-        return r;
-    }
-    for (size_t k = 1; k <= 4; ++k) {
-        const ProbeSample& b = steps[onset - k];
-        const ProbeSample& a = steps[onset + k];
-        EXPECT_EQ(b.mode, plant::ContactMode::kOnePoint);
-        EXPECT_EQ(a.mode, plant::ContactMode::kTwoPoint);
-        r.before.dfx += b.dfx / 4.0;
-        r.before.dft += b.dft / 4.0;
-        r.after.dfx += a.dfx / 4.0;
-        r.after.dft += a.dft / 4.0;
-    }
-    return r;
+struct ProbeRun {
+    ProbeResult result;
+    std::vector<Approach> approaches;
+};
+
+ProbeRun probe(const ProbeOptions& o) {
+    ProbeRun run;
+    Approach current;
+    run.result = cell::run_cell_probe(plant::preset("coke_can"), o, [&](const ProbeSample& s) {
+        if (s.outcome == msg::ProbeOutcome::kStep) {
+            current.steps.push_back(s);
+            return;
+        }
+        current.result = s;
+        run.approaches.push_back(current);
+        current = {};
+    });
+    EXPECT_EQ(run.approaches.size(), run.result.results.size());
+    return run;
 }
 
-// One-point: the tip slides down the inclined wall, dFx/dZ = K tan(theta) > 0. Two-point:
-// the peg is trapped laterally, so dFx/dZ collapses ("no longer a valid source of angular
-// misalignment information", §2.2) while the moment builds much faster.
-//
-// Why dFθ/dZ does not reverse here, unlike §2.2's "at the onset of two point contact, the
-// value of dFθ/dZ will reverse in sign" (asserted for its contact type in
-// tests/host_sim/plant/two_point_onset_test.cpp). In this probe the hole is tilted and the peg
-// moves along its own axis, so the first contact is a tip corner on the wall, F1 at L = 3.45
-// in below the sensor (which is at the centre of compliance): M_S = -L·F1 turns the peg toward
-// the hole's axis, i.e. this single contact already reduces the misalignment. The second
-// contact, the mouth corner on the opposite side, F2 at h above the tip, makes
-// M_S = -L·F1 + (L - h)·F2, a couple -h·F once F1 ~ F2: going deeper the hole allows less
-// tilt, so it turns the peg further the same way and Fθ = Kθ·(θ - θ_gripper) keeps its sign and
-// grows (-70.7 -> -265.2 in·lb at 3°). The reversal needs a first contact that increases the
-// misalignment: the mouth corner on the side of a tilted peg, M_S = (L - h)·F2.
-TEST(Probe, TwoPointOnsetTrapsThePegLaterally) {
-    const Onset o = two_point_onset();
-    EXPECT_GT(o.before.dfx, 10.0);
-    EXPECT_LT(std::fabs(o.after.dfx), 0.5 * o.before.dfx);
-    EXPECT_GT(std::fabs(o.after.dft), 2.0 * std::fabs(o.before.dft));
+struct Stats {
+    double mean = 0.0;
+    double sd = 0.0;
+};
+
+Stats stats(const std::vector<double>& v) {
+    Stats s;
+    for (double x : v) {
+        s.mean += x / static_cast<double>(v.size());
+    }
+    for (double x : v) {
+        s.sd += (x - s.mean) * (x - s.mean) / static_cast<double>(v.size());
+    }
+    s.sd = std::sqrt(s.sd);
+    return s;
 }
 
-TEST(Probe, TableAndCsvOutput) {
-    ProbeOptions o;
-    o.angle_from_deg = 1.0;
-    o.angle_to_deg = 1.5;
-    o.repeats = 2;
-    const ProbeResult r = run_probe(plant::preset("coke_can"), o);
-    ASSERT_EQ(r.results.size(), 4u);
+struct AtAngle {
+    std::vector<double> fx, ft;    // at the limit
+    std::vector<double> dfx, dft;  // over the first increment wholly in one-point contact
+};
+
+// The step after the first one in contact: its increment starts and ends touching the wall.
+// Null if the approach reached the limit first.
+const ProbeSample* first_whole_contact_step(const Approach& a) {
+    for (std::size_t i = 1; i < a.steps.size(); ++i) {
+        if (a.steps[i - 1].mode == plant::ContactMode::kOnePoint) {
+            return a.steps[i].mode == plant::ContactMode::kOnePoint ? &a.steps[i] : nullptr;
+        }
+    }
+    return nullptr;
+}
+
+// The thesis' trends through the whole cell. The contact stiffness, dF/dZ = K tan(theta) of
+// the tip sliding down the inclined wall, is read from the learner's first step wholly in
+// one-point contact, at a moment well under the limit: nearer the limit the servoed tilt
+// table gives by about a count (1e-4 rad) once the moment about its axis breaks its
+// stiction, as §4.1 reports of the real one ("1 encoder count ... appeared as a 0.4 inch-lb
+// torque"), and the friction on the wall turns round with it, which splits the derivatives
+// of the steps there (the one over the limit among them) between two modes.
+TEST(Probe, Figure41TrendsThroughTheCell) {
+    const ProbeRun run = probe(options(1.0, 1.5, 0.5, 3));
+    ASSERT_EQ(run.approaches.size(), 6u);
+    AtAngle at[2];
+    for (const Approach& a : run.approaches) {
+        const ProbeSample& r = a.result;
+        SCOPED_TRACE(testing::Message() << r.angle_deg << " deg, repeat " << r.repeat);
+        EXPECT_TRUE(r.reached_limit());
+        EXPECT_EQ(r.mode, plant::ContactMode::kOnePoint);
+        // The thesis' signs: Fx < 0, Ft > 0, dFx/dZ > 0, dFt/dZ < 0 (Z up positive).
+        EXPECT_LT(r.fx, 0.0);
+        EXPECT_GT(r.ft, 0.0);
+        EXPECT_GT(r.dfx, 0.0);
+        EXPECT_LT(r.dft, 0.0);
+        // A side force at the tip, 3.45 in under the sensor: Fθ ≈ -3.45 in · Fx (friction
+        // along the wall moves it a little).
+        EXPECT_GT(r.ft / r.fx, -4.0);
+        EXPECT_LT(r.ft / r.fx, -3.0);
+        AtAngle& here = at[r.angle_deg < 1.25 ? 0 : 1];
+        here.fx.push_back(r.fx);
+        here.ft.push_back(r.ft);
+        if (const ProbeSample* whole = first_whole_contact_step(a)) {
+            here.dfx.push_back(whole->dfx);
+            here.dft.push_back(whole->dft);
+        }
+    }
+    for (const AtAngle& a : at) {
+        ASSERT_EQ(a.dfx.size(), 3u);
+        // No more scattered than Figure 4.1's own (bimodal) 1° data: sd 18% of the mean.
+        const Stats fx = stats(a.fx);
+        const Stats ft = stats(a.ft);
+        EXPECT_LT(fx.sd, 0.2 * std::fabs(fx.mean));
+        EXPECT_LT(ft.sd, 0.2 * std::fabs(ft.mean));
+        EXPECT_NEAR(ft.mean / fx.mean, -3.45, 0.35);
+    }
+    // One-point: the tip slides down the inclined wall, dF/dZ = K tan(theta).
+    const double expected = std::tan(plant::deg_to_rad(1.5)) / std::tan(plant::deg_to_rad(1.0));
+    const double dfx_ratio = stats(at[1].dfx).mean / stats(at[0].dfx).mean;
+    const double dft_ratio = stats(at[1].dft).mean / stats(at[0].dft).mean;
+    EXPECT_NEAR(dfx_ratio, expected, 0.15 * expected);
+    EXPECT_NEAR(dft_ratio, expected, 0.15 * expected);
+    // The magnitudes of Figure 4.1 (1°: 5.9..7.6 lb/in and -20.6..-25.8 in·lb/in).
+    EXPECT_GT(stats(at[0].dfx).mean, 5.0);
+    EXPECT_LT(stats(at[0].dfx).mean, 9.0);
+    EXPECT_LT(stats(at[0].dft).mean, -18.0);
+    EXPECT_GT(stats(at[0].dft).mean, -30.0);
+}
+
+TEST(Probe, TableCsvAndTraceComeFromTheCellAndTheSeedAlone) {
+    // 1.5° and 5°: the steepest hole is presented (clear of the peg) as well.
+    const ProbeOptions o = options(1.5, 5.0, 3.5, 1);
+    const ProbeRun run = probe(o);
+    ASSERT_EQ(run.result.results.size(), 2u);
+    EXPECT_GT(run.result.sim_seconds, 0.0);
+    for (const Approach& a : run.approaches) {
+        EXPECT_TRUE(a.result.reached_limit()) << a.result.angle_deg;
+        // One step record per increment, from the start pose down by increment each.
+        ASSERT_EQ(a.steps.size(), a.result.step);
+        for (std::size_t i = 0; i < a.steps.size(); ++i) {
+            EXPECT_EQ(a.steps[i].step, i);
+            if (i > 0) {
+                EXPECT_NEAR(a.steps[i - 1].z - a.steps[i].z, o.increment, 0.003);
+            }
+        }
+    }
+    EXPECT_GT(run.approaches[1].result.dfx, run.approaches[0].result.dfx);
+
     std::ostringstream table;
-    print_probe_table(r, o, table);
+    print_probe_table(run.result, o, table);
     EXPECT_NE(table.str().find("State values for contact at 1.5 degrees"), std::string::npos);
+    EXPECT_NE(table.str().find("State values for contact at 5.0 degrees"), std::string::npos);
+    EXPECT_NE(table.str().find("Figure 4.1 mean"), std::string::npos);
     EXPECT_NE(table.str().find("Suggested state ranges"), std::string::npos);
     std::ostringstream csv;
     print_probe_csv_header(csv);
-    print_probe_csv_row("result", r.results[0], csv);
+    print_probe_csv_row("result", run.result.results[0], csv);
     EXPECT_EQ(csv.str().rfind("kind,angle_deg", 0), 0u);
-    EXPECT_NE(csv.str().find("result,1,0,"), std::string::npos);
-    // Same seed, same table.
+    EXPECT_NE(csv.str().find("result,1.5,0,"), std::string::npos);
+    EXPECT_NE(csv.str().find(",one-point,1,"), std::string::npos);
+
+    // Same seed, same table; another seed, other numbers.
     std::ostringstream again;
-    print_probe_table(run_probe(plant::preset("coke_can"), o), o, again);
+    print_probe_table(probe(o).result, o, again);
     EXPECT_EQ(table.str(), again.str());
+    ProbeOptions other = o;
+    other.seed = 2;
+    std::ostringstream different;
+    print_probe_table(probe(other).result, o, different);
+    EXPECT_NE(table.str(), different.str());
+}
+
+TEST(Probe, TheTableNamesApproachesWithoutAResultAndLeavesThemOutOfItsStatistics) {
+    ProbeResult r;
+    ProbeSample reached;
+    reached.angle_deg = 2.0;
+    reached.fx = -0.6;
+    reached.ft = 2.1;
+    reached.mode = plant::ContactMode::kOnePoint;
+    reached.outcome = msg::ProbeOutcome::kReachedLimit;
+    ProbeSample aborted = reached;
+    aborted.repeat = 1;
+    aborted.fx = -5.0;
+    aborted.outcome = msg::ProbeOutcome::kAborted;
+    aborted.reason = msg::AssemblyReason::kForceOverload;
+    ProbeSample gave_up = reached;
+    gave_up.repeat = 2;
+    gave_up.fx = 0.0;
+    gave_up.mode = plant::ContactMode::kNone;
+    gave_up.outcome = msg::ProbeOutcome::kGaveUp;
+    r.results = {reached, aborted, gave_up};
+    std::ostringstream table;
+    print_probe_table(r, ProbeOptions{}, table);
+    const std::string text = table.str();
+    EXPECT_NE(text.find("one-point (aborted: force overload)"), std::string::npos) << text;
+    EXPECT_NE(text.find("none (gave up)"), std::string::npos) << text;
+    EXPECT_NE(text.find("   -0.600000    0.000000    2.100000"), std::string::npos) << text;
+    EXPECT_NE(text.find("Fx: range [-0.6000, -0.6000], worst sd 0.0000"), std::string::npos)
+        << text;
+    EXPECT_EQ(text.find("Figure 4.1"), std::string::npos);  // none at 2°
 }
 
 }  // namespace

@@ -39,19 +39,35 @@ struct Step {
     double dft = 0.0;
 };
 
-// The probe's increments (0.025 in in 10 solves, 50 ms to settle) along the hole axis with the
-// peg tilted, read through the JR3 path (the firmware's stream decoder and decoupling) after
-// a tare. Full scale 500 so the sensor's rating does not clip the two-point forces and the
+// What is tilted: the peg, moved along the hole axis (Figure 2.4, the assembly's contact), or
+// the hole with its mouth under the peg, the peg moved along its own axis (the §4.1 probe's).
+enum class Tilted { kPeg, kHole };
+
+// The probe's increments (0.025 in in 10 solves, 50 ms to settle), read through the JR3 path
+// (the firmware's stream decoder and decoupling) after a tare, the gripper commanded directly
+// (no servo). Full scale 500 so the sensor's rating does not clip the two-point forces and the
 // counts (0.03 lb) do not quantise the derivatives; mu_s = mu_k so stick-slip does not chatter.
-std::vector<Step> approach(double tilt_deg) {
+std::vector<Step> approach(double tilt_deg, Tilted tilted = Tilted::kPeg) {
     PlantConfig c = preset("coke_can");
     c.sensor.full_scale = {500, 500, 500, 500, 500, 500};
     c.model.friction.mu_static = c.model.friction.mu_kinetic;
     Plant plant(c, 5);
     Jr3Reader jr3(c.sensor);
-    Pose2 gripper{0.0, c.start_height, deg_to_rad(tilt_deg)};
+    const double tilt = deg_to_rad(tilt_deg);
+    const bool hole = tilted == Tilted::kHole;
+    if (hole) {
+        plant.set_hole_error(tilt, -plant.mouth_shift(tilt));
+    }
+    // The tilted hole: axis Z, the tip start_height above the mouth at 0; the tilted peg: the
+    // gripper in the hole frame.
+    Pose2 gripper{0.0, hole ? 0.0 : c.start_height, tilt};
     const auto solve = [&] {
-        plant.step_with_gripper(1e-3, gripper);
+        if (hole) {
+            plant.axis(AxisId::kZ).set_position(gripper.z);
+            plant.step_with_gripper(1e-3, plant.gripper_from_axes());
+        } else {
+            plant.step_with_gripper(1e-3, gripper);
+        }
         jr3.read(plant.jr3_words());
     };
     constexpr int kSettle = 50;
@@ -124,8 +140,8 @@ struct Phases {
     Mean after_onset;      // two-point steps, skipping the step that straddles the onset
 };
 
-Phases phases(double tilt_deg) {
-    const std::vector<Step> steps = approach(tilt_deg);
+Phases phases(double tilt_deg, Tilted tilted = Tilted::kPeg) {
+    const std::vector<Step> steps = approach(tilt_deg, tilted);
     const size_t contact = first_step_in(steps, ContactMode::kOnePoint);
     const size_t onset = first_step_in(steps, ContactMode::kTwoPoint);
     Phases p;
@@ -133,7 +149,10 @@ Phases phases(double tilt_deg) {
         ADD_FAILURE() << "no two-point contact within the stroke at " << tilt_deg << " deg";
         return p;
     }
-    EXPECT_TRUE(steps[contact].mouth_corner_only) << "the first contact is not the mouth corner";
+    if (tilted == Tilted::kPeg) {
+        EXPECT_TRUE(steps[contact].mouth_corner_only)
+            << "the first contact is not the mouth corner";
+    }
     p.first_one_point = mean_of(steps, contact + 1, kAveraged, ContactMode::kOnePoint);
     p.before_onset = mean_of(steps, onset - kAveraged, kAveraged, ContactMode::kOnePoint);
     p.after_onset = mean_of(steps, onset + 1, kAveraged, ContactMode::kTwoPoint);
@@ -169,6 +188,30 @@ TEST(TwoPointOnset, HighMouthContactReversesBeforeTheOnset) {
     EXPECT_LT(p.first_one_point.dft * p.before_onset.dft, 0.0)
         << "first " << p.first_one_point.dft << ", before onset " << p.before_onset.dft;
     EXPECT_GT(p.before_onset.dft * p.after_onset.dft, 0.0);
+}
+
+// The §4.1 probe's contact (the hole tilted, the peg moved along its own axis), where two-point
+// contact starts within the stroke at 3° (at 1° and 1.5° the force limit, and the hole's
+// bottom, come long before). One-point: the tip slides down the inclined wall, dFx/dZ =
+// K tan(theta) > 0. Two-point: the peg is trapped laterally, so dFx/dZ collapses ("no longer a
+// valid source of angular misalignment information", §2.2) while the moment builds much faster.
+//
+// Why dFθ/dZ does not reverse here, unlike the peg-tilted contact above: the first contact is
+// a tip corner on the wall, F1 at L = 3.45 in below the sensor (at the centre of compliance):
+// M_S = -L·F1 turns the peg toward the hole's axis, i.e. this single contact already reduces
+// the misalignment. The second contact, the mouth corner on the opposite side, F2 at h above
+// the tip, makes M_S = -L·F1 + (L - h)·F2, a couple -h·F once F1 ~ F2: going deeper the hole
+// allows less tilt, so it turns the peg further the same way and Fθ = Kθ·(θ - θ_gripper) keeps
+// its sign and grows. The reversal needs a first contact that increases the misalignment: the
+// mouth corner on the side of a tilted peg, M_S = (L - h)·F2.
+TEST(TwoPointOnset, TiltedHoleTrapsThePegLaterally) {
+    const Phases p = phases(3.0, Tilted::kHole);
+    const Mean& b = p.before_onset;
+    const Mean& a = p.after_onset;
+    EXPECT_GT(b.dfx, 10.0);
+    EXPECT_LT(std::fabs(a.dfx), 0.5 * b.dfx);
+    EXPECT_GT(std::fabs(a.dft), 2.0 * std::fabs(b.dft));
+    EXPECT_GT(b.dft * a.dft, 0.0) << "dFt/dZ before " << b.dft << ", after " << a.dft;
 }
 
 }  // namespace

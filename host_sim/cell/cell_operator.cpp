@@ -1,0 +1,99 @@
+#include "host_sim/cell/cell_operator.hpp"
+
+#include <algorithm>
+#include <cstdio>
+
+namespace mitpar::cell {
+
+namespace fl = firmware::learner;
+using hal::BoardId;
+
+namespace {
+
+// How often the operator looks at the cage while something runs.
+constexpr engine::SimTime kOperatorRound = 2 * engine::kSecond;
+
+std::string value_text(const fl::ConfigKey& key, double value) {
+    char text[40];
+    if (key.kind == fl::KeyKind::kReal) {
+        std::snprintf(text, sizeof text, "%.17g", value);  // every bit of the plan's double
+    } else {
+        fl::format_value(key, value, text, sizeof text);
+    }
+    return text;
+}
+
+}  // namespace
+
+std::string type(Cell& cell, const std::string& line) {
+    const std::string answer = cell.command(BoardId::kLearner, line);
+    if (answer.rfind("error:", 0) == 0) {
+        throw CellError("cell: the learner refused `" + line + "`: " + answer);
+    }
+    return answer;
+}
+
+void configure(Cell& cell, const fl::Parameters& want, fl::Parameters& held, bool all) {
+    for (const fl::ConfigKey& key : fl::config_keys()) {
+        const double value = key.get(want);
+        if (all || value != key.get(held)) {
+            type(cell, std::string("set ") + key.name + " " + value_text(key, value));
+            key.set(held, value);
+        }
+    }
+}
+
+std::string status_lines(Cell& cell, BoardId board, const std::string& prefix) {
+    const std::string status = cell.command(board, "status");
+    std::string found;
+    std::size_t at = 0;
+    while (at < status.size()) {
+        const std::size_t end = std::min(status.find('\n', at), status.size());
+        if (status.compare(at, prefix.size(), prefix) == 0) {
+            found += (found.empty() ? "" : "; ") + status.substr(at, end - at);
+        }
+        at = end + 1;
+    }
+    return found;
+}
+
+bool learner_idle(Cell& cell) {
+    return cell.command(BoardId::kLearner, "status").find("state: idle") != std::string::npos;
+}
+
+bool await_idle(Cell& cell, engine::SimTime limit, Stop& stop) {
+    const engine::SimTime until = cell.now() + limit;
+    while (!learner_idle(cell)) {
+        if (cell.now() >= until) {
+            stop.message = "the learner did not go idle after its series or probe";
+            return false;
+        }
+        const engine::RunResult result = cell.run_until(cell.now() + 100 * engine::kMillisecond);
+        if (result.reason != engine::StopReason::kTimeLimit) {
+            stop.cell_stopped = true;
+            stop.message = result.message;
+            return false;
+        }
+    }
+    return true;
+}
+
+void attend_to_overload(Cell& cell) {
+    if (cell.command(BoardId::kLearner, "status").find("awaiting the servo") != std::string::npos) {
+        cell.command(BoardId::kForceIo, "ack");  // re-arms its overload abort
+        cell.command(BoardId::kServo, "reset");
+    }
+}
+
+engine::RunResult run_attended(Cell& cell, engine::SimTime deadline, const Cell::Done& done) {
+    for (;;) {
+        const engine::RunResult result =
+            cell.run_until(std::min(deadline, cell.now() + kOperatorRound), done);
+        if (result.reason != engine::StopReason::kTimeLimit || cell.now() >= deadline) {
+            return result;
+        }
+        attend_to_overload(cell);
+    }
+}
+
+}  // namespace mitpar::cell

@@ -1,0 +1,47 @@
+// The operator at the simulated cell's terminals, as `mitpar-sim run` (cell_series_runner)
+// and `mitpar-sim probe` (cell_probe) use it: typing lines the learner must accept, setting
+// its keys, waiting for it to go idle, and looking at the cage while something runs.
+#pragma once
+
+#include <string>
+
+#include "firmware/learner/config_keys.hpp"
+#include "hal/board_id.hpp"
+#include "host_sim/cell/cell.hpp"
+
+namespace mitpar::cell {
+
+// Types `line` at the learner; throws CellError if it answers "error: ...".
+std::string type(Cell& cell, const std::string& line);
+
+// Types `set` for every key whose value in `want` differs from what `held` says the learner
+// holds (every key if `all`), and notes it in `held`.
+void configure(Cell& cell, const firmware::learner::Parameters& want,
+               firmware::learner::Parameters& held, bool all = false);
+
+// The lines of a board's `status` that start with `prefix`, joined.
+std::string status_lines(Cell& cell, hal::BoardId board, const std::string& prefix);
+
+bool learner_idle(Cell& cell);
+
+// Why a run did not finish.
+struct Stop {
+    bool cell_stopped = false;  // the scheduler stopped: the consoles are gone with it
+    std::string message;
+};
+
+// A series or probe ends when its last withdraw settled: waits (at most `limit`) for that
+// before the next `start` or `probe`.
+bool await_idle(Cell& cell, engine::SimTime limit, Stop& stop);
+
+// The operator's look at the cage: an overload tripped the servo and the learner waits to
+// withdraw. They acknowledge force_io's latched abort and reset the servo, as at the cage
+// once the peg is seen to be free (the amplifiers were off: the contact backdrove the axes).
+void attend_to_overload(Cell& cell);
+
+// Runs the cell until `done` holds (kCondition), `deadline` (kTimeLimit) or a scheduler
+// stop, looking at the cage every couple of simulated seconds meanwhile (a withdraw can
+// overload too, and ends nothing to be told about).
+engine::RunResult run_attended(Cell& cell, engine::SimTime deadline, const Cell::Done& done);
+
+}  // namespace mitpar::cell
