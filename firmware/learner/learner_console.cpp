@@ -209,27 +209,38 @@ void LearnerConsole::status() {
         static_cast<unsigned>(s.states_rejected), static_cast<unsigned>(s.heartbeats));
 }
 
-void LearnerConsole::start(const Token* t, std::size_t count) {
-    const auto most = static_cast<unsigned>(kMaxSeriesLength);
+bool LearnerConsole::take_count(const Token* t, std::size_t count, const char* what,
+                                std::uint32_t most, std::uint32_t* n) {
+    const Token& verb = t[0];
+    const int length = static_cast<int>(verb.length);
     if (count != 2) {
-        print("error: start needs N, the number of assemblies (1..%u)\n", most);
-        return;
+        print("error: %.*s needs N, the number of %s (1..%u)\n", length, verb.text, what,
+              static_cast<unsigned>(most));
+        return false;
     }
-    std::uint32_t n = 0;
-    if (!parse_count(t[1].text, t[1].length, &n)) {
-        print("error: bad number '%.*s': start takes an integer N in 1..%u\n",
-              static_cast<int>(t[1].length), t[1].text, most);
-        return;
+    if (!parse_count(t[1].text, t[1].length, n)) {
+        print("error: bad number '%.*s': %.*s takes an integer N in 1..%u\n",
+              static_cast<int>(t[1].length), t[1].text, length, verb.text,
+              static_cast<unsigned>(most));
+        return false;
     }
     if (refuse_while_running()) {
-        return;
+        return false;
     }
-    if (service_.start(n) != hal::Status::kOk) {
-        print("error: start %u is out of range: N must be in 1..%u\n", static_cast<unsigned>(n),
-              most);
-        return;
+    if (*n == 0 || *n > most) {
+        print("error: %.*s %u is out of range: N must be in 1..%u\n", length, verb.text,
+              static_cast<unsigned>(*n), static_cast<unsigned>(most));
+        return false;
     }
-    print("started a series of %u assemblies\n", static_cast<unsigned>(n));
+    return true;
+}
+
+void LearnerConsole::start(const Token* t, std::size_t count) {
+    std::uint32_t n = 0;
+    if (take_count(t, count, "assemblies", kMaxSeriesLength, &n) &&
+        service_.start(n) == hal::Status::kOk) {
+        print("started a series of %u assemblies\n", static_cast<unsigned>(n));
+    }
 }
 
 bool LearnerConsole::refuse_while_running() {
@@ -256,23 +267,15 @@ void LearnerConsole::stop() {
 }
 
 void LearnerConsole::probe(const Token* t, std::size_t count) {
-    const auto most = static_cast<unsigned>(kMaxProbeApproaches);
     std::uint32_t n = 0;
-    if (count != 2 || !parse_count(t[1].text, t[1].length, &n)) {
-        print("error: probe takes N, the number of approaches (1..%u), or 'results'\n", most);
-        return;
+    if (take_count(t, count, "approaches", kMaxProbeApproaches, &n) &&
+        service_.probe(n) == hal::Status::kOk) {
+        print(
+            "started a probe of %u approaches (increment %g in, force limit %g lb, travel %g "
+            "in)\n",
+            static_cast<unsigned>(n), service_.config().increment_z, service_.config().force_limit,
+            service_.settings().probe_travel);
     }
-    if (refuse_while_running()) {
-        return;
-    }
-    if (service_.probe(n) != hal::Status::kOk) {
-        print("error: probe %u is out of range: N must be in 1..%u\n", static_cast<unsigned>(n),
-              most);
-        return;
-    }
-    print("started a probe of %u approaches (increment %g in, force limit %g lb, travel %g in)\n",
-          static_cast<unsigned>(n), service_.config().increment_z, service_.config().force_limit,
-          service_.settings().probe_travel);
 }
 
 void LearnerConsole::probe_results() {

@@ -63,6 +63,9 @@ class LearnerConsole {
     void probe_results();
     // The refusal for a command that needs the learner idle; false if it is.
     bool refuse_while_running();
+    // `VERB N` with N in 1..most and the learner idle: N, or false once it said what is not.
+    bool take_count(const Token* tokens, std::size_t count, const char* what, std::uint32_t most,
+                    std::uint32_t* n);
     void set(const Token* tokens, std::size_t count);
     void list_keys();
     void dump();

@@ -125,8 +125,10 @@ TEST(LearnerConsole, StopEndsTheSeries) {
 TEST(LearnerConsole, ProbeRunsApproachesAndListsTheirResults) {
     Terminal t;
     t.rig.out.on_probe_started = [&](std::uint32_t) { t.rig.goal = 0.05; };
-    EXPECT_THAT(t.type("probe"), HasSubstr("error: probe takes N, the number of approaches"));
-    EXPECT_THAT(t.type("probe many"), HasSubstr("error: probe takes N"));
+    EXPECT_THAT(t.type("probe"),
+                HasSubstr("error: probe needs N, the number of approaches (1..100)"));
+    EXPECT_THAT(t.type("probe many"),
+                HasSubstr("error: bad number 'many': probe takes an integer N in 1..100"));
     EXPECT_THAT(t.type("probe 0"),
                 HasSubstr("error: probe 0 is out of range: N must be in 1..100"));
     EXPECT_THAT(t.type("probe 101"), HasSubstr("error: probe 101 is out of range"));

@@ -12,6 +12,7 @@ namespace {
 
 namespace lrn = mitpar::learner;
 namespace msg = hal::messaging;
+using fixture::count_outcome;
 using fixture::Rig;
 
 // The toy hole pushes back 200·(X - goal)·depth: with the hole 0.05 in off, the limit
@@ -25,14 +26,6 @@ struct ProbeRig : Rig {
     // What force_io answered to set point `i` (the rig's pump feeds exactly this).
     msg::Settled fed(std::size_t i) const { return fixture::toy_settled(out.set_points[i], goal); }
 };
-
-std::size_t count(const std::vector<msg::ProbeRecord>& records, msg::ProbeOutcome outcome) {
-    std::size_t n = 0;
-    for (const auto& r : records) {
-        n += r.outcome == outcome ? 1 : 0;
-    }
-    return n;
-}
 
 TEST(LearnerProbe, EachApproachStartsLikeAnAssemblyAndEndsAtTheForceLimit) {
     ProbeRig rig;
@@ -51,7 +44,7 @@ TEST(LearnerProbe, EachApproachStartsLikeAnAssemblyAndEndsAtTheForceLimit) {
     EXPECT_TRUE(rig.out.records.empty());  // no assembly, nothing learned
     EXPECT_EQ(rig.table->size(), 0u);
     EXPECT_EQ(rig.out.offset_requests.size(), 3u);
-    EXPECT_EQ(count(rig.out.probes, msg::ProbeOutcome::kStarted), 3u);
+    EXPECT_EQ(count_outcome(rig.out.probes, msg::ProbeOutcome::kStarted), 3u);
 
     const auto results = rig.out.probe_results();
     ASSERT_EQ(results.size(), 3u);
@@ -99,7 +92,7 @@ TEST(LearnerProbe, EachApproachStartsLikeAnAssemblyAndEndsAtTheForceLimit) {
     }
     EXPECT_EQ(at, rig.out.set_points.size());
     // One kStep per increment that settled under the limit, numbered as it went.
-    EXPECT_EQ(count(rig.out.probes, msg::ProbeOutcome::kStep), 3u * results[0].step);
+    EXPECT_EQ(count_outcome(rig.out.probes, msg::ProbeOutcome::kStep), 3u * results[0].step);
     EXPECT_EQ(rig.out.probes[1].outcome, msg::ProbeOutcome::kStep);
     EXPECT_EQ(rig.out.probes[1].step, 0u);
     EXPECT_FLOAT_EQ(rig.out.probes[1].z_in, 1.0F);
@@ -110,12 +103,7 @@ TEST(LearnerProbe, TheServosReportedPoseIsTheMeasurement) {
     ASSERT_EQ(rig.service.probe(1), hal::Status::kOk);
     rig.pump(1);  // offsets: the start move is out
     const msg::SetPoint start = rig.out.set_points.back();
-    msg::ServoStatus report;
-    report.move_id = start.move_id;
-    report.position[static_cast<std::size_t>(msg::Axis::kX)] = 0.03F;
-    report.position[static_cast<std::size_t>(msg::Axis::kZ)] = 0.996F;
-    report.position[static_cast<std::size_t>(msg::Axis::kTilt)] = 0.002F;
-    rig.service.on_servo_status(report);
+    rig.service.on_servo_status(fixture::servo_report(start.move_id, 0.03F, 0.996F, 0.002F));
     rig.pump(1);
     const msg::ProbeRecord first = rig.out.probes.back();
     EXPECT_EQ(first.outcome, msg::ProbeOutcome::kStep);
@@ -128,9 +116,7 @@ TEST(LearnerProbe, TheServosReportedPoseIsTheMeasurement) {
     EXPECT_FLOAT_EQ(next.grip_theta_rad, 0.002F);
     EXPECT_NEAR(next.grip_z_in, 0.996 - fixture::toy_config().increment_z, 1e-6);
     // The next report for this move gives ΔZ from the measured Zs.
-    report.move_id = next.move_id;
-    report.position[static_cast<std::size_t>(msg::Axis::kZ)] = 0.9F;
-    rig.service.on_servo_status(report);
+    rig.service.on_servo_status(fixture::servo_report(next.move_id, 0.03F, 0.9F, 0.002F));
     rig.pump(1);
     EXPECT_FLOAT_EQ(rig.out.probes.back().z_in, 0.9F);
     rig.pump();

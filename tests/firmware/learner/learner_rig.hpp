@@ -57,6 +57,26 @@ inline double draw_goal(lrn::Random& errors) {
     return errors.clipped_gaussian(0.08);
 }
 
+// The servo's report that move `move_id` put the grip at (x, z, theta).
+inline msg::ServoStatus servo_report(std::uint32_t move_id, float x, float z, float theta) {
+    msg::ServoStatus report;
+    report.move_id = move_id;
+    report.position[static_cast<std::size_t>(msg::Axis::kX)] = x;
+    report.position[static_cast<std::size_t>(msg::Axis::kZ)] = z;
+    report.position[static_cast<std::size_t>(msg::Axis::kTilt)] = theta;
+    return report;
+}
+
+// Records (assembly or probe) with this outcome.
+template <typename Record, typename Outcome>
+std::size_t count_outcome(const std::vector<Record>& records, Outcome outcome) {
+    std::size_t n = 0;
+    for (const Record& r : records) {
+        n += r.outcome == outcome ? 1 : 0;
+    }
+    return n;
+}
+
 struct Pending {
     enum Kind { kOffsetReset, kSetPoint } kind;
     msg::SetPoint set_point;

@@ -11,17 +11,9 @@ namespace {
 
 namespace lrn = mitpar::learner;
 namespace msg = hal::messaging;
+using fixture::count_outcome;
 using fixture::Rig;
 using fixture::TestTable;
-
-std::size_t count_outcome(const std::vector<msg::AssemblyRecord>& records,
-                          msg::AssemblyOutcome outcome) {
-    std::size_t n = 0;
-    for (const auto& r : records) {
-        n += r.outcome == outcome ? 1 : 0;
-    }
-    return n;
-}
 
 TEST(LearnerService, SeriesRunsToCompletionAndTheTableGrows) {
     Rig rig;
@@ -348,11 +340,8 @@ TEST(LearnerService, TheServosReportedGripIsTheMeasurement) {
     ASSERT_EQ(rig.service.start(1), hal::Status::kOk);
     rig.pump(1);  // offsets: the start move is out
     const msg::SetPoint start = rig.out.set_points.back();
-    msg::ServoStatus report;
-    report.move_id = start.move_id;
-    report.position[static_cast<std::size_t>(msg::Axis::kX)] = 0.03F;
-    report.position[static_cast<std::size_t>(msg::Axis::kZ)] = start.grip_z_in;
-    report.position[static_cast<std::size_t>(msg::Axis::kTilt)] = 0.002F;
+    const msg::ServoStatus report =
+        fixture::servo_report(start.move_id, 0.03F, start.grip_z_in, 0.002F);
     rig.service.on_servo_status(report);
     msg::ServoStatus other = report;  // a report for another move changes nothing
     other.move_id = start.move_id + 1;
