@@ -29,6 +29,8 @@ enum class MessageType : std::uint16_t {
     kBranchPointRecord = 0x0403,  // learner -> memory board, for the host (ring)
     kProbeRecord = 0x0404,        // learner -> memory board, for the host (ring)
 };
+// kProbeRecord left kLayoutVersion (shared_block.hpp) alone: no layout changed, and only the
+// host reads the assembly log, where an older reader counts it undecodable and goes on.
 
 inline constexpr std::size_t kAxisCount = 6;
 enum class Axis : std::uint8_t { kX, kY, kZ, kSpin, kPan, kTilt };
