@@ -11,6 +11,7 @@
 namespace mitpar::firmware::learner {
 
 namespace lrn = mitpar::learner;
+namespace msg = hal::messaging;
 
 namespace {
 
@@ -124,6 +125,11 @@ void LearnerConsole::execute(const Token* t, std::size_t count) {
         stop();
     } else if (is(verb.text, verb.length, "exit") && count == 1) {
         exit();
+    } else if (is(verb.text, verb.length, "probe") && count == 2 &&
+               is(t[1].text, t[1].length, "results")) {
+        probe_results();
+    } else if (is(verb.text, verb.length, "probe")) {
+        probe(t, count);
     } else if (is(verb.text, verb.length, "set")) {
         set(t, count);
     } else if (table && count == 2 && is(t[1].text, t[1].length, "dump")) {
@@ -134,8 +140,8 @@ void LearnerConsole::execute(const Token* t, std::size_t count) {
         help();
     } else {
         print(
-            "error: unknown command '%.*s'; commands: status, start N, stop, set KEY VALUE, "
-            "table dump, table load, exit, help\n",
+            "error: unknown command '%.*s'; commands: status, start N, stop, probe N, "
+            "probe results, set KEY VALUE, table dump, table load, exit, help\n",
             static_cast<int>(verb.length), verb.text);
     }
 }
@@ -143,7 +149,10 @@ void LearnerConsole::execute(const Token* t, std::size_t count) {
 void LearnerConsole::help() {
     print("status          series state, assembly, branch, table, last outcome, PI1/PI2\n");
     print("start N         run N assemblies (1..%u)\n", static_cast<unsigned>(kMaxSeriesLength));
-    print("stop            end the running assembly and the series\n");
+    print("stop            end the running assembly and the series (or the probe)\n");
+    print("probe N         N approaches to the force limit, the sec. 4.1 probe (1..%u)\n",
+          static_cast<unsigned>(kMaxProbeApproaches));
+    print("probe results   the last probe's results, one line per approach\n");
     print("set             list the keys, their values and allowed ranges\n");
     print("set KEY VALUE   change one key\n");
     print("table dump      the table as Figure 2.5 rows, then 'end'\n");
@@ -155,7 +164,16 @@ void LearnerConsole::help() {
 void LearnerConsole::status() {
     const LearnerStatus s = service_.status();
     print("state: %s\n", s.state == SeriesState::kIdle ? "idle" : "running");
-    if (s.state != SeriesState::kIdle) {
+    if (s.kind == RunKind::kProbe) {
+        if (s.state != SeriesState::kIdle) {
+            print("probe: approach %u of %u (%s), %u done\n", static_cast<unsigned>(s.assembly),
+                  static_cast<unsigned>(s.series_length), to_string(s.state),
+                  static_cast<unsigned>(s.completed));
+        } else {
+            print("probe: %u of %u done\n", static_cast<unsigned>(s.completed),
+                  static_cast<unsigned>(s.series_length));
+        }
+    } else if (s.state != SeriesState::kIdle) {
         print("series: assembly %u of %u (%s), %u done, %u inserted\n",
               static_cast<unsigned>(s.assembly), static_cast<unsigned>(s.series_length),
               to_string(s.state), static_cast<unsigned>(s.completed),
@@ -197,46 +215,91 @@ void LearnerConsole::status() {
         static_cast<unsigned>(s.states_rejected), static_cast<unsigned>(s.heartbeats));
 }
 
-void LearnerConsole::start(const Token* t, std::size_t count) {
-    const auto most = static_cast<unsigned>(kMaxSeriesLength);
+bool LearnerConsole::take_count(const Token* t, std::size_t count, const char* what,
+                                std::uint32_t most, std::uint32_t* n) {
+    const Token& verb = t[0];
+    const int length = static_cast<int>(verb.length);
     if (count != 2) {
-        print("error: start needs N, the number of assemblies (1..%u)\n", most);
-        return;
+        print("error: %.*s needs N, the number of %s (1..%u)\n", length, verb.text, what,
+              static_cast<unsigned>(most));
+        return false;
     }
+    if (!parse_count(t[1].text, t[1].length, n)) {
+        print("error: bad number '%.*s': %.*s takes an integer N in 1..%u\n",
+              static_cast<int>(t[1].length), t[1].text, length, verb.text,
+              static_cast<unsigned>(most));
+        return false;
+    }
+    if (refuse_while_running()) {
+        return false;
+    }
+    if (*n == 0 || *n > most) {
+        print("error: %.*s %u is out of range: N must be in 1..%u\n", length, verb.text,
+              static_cast<unsigned>(*n), static_cast<unsigned>(most));
+        return false;
+    }
+    return true;
+}
+
+void LearnerConsole::start(const Token* t, std::size_t count) {
     std::uint32_t n = 0;
-    if (!parse_count(t[1].text, t[1].length, &n)) {
-        print("error: bad number '%.*s': start takes an integer N in 1..%u\n",
-              static_cast<int>(t[1].length), t[1].text, most);
-        return;
+    if (take_count(t, count, "assemblies", kMaxSeriesLength, &n) &&
+        service_.start(n) == hal::Status::kOk) {
+        print("started a series of %u assemblies\n", static_cast<unsigned>(n));
     }
-    if (service_.running()) {
-        const LearnerStatus s = service_.status();
-        print("error: a series is running (assembly %u of %u); stop it first\n",
-              static_cast<unsigned>(s.assembly), static_cast<unsigned>(s.series_length));
-        return;
+}
+
+bool LearnerConsole::refuse_while_running() {
+    if (!service_.running()) {
+        return false;
     }
-    if (service_.start(n) != hal::Status::kOk) {
-        print("error: start %u is out of range: N must be in 1..%u\n", static_cast<unsigned>(n),
-              most);
-        return;
-    }
-    print("started a series of %u assemblies\n", static_cast<unsigned>(n));
+    const LearnerStatus s = service_.status();
+    const bool probe = s.kind == RunKind::kProbe;
+    print("error: a %s is running (%s %u of %u); stop it first\n", probe ? "probe" : "series",
+          probe ? "approach" : "assembly", static_cast<unsigned>(s.assembly),
+          static_cast<unsigned>(s.series_length));
+    return true;
 }
 
 void LearnerConsole::stop() {
     if (!service_.running()) {
-        print("error: no series is running\n");
+        print("error: no series is running (nor a probe)\n");
         return;
     }
-    const std::uint32_t assembly = service_.status().assembly;
+    const LearnerStatus s = service_.status();
     service_.stop();
-    print("stopped during assembly %u\n", static_cast<unsigned>(assembly));
+    print("stopped during %s %u\n", s.kind == RunKind::kProbe ? "approach" : "assembly",
+          static_cast<unsigned>(s.assembly));
+}
+
+void LearnerConsole::probe(const Token* t, std::size_t count) {
+    std::uint32_t n = 0;
+    if (take_count(t, count, "approaches", kMaxProbeApproaches, &n) &&
+        service_.probe(n) == hal::Status::kOk) {
+        print(
+            "started a probe of %u approaches (increment %g in, force limit %g lb, travel %g "
+            "in)\n",
+            static_cast<unsigned>(n), service_.config().increment_z, service_.config().force_limit,
+            service_.settings().probe_travel);
+    }
+}
+
+void LearnerConsole::probe_results() {
+    const std::size_t n = service_.status().probe_results;
+    for (std::size_t i = 0; i < n; ++i) {
+        const msg::ProbeRecord& r = service_.probe_result(i);
+        print("approach %u: %s (%s), step %u, Z %.4f, F %.6f %.6f %.6f, dF/dZ %.6f %.6f %.6f\n",
+              static_cast<unsigned>(r.number), to_string(r.outcome), to_string(r.reason),
+              static_cast<unsigned>(r.step), static_cast<double>(r.z_in), static_cast<double>(r.fx),
+              static_cast<double>(r.fz), static_cast<double>(r.ftheta),
+              static_cast<double>(r.dfx_dz), static_cast<double>(r.dfz_dz),
+              static_cast<double>(r.dftheta_dz));
+    }
+    print("%u results\n", static_cast<unsigned>(n));
 }
 
 void LearnerConsole::exit() {
-    if (service_.running()) {
-        print("error: a series is running (assembly %u); stop it first\n",
-              static_cast<unsigned>(service_.status().assembly));
+    if (refuse_while_running()) {
         return;
     }
     exit_requested_ = true;
