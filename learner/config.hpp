@@ -26,9 +26,10 @@ struct LearnerConfig {
     double largest_z_error = 0.050;  // LARGEST_EXPECTED_Z_ERROR
     double finish_force = 10.0;      // Z_FINISH_FORCE (5 x the side-contact Fz, §2.4.1)
     StateSet state_set = StateSet::kDefault5;
-    // Fx and Fθ from the §4.1 probe (`mitpar-sim probe`, coke can, 1-5°): at the limit
-    // |Fx| 0.44-1.32 lb and |Fθ| 1.5-4.1 in·lb, sd <= 0.07 lb / 0.22 in·lb. The old ±2 in·lb
-    // put every Fθ in bin 0 or 5.
+    // Fx and Fθ from the §4.1 probe (`mitpar-sim probe`, coke can, 1-5°, through the cell):
+    // at the limit |Fx| 0.52-0.96 lb, |Fθ| 1.95-3.17 in·lb, ΔFx/ΔZ about 6-20 lb/in; in an
+    // assembly the lead-in and two-point contacts reach further. ±2 in·lb put every Fθ in
+    // bin 0 or 5.
     StateRanges ranges = {{
         {-1.5, 1.5, 6},      // Fx, lb
         {-2.0, 2.0, 6},      // Fz, lb
