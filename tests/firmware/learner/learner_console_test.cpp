@@ -96,7 +96,7 @@ TEST(LearnerConsole, ExitIsRefusedWhileASeriesRunsAndAcceptedWhenIdle) {
     Terminal t;
     ASSERT_THAT(t.type("start 30"), HasSubstr("started a series of 30 assemblies"));
     EXPECT_THAT(t.type("exit"),
-                HasSubstr("error: a series is running (assembly 1); stop it first"));
+                HasSubstr("error: a series is running (assembly 1 of 30); stop it first"));
     EXPECT_FALSE(t.console.exit_requested());
     ASSERT_THAT(t.type("stop"), HasSubstr("stopped during assembly 1"));
     EXPECT_THAT(t.type("exit now"), HasSubstr("error: unknown command 'exit'"));
