@@ -49,24 +49,74 @@ Status write_envelope(SharedWindow envelope, const Message& message) {
                           message.length);
 }
 
-Status read_envelope(SharedWindow envelope, Message& out) {
+namespace {
+
+// Copies the envelope out of shared memory, each shared word read exactly once, and
+// checks its header and length; every later check runs on the local copy.
+bool copy_envelope(SharedWindow envelope, Message& out, std::uint32_t& header,
+                   std::uint32_t& stored_crc) {
     if (envelope.word_count < kEnvelopeOverheadWords) {
-        return Status::kCorrupt;
+        return false;
     }
-    // Each shared word is read exactly once; every check runs on the local copy.
-    const std::uint32_t header = envelope.load(kEnvelopeHeaderWord);
+    header = envelope.load(kEnvelopeHeaderWord);
     out.sequence = envelope.load(kEnvelopeSequenceWord);
-    const std::uint32_t stored_crc = envelope.load(kEnvelopeCrcWord);
+    stored_crc = envelope.load(kEnvelopeCrcWord);
     if (!decode_header(header, out.type, out.length) ||
         envelope.word_count < envelope_words(out.length)) {
-        return Status::kCorrupt;
+        return false;
     }
     for (std::size_t i = 0; i < out.length; ++i) {
         out.payload[i] = envelope.load(kEnvelopePayloadWord + i);
     }
-    if (envelope_crc(header, out.sequence, out.payload, out.length) != stored_crc) {
+    return true;
+}
+
+bool crc_holds(std::uint32_t header, const Message& m, std::uint32_t stored_crc) {
+    return envelope_crc(header, m.sequence, m.payload, m.length) == stored_crc;
+}
+
+// The header fixes type and length, so equal headers leave sequence, CRC and payload.
+bool same_envelope(const VerifiedEnvelope& last, std::uint32_t header, const Message& m,
+                   std::uint32_t stored_crc) {
+    if (!last.valid || last.header != header || last.crc != stored_crc ||
+        last.message.sequence != m.sequence) {
+        return false;
+    }
+    for (std::size_t i = 0; i < m.length; ++i) {
+        if (last.message.payload[i] != m.payload[i]) {
+            return false;
+        }
+    }
+    return true;
+}
+
+}  // namespace
+
+Status read_envelope(SharedWindow envelope, Message& out) {
+    std::uint32_t header = 0;
+    std::uint32_t stored_crc = 0;
+    if (!copy_envelope(envelope, out, header, stored_crc) || !crc_holds(header, out, stored_crc)) {
         return Status::kCorrupt;
     }
+    return Status::kOk;
+}
+
+Status read_envelope(SharedWindow envelope, Message& out, VerifiedEnvelope& last) {
+    std::uint32_t header = 0;
+    std::uint32_t stored_crc = 0;
+    if (!copy_envelope(envelope, out, header, stored_crc)) {
+        return Status::kCorrupt;
+    }
+    if (same_envelope(last, header, out, stored_crc)) {
+        return Status::kOk;
+    }
+    if (!crc_holds(header, out, stored_crc)) {
+        return Status::kCorrupt;
+    }
+    last.valid = true;
+    last.header = header;
+    last.crc = stored_crc;
+    last.message = out;
     return Status::kOk;
 }
 

@@ -52,4 +52,17 @@ Status write_envelope(SharedWindow envelope, const Message& message);
 // the length (against the window too) or the CRC is wrong; `out` is then unspecified.
 Status read_envelope(SharedWindow envelope, Message& out);
 
+// The last envelope a reader verified. An envelope equal to it word for word has the
+// CRC it had, so the reader takes it without computing the CRC again: the same verdict
+// for the price of a compare (a latest-value topic is read far more often than written).
+struct VerifiedEnvelope {
+    bool valid = false;
+    std::uint32_t header = 0;
+    std::uint32_t crc = 0;
+    Message message{};
+};
+// read_envelope that skips the CRC for an envelope equal to `last`, and remembers each
+// envelope that passes its CRC.
+Status read_envelope(SharedWindow envelope, Message& out, VerifiedEnvelope& last);
+
 }  // namespace mitpar::hal::messaging

@@ -64,6 +64,7 @@ Status TopicReader::attach(SharedWindow window) {
     }
     window_ = window;
     last_generation_ = 0;
+    verified_ = {};
     attached_ = true;
     return Status::kOk;
 }
@@ -83,7 +84,7 @@ Status TopicReader::read(Message& out, TopicUpdate& update) {
             continue;
         }
         consume_fence();
-        const Status verdict = read_envelope(envelope, out);
+        const Status verdict = read_envelope(envelope, out, verified_);
         consume_fence();
         if (window_.load(kTopicGenerationWord) != before) {
             ++stats_.retries;

@@ -75,6 +75,7 @@ class TopicReader {
     std::uint32_t last_generation_ = 0;
     bool attached_ = false;
     TopicReaderStats stats_{};
+    VerifiedEnvelope verified_{};
 };
 
 }  // namespace mitpar::hal::messaging

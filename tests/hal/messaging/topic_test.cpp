@@ -89,6 +89,28 @@ TEST_F(TopicFixture, EverySingleBitFlipIsNeverHandedOver) {
     }
 }
 
+// A reader that verified the value once compares a re-read against it instead of
+// computing the CRC again: a flip under an unchanged generation must still be caught,
+// and the record read good again once it is restored.
+TEST_F(TopicFixture, BitFlipAfterAGoodReadOfTheSameGenerationIsCaught) {
+    publish(5);
+    ASSERT_EQ(reader.read(m, update), Status::kOk);
+    const std::vector<std::uint32_t> pristine = buffer.words;
+    for (std::size_t word = kTopicEnvelopeWord; word < topic_words(kPayload); ++word) {
+        for (unsigned bit = 0; bit < 32; ++bit) {
+            buffer.flip(word, bit);
+            EXPECT_EQ(reader.read(m, update), Status::kCorrupt)
+                << "word " << word << " bit " << bit;
+            buffer.words = pristine;
+            ASSERT_EQ(reader.read(m, update), Status::kOk) << "word " << word << " bit " << bit;
+            EXPECT_EQ(m.payload[0], 5u);
+            EXPECT_EQ(m.payload[2], 7u);
+            EXPECT_EQ(update.updates, 0u);
+        }
+    }
+    EXPECT_EQ(reader.stats().corrupt, 32u * (topic_words(kPayload) - kTopicEnvelopeWord));
+}
+
 TEST_F(TopicFixture, GenerationWrapSkipsZeroAndCountsExactly) {
     buffer.words[kTopicGenerationWord] = 0xFFFFFFFCu;
     TopicWriter late;
