@@ -41,36 +41,15 @@ void ModelBus::advance(std::uint64_t ticks) {
     }
 }
 
-const ModelBus::Window* ModelBus::find(std::uint32_t address, AccessSize size) const {
-    const auto bytes = static_cast<std::uint32_t>(size);
-    for (const Window& w : windows_) {
-        // Unsigned: an address below the base wraps to an offset past the window.
-        const std::uint32_t offset = address - w.base;
-        if (offset < w.size && w.size - offset >= bytes) {
-            return &w;
+const ModelBus::Window* ModelBus::search(std::uint32_t address, AccessSize size) {
+    for (std::size_t i = 0; i < windows_.size(); ++i) {
+        if (holds(windows_[i], address, size)) {
+            const std::uint32_t granule = address >> kGranuleShift;
+            cache_[granule % kCacheEntries] = {granule + 1, static_cast<std::uint32_t>(i)};
+            return &windows_[i];
         }
     }
     return nullptr;
-}
-
-std::uint32_t ModelBus::read(std::uint32_t address, AccessSize size) {
-    std::uint32_t value = kOpenBus;
-    if (const Window* w = find(address, size)) {
-        value = w->device->read(address - w->base, size);
-    } else {
-        fault(address, size, false);
-    }
-    after_access();
-    return value;
-}
-
-void ModelBus::write(std::uint32_t address, AccessSize size, std::uint32_t value) {
-    if (const Window* w = find(address, size)) {
-        w->device->write(address - w->base, size, value);
-    } else {
-        fault(address, size, true);
-    }
-    after_access();
 }
 
 void ModelBus::fault(std::uint32_t address, AccessSize size, bool write) {
@@ -80,18 +59,6 @@ void ModelBus::fault(std::uint32_t address, AccessSize size, bool write) {
     if (listener_ != nullptr) {
         listener_->on_bus_fault(last_fault_);
     }
-}
-
-void ModelBus::after_access() {
-    if (ticks_per_access_ != 0) {
-        advance(ticks_per_access_);
-    }
-}
-
-bool ModelBus::take_bus_error() {
-    const bool error = bus_error_;
-    bus_error_ = false;
-    return error;
 }
 
 }  // namespace mitpar::devices

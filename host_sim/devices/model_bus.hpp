@@ -4,6 +4,8 @@
 // Satisfies the board/common/bus.hpp Bus concept, so the real drivers run on it.
 #pragma once
 
+#include <array>
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -24,6 +26,9 @@ class BusFaultListener {
   protected:
     ~BusFaultListener() = default;
 };
+
+// An open bus: unmapped reads return all ones, as the 68020 sees a floating D bus.
+inline constexpr std::uint32_t kOpenBus = 0xFFFFFFFF;
 
 class ModelBus {
   public:
@@ -53,7 +58,11 @@ class ModelBus {
         write(address, AccessSize::kLong, value);
     }
 
-    bool take_bus_error();
+    bool take_bus_error() {
+        const bool error = bus_error_;
+        bus_error_ = false;
+        return error;
+    }
     std::uint64_t bus_error_count() const { return bus_error_count_; }
     const BusFault& last_fault() const { return last_fault_; }
 
@@ -63,22 +72,66 @@ class ModelBus {
         std::uint32_t size;
         DeviceModel* device;
     };
+    // The window each 16-byte granule was last found in (tag: granule + 1, 0 empty),
+    // direct mapped: the drivers keep touching the same few registers, so a lookup is
+    // mostly one compare instead of a walk over the map. A granule two windows share
+    // simply misses the cache for the other.
+    struct CacheEntry {
+        std::uint32_t tag = 0;
+        std::uint32_t window = 0;
+    };
+    static constexpr unsigned kGranuleShift = 4;
+    static constexpr std::size_t kCacheEntries = 1024;
 
-    const Window* find(std::uint32_t address, AccessSize size) const;
-    std::uint32_t read(std::uint32_t address, AccessSize size);
-    void write(std::uint32_t address, AccessSize size, std::uint32_t value);
+    static bool holds(const Window& w, std::uint32_t address, AccessSize size) {
+        // Unsigned: an address below the base wraps to an offset past the window.
+        const std::uint32_t offset = address - w.base;
+        return offset < w.size && w.size - offset >= static_cast<std::uint32_t>(size);
+    }
+    const Window* find(std::uint32_t address, AccessSize size) {
+        const std::uint32_t granule = address >> kGranuleShift;
+        const CacheEntry& entry = cache_[granule % kCacheEntries];
+        if (entry.tag == granule + 1) {
+            const Window& w = windows_[entry.window];
+            if (holds(w, address, size)) {
+                return &w;
+            }
+        }
+        return search(address, size);
+    }
+    const Window* search(std::uint32_t address, AccessSize size);
+    std::uint32_t read(std::uint32_t address, AccessSize size) {
+        std::uint32_t value = kOpenBus;
+        if (const Window* w = find(address, size)) {
+            value = w->device->read(address - w->base, size);
+        } else {
+            fault(address, size, false);
+        }
+        after_access();
+        return value;
+    }
+    void write(std::uint32_t address, AccessSize size, std::uint32_t value) {
+        if (const Window* w = find(address, size)) {
+            w->device->write(address - w->base, size, value);
+        } else {
+            fault(address, size, true);
+        }
+        after_access();
+    }
     void fault(std::uint32_t address, AccessSize size, bool write);
-    void after_access();
+    void after_access() {
+        if (ticks_per_access_ != 0) {
+            advance(ticks_per_access_);
+        }
+    }
 
-    std::vector<Window> windows_;
+    std::vector<Window> windows_;  // only appended: the cache's indices stay good
+    std::array<CacheEntry, kCacheEntries> cache_{};
     BusFaultListener* listener_ = nullptr;
     std::uint64_t ticks_per_access_ = 0;
     bool bus_error_ = false;
     std::uint64_t bus_error_count_ = 0;
     BusFault last_fault_{};
 };
-
-// An open bus: unmapped reads return all ones, as the 68020 sees a floating D bus.
-inline constexpr std::uint32_t kOpenBus = 0xFFFFFFFF;
 
 }  // namespace mitpar::devices
