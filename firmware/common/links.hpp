@@ -85,14 +85,14 @@ class TopicIn {
         if (!attached_) {
             return hal::Status::kNotReady;
         }
-        hal::messaging::Message wire;
-        const hal::Status status = reader_.read(wire, update);
-        return status != hal::Status::kOk ? status : hal::messaging::decode(wire, out);
+        const hal::Status status = reader_.read(wire_, update);
+        return status != hal::Status::kOk ? status : hal::messaging::decode(wire_, out);
     }
     const hal::messaging::TopicReaderStats& stats() const { return reader_.stats(); }
 
   private:
     hal::messaging::TopicReader reader_{};
+    hal::messaging::Message wire_{};  // kept, not rebuilt (zeroed) on every read
     bool attached_ = false;
 };
 

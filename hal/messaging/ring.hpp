@@ -121,6 +121,10 @@ class RingConsumer : public RingEnd {
     // handler(const Message&) and returns how many it handed over.
     template <typename Handler>
     unsigned drain(Handler&& handler, unsigned budget) {
+        // Mostly there is nothing new: settle that before building a message buffer.
+        if (budget == 0 || !has_news()) {
+            return 0;
+        }
         unsigned delivered = 0;
         Message message;
         for (unsigned i = 0; i < budget; ++i) {
@@ -141,6 +145,11 @@ class RingConsumer : public RingEnd {
 
   private:
     Status refresh_head();
+    // What pop() finds first: true if a slot is published (the next pop reads it), false
+    // where pop() would give kNotReady or kCorrupt with a damaged head (drain stops).
+    bool has_news() {
+        return attached_ && (head_ != tail_ || (refresh_head() == Status::kOk && head_ != tail_));
+    }
 
     std::uint32_t expected_sequence_ = 0;
     bool synced_ = false;
