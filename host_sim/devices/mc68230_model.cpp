@@ -55,6 +55,7 @@ void Mc68230Model::write_tcr(std::uint8_t value) {
 }
 
 std::uint8_t Mc68230Model::read_register(unsigned reg) {
+    stale_ = true;  // reading PBDR frees the latch: the next strobe may be due
     switch (reg) {
         case pit::reg::kPgcr:
             return pgcr_;
@@ -113,6 +114,7 @@ std::uint8_t Mc68230Model::read_register(unsigned reg) {
 }
 
 void Mc68230Model::write_register(unsigned reg, std::uint8_t value) {
+    stale_ = true;
     switch (reg) {
         case pit::reg::kPgcr:
             pgcr_ = value;

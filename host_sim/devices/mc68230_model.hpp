@@ -16,6 +16,7 @@
 // output handshakes, port C, TIN clock modes, DMA.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <deque>
 
@@ -30,12 +31,22 @@ class Mc68230Model final : public ByteRegisterModel {
 
     // Inline, with the queries below: the scheduler asks them at every instant.
     void advance(std::uint64_t clk_cycles) override {
+        clock_ += clk_cycles;
         if (timer_counting()) {
             const std::uint64_t total = prescaler_ + clk_cycles;
             prescaler_ = static_cast<std::uint32_t>(total % board::mvme340::kPrescaler);
-            timer_clocks(total / board::mvme340::kPrescaler);
+            const std::uint64_t clocks = total / board::mvme340::kPrescaler;
+            // Mostly a plain count down, short of zero: timer_clocks' first step inline.
+            if (!reload_pending_ && clocks < counter_) {
+                counter_ -= static_cast<std::uint32_t>(clocks);
+            } else {
+                timer_clocks(clocks);
+            }
         }
         port_clocks(clk_cycles);
+        if (clock_ >= next_event_at_) {
+            stale_ = true;  // the predicted event happened: predict the next one
+        }
     }
 
     // What a lockstep scheduler needs to advance straight to the next thing that happens
@@ -58,6 +69,17 @@ class Mc68230Model final : public ByteRegisterModel {
         }
         return until_strobe_ == 0 ? 1 : until_strobe_;
     }
+    // The nearer of the two. Kept as an absolute clock count between the accesses that
+    // can move it (register reads and writes, a word pushed) and the event itself: time
+    // passing short of it leaves it where it was (both counts fall by the time passed).
+    std::uint64_t clocks_to_next_event() const {
+        if (stale_) {
+            const std::uint64_t clocks = std::min(clocks_to_zero_detect(), clocks_to_word_strobe());
+            next_event_at_ = clocks == kNever ? kNever : clock_ + clocks;
+            stale_ = false;
+        }
+        return next_event_at_ == kNever ? kNever : next_event_at_ - clock_;
+    }
 
     // Timer side.
     bool timer_irq_asserted() const {
@@ -73,8 +95,14 @@ class Mc68230Model final : public ByteRegisterModel {
     std::uint64_t zero_detects() const { return zero_detects_; }
 
     // Port side.
-    void push_word(std::uint16_t word) { sender_.push_back(word); }
-    void set_word_interval(std::uint64_t clk_cycles) { word_interval_ = clk_cycles; }
+    void push_word(std::uint16_t word) {
+        sender_.push_back(word);
+        stale_ = true;
+    }
+    void set_word_interval(std::uint64_t clk_cycles) {
+        word_interval_ = clk_cycles;
+        stale_ = true;
+    }
     bool port_irq_asserted() const {
         namespace pit = board::mvme340;
         return h1s_ && (pacr_ & pit::kPcrH1ServiceRequest) != 0 &&
@@ -146,6 +174,11 @@ class Mc68230Model final : public ByteRegisterModel {
     std::uint16_t latch_ = 0;
     bool h1s_ = false;
     std::uint64_t words_taken_ = 0;
+
+    // Time and the next event (clocks_to_next_event).
+    std::uint64_t clock_ = 0;
+    mutable std::uint64_t next_event_at_ = kNever;
+    mutable bool stale_ = true;
 };
 
 }  // namespace mitpar::devices

@@ -207,7 +207,7 @@ void Cage::advance_to(SimTime t) {
 SimTime Cage::next_device_event() const {
     std::uint64_t clocks = devices::Mc68230Model::kNever;
     for (const auto& pit : pits_) {
-        clocks = std::min({clocks, pit.clocks_to_zero_detect(), pit.clocks_to_word_strobe()});
+        clocks = std::min(clocks, pit.clocks_to_next_event());
     }
     if (clocks == devices::Mc68230Model::kNever) {
         return kNever;
