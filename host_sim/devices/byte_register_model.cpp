@@ -8,11 +8,8 @@ ByteRegisterModel::ByteRegisterModel(board::ByteLane lane)
     : lane_(lane),
       stride_shift_(std::has_single_bit(lane.stride) ? std::countr_zero(lane.stride) : -1) {}
 
-std::uint32_t ByteRegisterModel::read(std::uint32_t offset, AccessSize size) {
+std::uint32_t ByteRegisterModel::read_wide(std::uint32_t offset, AccessSize size) {
     unsigned reg = 0;
-    if (size == AccessSize::kByte) {
-        return decode(offset, reg) ? read_register(reg) : 0xFF;
-    }
     const auto bytes = static_cast<unsigned>(size);
     std::uint32_t value = 0;
     for (unsigned i = 0; i < bytes; ++i) {
@@ -22,7 +19,7 @@ std::uint32_t ByteRegisterModel::read(std::uint32_t offset, AccessSize size) {
     return value;
 }
 
-void ByteRegisterModel::write(std::uint32_t offset, AccessSize size, std::uint32_t value) {
+void ByteRegisterModel::write_wide(std::uint32_t offset, AccessSize size, std::uint32_t value) {
     const auto bytes = static_cast<unsigned>(size);
     for (unsigned i = 0; i < bytes; ++i) {
         unsigned reg = 0;

@@ -14,14 +14,31 @@ class ByteRegisterModel : public DeviceModel {
   public:
     explicit ByteRegisterModel(board::ByteLane lane);
 
-    std::uint32_t read(std::uint32_t offset, AccessSize size) final;
-    void write(std::uint32_t offset, AccessSize size, std::uint32_t value) final;
+    // Inline for the byte access every driver here makes; wider ones go a register at a
+    // time out of line.
+    std::uint32_t read(std::uint32_t offset, AccessSize size) final {
+        unsigned reg = 0;
+        if (size != AccessSize::kByte) {
+            return read_wide(offset, size);
+        }
+        return decode(offset, reg) ? read_register(reg) : 0xFF;
+    }
+    void write(std::uint32_t offset, AccessSize size, std::uint32_t value) final {
+        unsigned reg = 0;
+        if (size != AccessSize::kByte) {
+            write_wide(offset, size, value);
+        } else if (decode(offset, reg)) {
+            write_register(reg, static_cast<std::uint8_t>(value));
+        }
+    }
 
   protected:
     virtual std::uint8_t read_register(unsigned reg) = 0;
     virtual void write_register(unsigned reg, std::uint8_t value) = 0;
 
   private:
+    std::uint32_t read_wide(std::uint32_t offset, AccessSize size);
+    void write_wide(std::uint32_t offset, AccessSize size, std::uint32_t value);
     bool decode(std::uint32_t offset, unsigned& reg) const {
         if (stride_shift_ < 0) {
             return lane_.decode(offset, reg);

@@ -42,11 +42,12 @@ void ModelBus::advance(std::uint64_t ticks) {
 }
 
 const ModelBus::Window* ModelBus::search(std::uint32_t address, AccessSize size) {
-    for (std::size_t i = 0; i < windows_.size(); ++i) {
-        if (holds(windows_[i], address, size)) {
+    for (const Window& w : windows_) {
+        if (holds(w, address, size)) {
             const std::uint32_t granule = address >> kGranuleShift;
-            cache_[granule % kCacheEntries] = {granule + 1, static_cast<std::uint32_t>(i)};
-            return &windows_[i];
+            CacheEntry& entry = cache_[granule % kCacheEntries];
+            entry = {granule + 1, w};
+            return &entry.window;
         }
     }
     return nullptr;

@@ -68,17 +68,17 @@ class ModelBus {
 
   private:
     struct Window {
-        std::uint32_t base;
-        std::uint32_t size;
-        DeviceModel* device;
+        std::uint32_t base = 0;
+        std::uint32_t size = 0;
+        DeviceModel* device = nullptr;
     };
-    // The window each 16-byte granule was last found in (tag: granule + 1, 0 empty),
-    // direct mapped: the drivers keep touching the same few registers, so a lookup is
-    // mostly one compare instead of a walk over the map. A granule two windows share
-    // simply misses the cache for the other.
+    // The window each 16-byte granule was last found in, a copy (tag: granule + 1, 0
+    // empty), direct mapped: the drivers keep touching the same few registers, so a
+    // lookup is mostly one compare instead of a walk over the map. A granule two windows
+    // share simply misses the cache for the other.
     struct CacheEntry {
         std::uint32_t tag = 0;
-        std::uint32_t window = 0;
+        Window window{};
     };
     static constexpr unsigned kGranuleShift = 4;
     static constexpr std::size_t kCacheEntries = 1024;
@@ -91,11 +91,8 @@ class ModelBus {
     const Window* find(std::uint32_t address, AccessSize size) {
         const std::uint32_t granule = address >> kGranuleShift;
         const CacheEntry& entry = cache_[granule % kCacheEntries];
-        if (entry.tag == granule + 1) {
-            const Window& w = windows_[entry.window];
-            if (holds(w, address, size)) {
-                return &w;
-            }
+        if (entry.tag == granule + 1 && holds(entry.window, address, size)) {
+            return &entry.window;
         }
         return search(address, size);
     }
@@ -125,7 +122,7 @@ class ModelBus {
         }
     }
 
-    std::vector<Window> windows_;  // only appended: the cache's indices stay good
+    std::vector<Window> windows_;
     std::array<CacheEntry, kCacheEntries> cache_{};
     BusFaultListener* listener_ = nullptr;
     std::uint64_t ticks_per_access_ = 0;
