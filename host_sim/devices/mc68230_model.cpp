@@ -55,6 +55,7 @@ void Mc68230Model::write_tcr(std::uint8_t value) {
 }
 
 std::uint8_t Mc68230Model::read_register(unsigned reg) {
+    catch_up();
     stale_ = true;  // reading PBDR frees the latch: the next strobe may be due
     switch (reg) {
         case pit::reg::kPgcr:
@@ -114,6 +115,7 @@ std::uint8_t Mc68230Model::read_register(unsigned reg) {
 }
 
 void Mc68230Model::write_register(unsigned reg, std::uint8_t value) {
+    catch_up();
     stale_ = true;
     switch (reg) {
         case pit::reg::kPgcr:

@@ -31,21 +31,18 @@ class Mc68230Model final : public ByteRegisterModel {
 
     // Inline, with the queries below: the scheduler asks them at every instant.
     void advance(std::uint64_t clk_cycles) override {
-        clock_ += clk_cycles;
-        if (timer_counting()) {
-            const std::uint64_t total = prescaler_ + clk_cycles;
-            prescaler_ = static_cast<std::uint32_t>(total % board::mvme340::kPrescaler);
-            const std::uint64_t clocks = total / board::mvme340::kPrescaler;
-            // Mostly a plain count down, short of zero: timer_clocks' first step inline.
-            if (!reload_pending_ && clocks < counter_) {
-                counter_ -= static_cast<std::uint32_t>(clocks);
-            } else {
-                timer_clocks(clocks);
-            }
-        }
-        port_clocks(clk_cycles);
-        if (clock_ >= next_event_at_) {
-            stale_ = true;  // the predicted event happened: predict the next one
+        time_ += clk_cycles;
+        catch_up();
+    }
+    // Time passes, but the model works it through only when it must: at its next event
+    // (which so happens when the time reaches it, as with advance) or at the next
+    // register access or pushed word. Every access, event and query sees what advance()
+    // would have made, for a fraction of the work at the instants that are not its own
+    // (time short of an event composes: the counts just fall by the time passed).
+    void defer(std::uint64_t clk_cycles) {
+        time_ += clk_cycles;
+        if (time_ >= next_event_at()) {
+            catch_up();
         }
     }
 
@@ -53,32 +50,13 @@ class Mc68230Model final : public ByteRegisterModel {
     // (kNever when nothing will): CLK cycles until the timer's next zero detect, and until
     // the port strobes the next waiting word into its latch.
     static constexpr std::uint64_t kNever = ~std::uint64_t{0};
-    std::uint64_t clocks_to_zero_detect() const {
-        namespace pit = board::mvme340;
-        if (!timer_counting()) {
-            return kNever;
-        }
-        const std::uint64_t from = reload_pending_ ? cpr_ : counter_;
-        const std::uint64_t timer_clocks =
-            (reload_pending_ ? 1 : 0) + (from == 0 ? std::uint64_t{pit::kCounterMax} + 1 : from);
-        return (pit::kPrescaler - prescaler_) + pit::kPrescaler * (timer_clocks - 1);
-    }
-    std::uint64_t clocks_to_word_strobe() const {
-        if (!strobe_waiting()) {
-            return kNever;
-        }
-        return until_strobe_ == 0 ? 1 : until_strobe_;
-    }
-    // The nearer of the two. Kept as an absolute clock count between the accesses that
-    // can move it (register reads and writes, a word pushed) and the event itself: time
-    // passing short of it leaves it where it was (both counts fall by the time passed).
+    std::uint64_t clocks_to_zero_detect() const { return from_now(zero_detect_after_sync()); }
+    std::uint64_t clocks_to_word_strobe() const { return from_now(word_strobe_after_sync()); }
+    // The nearer of the two, kept as an absolute time between the accesses that can move
+    // it and the event itself.
     std::uint64_t clocks_to_next_event() const {
-        if (stale_) {
-            const std::uint64_t clocks = std::min(clocks_to_zero_detect(), clocks_to_word_strobe());
-            next_event_at_ = clocks == kNever ? kNever : clock_ + clocks;
-            stale_ = false;
-        }
-        return next_event_at_ == kNever ? kNever : next_event_at_ - clock_;
+        const std::uint64_t at = next_event_at();
+        return at == kNever ? kNever : at - time_;
     }
 
     // Timer side.
@@ -90,16 +68,21 @@ class Mc68230Model final : public ByteRegisterModel {
     }
     bool timer_vectored() const;  // TIVR answers the acknowledge (else autovector)
     std::uint8_t timer_vector() const { return tivr_; }
-    std::uint32_t counter() const { return counter_; }
+    std::uint32_t counter() {
+        catch_up();
+        return counter_;
+    }
     std::uint32_t preload() const { return cpr_; }
     std::uint64_t zero_detects() const { return zero_detects_; }
 
     // Port side.
     void push_word(std::uint16_t word) {
+        catch_up();
         sender_.push_back(word);
         stale_ = true;
     }
     void set_word_interval(std::uint64_t clk_cycles) {
+        catch_up();
         word_interval_ = clk_cycles;
         stale_ = true;
     }
@@ -119,6 +102,61 @@ class Mc68230Model final : public ByteRegisterModel {
     void write_register(unsigned reg, std::uint8_t value) override;
 
   private:
+    // Works the deferred time through: the timer (prescaler, then counter) and the port.
+    void catch_up() {
+        const std::uint64_t clk_cycles = time_ - synced_;
+        if (clk_cycles == 0) {
+            return;
+        }
+        synced_ = time_;
+        if (timer_counting()) {
+            const std::uint64_t total = prescaler_ + clk_cycles;
+            prescaler_ = static_cast<std::uint32_t>(total % board::mvme340::kPrescaler);
+            const std::uint64_t clocks = total / board::mvme340::kPrescaler;
+            // Mostly a plain count down, short of zero: timer_clocks' first step inline.
+            if (!reload_pending_ && clocks < counter_) {
+                counter_ -= static_cast<std::uint32_t>(clocks);
+            } else {
+                timer_clocks(clocks);
+            }
+        }
+        port_clocks(clk_cycles);
+        if (synced_ >= next_event_at_) {
+            stale_ = true;  // the predicted event happened: predict the next one
+        }
+    }
+    // Clocks from the worked-through state (synced_) to each event.
+    std::uint64_t zero_detect_after_sync() const {
+        namespace pit = board::mvme340;
+        if (!timer_counting()) {
+            return kNever;
+        }
+        const std::uint64_t from = reload_pending_ ? cpr_ : counter_;
+        const std::uint64_t timer_clocks =
+            (reload_pending_ ? 1 : 0) + (from == 0 ? std::uint64_t{pit::kCounterMax} + 1 : from);
+        return (pit::kPrescaler - prescaler_) + pit::kPrescaler * (timer_clocks - 1);
+    }
+    std::uint64_t word_strobe_after_sync() const {
+        if (!strobe_waiting()) {
+            return kNever;
+        }
+        return until_strobe_ == 0 ? 1 : until_strobe_;
+    }
+    // Time deferred is always short of both events (defer catches up on reaching one).
+    std::uint64_t from_now(std::uint64_t after_sync) const {
+        return after_sync == kNever ? kNever : after_sync - (time_ - synced_);
+    }
+    // Recomputed only after an access, a pushed word or an event: every path that sets
+    // stale_ has caught up first, so synced_ is then the model's time.
+    std::uint64_t next_event_at() const {
+        if (stale_) {
+            const std::uint64_t clocks =
+                std::min(zero_detect_after_sync(), word_strobe_after_sync());
+            next_event_at_ = clocks == kNever ? kNever : synced_ + clocks;
+            stale_ = false;
+        }
+        return next_event_at_;
+    }
     void write_tcr(std::uint8_t value);
     void timer_clocks(std::uint64_t clocks);
     bool timer_counting() const {
@@ -175,8 +213,9 @@ class Mc68230Model final : public ByteRegisterModel {
     bool h1s_ = false;
     std::uint64_t words_taken_ = 0;
 
-    // Time and the next event (clocks_to_next_event).
-    std::uint64_t clock_ = 0;
+    // Time: the model's (time_), the part worked through (synced_), the next event.
+    std::uint64_t time_ = 0;
+    std::uint64_t synced_ = 0;
     mutable std::uint64_t next_event_at_ = kNever;
     mutable bool stale_ = true;
 };

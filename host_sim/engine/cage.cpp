@@ -193,7 +193,7 @@ void Cage::advance_to(SimTime t) {
     const std::uint64_t pit_clocks = t / cage::kNanosecondsPerPitClock;
     if (pit_clocks != pit_clocks_) {
         for (auto& pit : pits_) {
-            pit.advance(pit_clocks - pit_clocks_);
+            pit.defer(pit_clocks - pit_clocks_);
         }
         pit_clocks_ = pit_clocks;
     }

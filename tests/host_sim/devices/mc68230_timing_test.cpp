@@ -128,5 +128,67 @@ TEST(Mc68230Timing, KeptNextEventIsAlwaysTheFreshPrediction) {
     }
 }
 
+// A model that defers time (as the cage does at instants that are not its own) reads,
+// interrupts and predicts exactly as one advanced eagerly, through the same script.
+TEST(Mc68230Timing, DeferredTimeIsSeenExactlyAsAdvancedTime) {
+    Pit eager;
+    Pit lazy;
+    const auto both = [&](const auto& action) {
+        action(eager);
+        action(lazy);
+    };
+    const auto read = [](Pit& p, unsigned reg) {
+        return p.bus.read8(kBase + pit::kLane.offset_of(reg));
+    };
+    both([](Pit& p) {
+        p.set(pit::reg::kPgcr, pit::kPgcrMode16Bit | pit::kPgcrH12Enable);
+        p.set(pit::reg::kPsrr, pit::kPsrrPirqPiack);
+        p.set(pit::reg::kPacr, pit::kPcrH2Interlocked | pit::kPcrH1ServiceRequest);
+        p.model.set_word_interval(70);
+        p.start(3, 0);
+    });
+    std::uint64_t seed = 987654321;
+    for (int step = 0; step < 20000; ++step) {
+        seed = seed * 6364136223846793005ULL + 1442695040888963407ULL;
+        const unsigned action = static_cast<unsigned>(seed >> 59);  // 0..31
+        const std::uint64_t next = eager.model.clocks_to_next_event();
+        ASSERT_EQ(lazy.model.clocks_to_next_event(), next) << "step " << step;
+        ASSERT_EQ(lazy.model.clocks_to_zero_detect(), eager.model.clocks_to_zero_detect());
+        ASSERT_EQ(lazy.model.clocks_to_word_strobe(), eager.model.clocks_to_word_strobe());
+        ASSERT_EQ(lazy.model.timer_irq_asserted(), eager.model.timer_irq_asserted());
+        ASSERT_EQ(lazy.model.port_irq_asserted(), eager.model.port_irq_asserted());
+        ASSERT_EQ(lazy.model.zero_detects(), eager.model.zero_detects());
+        ASSERT_EQ(lazy.model.words_waiting(), eager.model.words_waiting());
+        if (action < 20 && next != Mc68230Model::kNever) {
+            // Short of the event in pieces, or onto it.
+            const std::uint64_t clocks = 1 + (seed >> 20) % next;
+            eager.model.advance(clocks);
+            lazy.model.defer(clocks);
+        } else if (action < 23) {
+            both([&](Pit& p) { p.model.push_word(static_cast<std::uint16_t>(step)); });
+        } else if (action < 28) {
+            // Every register a driver could look at, the counter and the latch included.
+            for (const unsigned reg :
+                 {pit::reg::kPsr, pit::reg::kPadr, pit::reg::kPbdr, pit::reg::kCntrh,
+                  pit::reg::kCntrm, pit::reg::kCntrl, pit::reg::kTsr}) {
+                ASSERT_EQ(read(lazy, reg), read(eager, reg)) << "step " << step << " reg " << reg;
+            }
+        } else if (action < 29) {
+            both([](Pit& p) { p.set(pit::reg::kTsr, pit::kTsrZeroDetect); });
+        } else if (action < 30) {
+            both([](Pit& p) { p.set(pit::reg::kTcr, 0); });
+        } else if (action < 31) {
+            const auto cpr = static_cast<std::uint32_t>(1 + (seed >> 40) % 9);
+            both([&](Pit& p) { p.start(cpr, 0); });
+        } else {
+            const auto cpr = static_cast<std::uint32_t>((seed >> 40) % 3);
+            both([&](Pit& p) { p.start(cpr, pit::kTcrRollOver); });
+        }
+    }
+    EXPECT_EQ(lazy.model.counter(), eager.model.counter());
+    EXPECT_GT(eager.model.zero_detects(), 100u);
+    EXPECT_GT(eager.model.words_taken(), 100u);
+}
+
 }  // namespace
 }  // namespace mitpar::devices
