@@ -95,19 +95,24 @@ bool Scheduler::start_images(RunResult& result) {
         slot.last_progress = slot.image->progress();
         slot.last_change = t;
     }
+    update_next_own();
     return true;
 }
 
+void Scheduler::update_next_own() {
+    next_own_ = std::min(next_plant_, next_watchdog_);
+    for (const Slot& slot : slots_) {
+        if (slot.image != nullptr) {
+            next_own_ = std::min(next_own_, slot.next_background);
+        }
+    }
+}
+
 SimTime Scheduler::next_event() const {
-    SimTime next = std::min({next_plant_, next_watchdog_, cage_.next_device_event()});
+    SimTime next = std::min(next_own_, cage_.next_device_event());
     const SimTime fault = faults_.next_time();
     if (fault != kNever) {
         next = std::min(next, std::max(fault, cage_.now()));
-    }
-    for (unsigned b = 0; b < hal::kBoardCount; ++b) {
-        if (slots_[b].image != nullptr) {
-            next = std::min(next, slots_[b].next_background);
-        }
     }
     return next;
 }
@@ -139,6 +144,16 @@ void Scheduler::run_instant(SimTime t) {
     if (faults_.next_time() <= t) {
         faults_.apply_due(t, cage_, stalled_, trace_);
     }
+    // Most instants are only a device's (a JR3 word, a tick): interrupts and nothing else.
+    if (t != next_own_) {
+        deliver_interrupts();
+        return;
+    }
+    run_own_instant(t);
+    update_next_own();
+}
+
+void Scheduler::run_own_instant(SimTime t) {
     if (next_plant_ == t) {
         trace_.add(t, TraceKind::kPlantStep, 0, cage_.step_plant(config_.plant_dt));
         next_plant_ += config_.plant_dt;

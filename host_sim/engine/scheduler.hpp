@@ -86,7 +86,9 @@ class Scheduler {
 
     bool start_images(RunResult& result);
     SimTime next_event() const;
+    void update_next_own();
     void run_instant(SimTime t);
+    void run_own_instant(SimTime t);  // the plant, background passes or watchdog are due
     bool deliver_interrupts();
     void check_watchdog(SimTime t);
 
@@ -99,6 +101,7 @@ class Scheduler {
     bool started_ = false;
     SimTime next_plant_ = 0;
     SimTime next_watchdog_ = 0;
+    SimTime next_own_ = 0;  // the soonest of the above and the background slots
     std::uint64_t interrupts_ = 0;
     bool stop_ = false;
     RunResult stop_result_;
