@@ -3,7 +3,6 @@
 mitpar_host_library(mitpar_devices
   model_bus.cpp
   recording_bus.cpp
-  byte_register_model.cpp
   mc68681_model.cpp
   iv3201a_mailbox_model.cpp
   iv3273_model.cpp

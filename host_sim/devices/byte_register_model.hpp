@@ -1,8 +1,13 @@
 // Base for models of 8-bit peripherals on one byte lane (board/common/byte_lane.hpp):
 // decodes the bus offset to a register number. A wider access carries the register
 // in its lane's byte (big-endian) and floats the other bytes (0xFF).
+//
+// The model's own registers (Device::read_register / write_register, private, with this
+// base a friend) are called directly, not through a second virtual call: every driver
+// access of the simulation comes through here.
 #pragma once
 
+#include <bit>
 #include <cstdint>
 
 #include "board/common/byte_lane.hpp"
@@ -10,35 +15,43 @@
 
 namespace mitpar::devices {
 
+template <class Device>
 class ByteRegisterModel : public DeviceModel {
   public:
-    explicit ByteRegisterModel(board::ByteLane lane);
+    explicit ByteRegisterModel(board::ByteLane lane)
+        : lane_(lane),
+          stride_shift_(std::has_single_bit(lane.stride) ? std::countr_zero(lane.stride) : -1) {}
 
-    // Inline for the byte access every driver here makes; wider ones go a register at a
-    // time out of line.
     std::uint32_t read(std::uint32_t offset, AccessSize size) final {
         unsigned reg = 0;
         if (size != AccessSize::kByte) {
             return read_wide(offset, size);
         }
-        return decode(offset, reg) ? read_register(reg) : 0xFF;
+        return decode(offset, reg) ? device().read_register(reg) : 0xFF;
     }
     void write(std::uint32_t offset, AccessSize size, std::uint32_t value) final {
-        unsigned reg = 0;
-        if (size != AccessSize::kByte) {
-            write_wide(offset, size, value);
-        } else if (decode(offset, reg)) {
-            write_register(reg, static_cast<std::uint8_t>(value));
+        const auto bytes = static_cast<unsigned>(size);
+        for (unsigned i = 0; i < bytes; ++i) {
+            unsigned reg = 0;
+            if (decode(offset + i, reg)) {
+                device().write_register(reg,
+                                        static_cast<std::uint8_t>(value >> (8 * (bytes - 1 - i))));
+            }
         }
     }
 
-  protected:
-    virtual std::uint8_t read_register(unsigned reg) = 0;
-    virtual void write_register(unsigned reg, std::uint8_t value) = 0;
-
   private:
-    std::uint32_t read_wide(std::uint32_t offset, AccessSize size);
-    void write_wide(std::uint32_t offset, AccessSize size, std::uint32_t value);
+    Device& device() { return static_cast<Device&>(*this); }
+    std::uint32_t read_wide(std::uint32_t offset, AccessSize size) {
+        const auto bytes = static_cast<unsigned>(size);
+        std::uint32_t value = 0;
+        for (unsigned i = 0; i < bytes; ++i) {
+            unsigned reg = 0;
+            const std::uint8_t byte = decode(offset + i, reg) ? device().read_register(reg) : 0xFF;
+            value = value << 8 | byte;
+        }
+        return value;
+    }
     bool decode(std::uint32_t offset, unsigned& reg) const {
         if (stride_shift_ < 0) {
             return lane_.decode(offset, reg);

@@ -27,15 +27,15 @@ class Iv3201aMailboxModel {
     static constexpr std::uint8_t kEnableBit = 0x80;
     static constexpr std::uint8_t kLevelMask = 0x07;
 
-    class Local final : public ByteRegisterModel {
+    class Local final : public ByteRegisterModel<Local> {
       public:
         explicit Local(Iv3201aMailboxModel& owner);
 
-      protected:
-        std::uint8_t read_register(unsigned reg) override;
-        void write_register(unsigned reg, std::uint8_t value) override;
-
       private:
+        friend class ByteRegisterModel<Local>;
+        std::uint8_t read_register(unsigned reg);
+        void write_register(unsigned reg, std::uint8_t value);
+
         Iv3201aMailboxModel& owner_;
     };
 

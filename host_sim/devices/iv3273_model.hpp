@@ -10,7 +10,7 @@
 
 namespace mitpar::devices {
 
-class Iv3273Model final : public ByteRegisterModel, public BusFaultListener {
+class Iv3273Model final : public ByteRegisterModel<Iv3273Model>, public BusFaultListener {
   public:
     Iv3273Model();
 
@@ -20,11 +20,11 @@ class Iv3273Model final : public ByteRegisterModel, public BusFaultListener {
     std::uint32_t timeout_period_us() const;
     std::uint64_t timeout_count() const { return timeouts_; }
 
-  protected:
-    std::uint8_t read_register(unsigned reg) override;
-    void write_register(unsigned reg, std::uint8_t value) override;
-
   private:
+    friend class ByteRegisterModel<Iv3273Model>;
+    std::uint8_t read_register(unsigned reg);
+    void write_register(unsigned reg, std::uint8_t value);
+
     std::uint8_t timer_control_ = 0;
     std::uint8_t status_ = 0;
     std::uint32_t address_ = 0;

@@ -25,7 +25,7 @@
 
 namespace mitpar::devices {
 
-class Mc68230Model final : public ByteRegisterModel {
+class Mc68230Model final : public ByteRegisterModel<Mc68230Model> {
   public:
     Mc68230Model();
 
@@ -97,11 +97,11 @@ class Mc68230Model final : public ByteRegisterModel {
     std::size_t words_waiting() const { return sender_.size(); }
     std::uint64_t words_taken() const { return words_taken_; }
 
-  protected:
-    std::uint8_t read_register(unsigned reg) override;
-    void write_register(unsigned reg, std::uint8_t value) override;
-
   private:
+    friend class ByteRegisterModel<Mc68230Model>;
+    std::uint8_t read_register(unsigned reg);
+    void write_register(unsigned reg, std::uint8_t value);
+
     // Works the deferred time through: the timer (prescaler, then counter) and the port.
     void catch_up() {
         const std::uint64_t clk_cycles = time_ - synced_;

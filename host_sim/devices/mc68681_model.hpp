@@ -11,7 +11,7 @@
 
 namespace mitpar::devices {
 
-class Mc68681Model final : public ByteRegisterModel {
+class Mc68681Model final : public ByteRegisterModel<Mc68681Model> {
   public:
     Mc68681Model();
 
@@ -25,11 +25,11 @@ class Mc68681Model final : public ByteRegisterModel {
     bool receiver_enabled() const { return rx_enabled_; }
     bool transmitter_enabled() const { return tx_enabled_; }
 
-  protected:
-    std::uint8_t read_register(unsigned reg) override;
-    void write_register(unsigned reg, std::uint8_t value) override;
-
   private:
+    friend class ByteRegisterModel<Mc68681Model>;
+    std::uint8_t read_register(unsigned reg);
+    void write_register(unsigned reg, std::uint8_t value);
+
     void command(std::uint8_t value);
 
     std::deque<char> input_;

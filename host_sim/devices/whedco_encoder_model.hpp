@@ -11,7 +11,7 @@
 
 namespace mitpar::devices {
 
-class WhedcoEncoderModel final : public ByteRegisterModel {
+class WhedcoEncoderModel final : public ByteRegisterModel<WhedcoEncoderModel> {
   public:
     WhedcoEncoderModel();
 
@@ -20,11 +20,11 @@ class WhedcoEncoderModel final : public ByteRegisterModel {
     std::int32_t counter(unsigned channel) const;
     std::uint8_t quadrature_mode(unsigned channel) const;
 
-  protected:
-    std::uint8_t read_register(unsigned reg) override;
-    void write_register(unsigned reg, std::uint8_t value) override;
-
   private:
+    friend class ByteRegisterModel<WhedcoEncoderModel>;
+    std::uint8_t read_register(unsigned reg);
+    void write_register(unsigned reg, std::uint8_t value);
+
     struct Channel {
         std::int64_t edges = 0;
         std::uint32_t counter = 0;
