@@ -17,7 +17,7 @@ class Iv3201aMailboxModel {
     DeviceModel& vme() { return vme_; }
 
     // The board's interrupt request: a doorbell pending and enabled.
-    bool irq_asserted() const { return pending_ && (control_ & kEnableBit) != 0; }
+    bool irq_asserted() const { return pending_ & ((control_ & kEnableBit) != 0); }
     unsigned irq_level() const { return control_ & kLevelMask; }
     std::uint8_t vector() const { return vector_; }
     bool pending() const { return pending_; }

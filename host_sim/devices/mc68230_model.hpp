@@ -63,8 +63,9 @@ class Mc68230Model final : public ByteRegisterModel<Mc68230Model> {
     bool timer_irq_asserted() const {
         namespace pit = board::mvme340;
         const std::uint8_t tout = tcr_ & pit::kTcrToutMask;
-        const bool irq_enabled = tout == pit::kTcrToutVectored || tout == pit::kTcrToutAutovectored;
-        return irq_enabled && (tsr_ & pit::kTsrZeroDetect) != 0;
+        const bool irq_enabled =
+            (tout == pit::kTcrToutVectored) | (tout == pit::kTcrToutAutovectored);
+        return irq_enabled & ((tsr_ & pit::kTsrZeroDetect) != 0);
     }
     bool timer_vectored() const;  // TIVR answers the acknowledge (else autovector)
     std::uint8_t timer_vector() const { return tivr_; }
@@ -88,8 +89,8 @@ class Mc68230Model final : public ByteRegisterModel<Mc68230Model> {
     }
     bool port_irq_asserted() const {
         namespace pit = board::mvme340;
-        return h1s_ && (pacr_ & pit::kPcrH1ServiceRequest) != 0 &&
-               (psrr_ & pit::kPsrrPirqPiack) == pit::kPsrrPirqPiack;
+        return h1s_ & ((pacr_ & pit::kPcrH1ServiceRequest) != 0) &
+               ((psrr_ & pit::kPsrrPirqPiack) == pit::kPsrrPirqPiack);
     }
     // PIVR with the source (0: H1) in the low two bits, as the PI/T answers PIACK.
     std::uint8_t port_vector() const { return pivr_; }

@@ -279,12 +279,13 @@ bool Cage::irq_pending(const cage::IrqRoute& route) const {
 
 namespace {
 
-// Unrolled over the constant route table, so each route's source and board fold away.
+// Unrolled over the constant route table, so each route's source and board fold away;
+// the request and the mask combined without a branch (asked twice at every instant).
 template <std::size_t R>
 std::uint32_t deliverable_bit(const Cage& self) {
     constexpr cage::IrqRoute kRoute = cage::kIrqRoutes[R];
-    const bool up = self.irq_pending(kRoute) && self.interrupts(kRoute.board).accepts(kRoute.level);
-    return up ? std::uint32_t{1} << R : 0;
+    const bool up = self.irq_pending(kRoute) & self.interrupts(kRoute.board).accepts(kRoute.level);
+    return static_cast<std::uint32_t>(up) << R;
 }
 
 template <std::size_t... R>

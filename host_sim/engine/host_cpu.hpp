@@ -33,7 +33,7 @@ class SimInterruptControl final : public hal::InterruptControl {
         return previous;
     }
     void restore(std::uint32_t previous) override { mask_ = previous; }
-    bool accepts(unsigned level) const { return level > mask_ || level == kAllMasked; }
+    bool accepts(unsigned level) const { return (level > mask_) | (level == kAllMasked); }
 
   private:
     std::uint32_t mask_ = 0;
