@@ -7,20 +7,31 @@ namespace {
 
 constexpr std::uint32_t kPolynomial = 0xEDB88320u;
 
-// 1 KiB in ROM/data, built at compile time: no start-up work, no static constructor.
-constexpr std::array<std::uint32_t, 256> make_table() {
-    std::array<std::uint32_t, 256> table{};
+// Built at compile time: no start-up work, no static constructor. kTables[0] is the
+// byte table; kTables[k] advances a byte k more positions, so a whole word takes four
+// independent look-ups instead of four dependent ones (4 KiB in ROM/data).
+using Table = std::array<std::uint32_t, 256>;
+
+constexpr std::array<Table, 4> make_tables() {
+    std::array<Table, 4> tables{};
     for (std::uint32_t i = 0; i < 256; ++i) {
         std::uint32_t crc = i;
         for (int bit = 0; bit < 8; ++bit) {
             crc = (crc & 1u) != 0 ? (crc >> 1) ^ kPolynomial : crc >> 1;
         }
-        table[i] = crc;
+        tables[0][i] = crc;
     }
-    return table;
+    for (std::size_t k = 1; k < tables.size(); ++k) {
+        for (std::uint32_t i = 0; i < 256; ++i) {
+            const std::uint32_t previous = tables[k - 1][i];
+            tables[k][i] = (previous >> 8) ^ tables[0][previous & 0xFFu];
+        }
+    }
+    return tables;
 }
 
-constexpr std::array<std::uint32_t, 256> kTable = make_table();
+constexpr std::array<Table, 4> kTables = make_tables();
+constexpr const Table& kTable = kTables[0];
 
 }  // namespace
 
@@ -35,10 +46,11 @@ void Crc32::add_bytes(const std::uint8_t* bytes, std::size_t count) {
 }
 
 void Crc32::add_word(std::uint32_t word) {
-    add_byte(static_cast<std::uint8_t>(word >> 24));
-    add_byte(static_cast<std::uint8_t>(word >> 16));
-    add_byte(static_cast<std::uint8_t>(word >> 8));
-    add_byte(static_cast<std::uint8_t>(word));
+    // The four bytes, most significant first, as add_byte would take them in turn.
+    const std::uint32_t x = state_ ^ ((word >> 24) | ((word >> 8) & 0xFF00u) |
+                                      ((word << 8) & 0xFF0000u) | (word << 24));
+    state_ = kTables[3][x & 0xFFu] ^ kTables[2][(x >> 8) & 0xFFu] ^ kTables[1][(x >> 16) & 0xFFu] ^
+             kTables[0][x >> 24];
 }
 
 void Crc32::add_words(const std::uint32_t* words, std::size_t count) {

@@ -23,6 +23,29 @@ TEST(Crc32, WordsAreFedMostSignificantByteFirst) {
     EXPECT_EQ(crc32_words(words, 2), crc32_bytes(bytes, sizeof bytes));
 }
 
+// A word is taken four bytes at once: every byte value in every position of the word,
+// after a running state, must agree with feeding the same bytes one at a time.
+TEST(Crc32, WordAtOnceEqualsItsFourBytesForEveryByteValue) {
+    for (unsigned position = 0; position < 4; ++position) {
+        for (std::uint32_t value = 0; value < 256; ++value) {
+            const std::uint32_t around =
+                (0x9E3779B9u ^ (value * 0x01010101u)) & ~(0xFFu << 8 * position);
+            const std::uint32_t word = around | (value << 8 * position);
+            Crc32 by_word;
+            Crc32 by_byte;
+            by_word.add_word(0xDEADBEEFu);
+            const std::uint8_t first[] = {0xDE, 0xAD, 0xBE, 0xEF};
+            by_byte.add_bytes(first, sizeof first);
+            by_word.add_word(word);
+            for (int shift = 24; shift >= 0; shift -= 8) {
+                by_byte.add_byte(static_cast<std::uint8_t>(word >> shift));
+            }
+            ASSERT_EQ(by_word.value(), by_byte.value())
+                << "position " << position << " value " << value;
+        }
+    }
+}
+
 TEST(Crc32, IncrementalEqualsOneShot) {
     const std::uint8_t bytes[] = {1, 2, 3, 4, 5, 6, 7, 8, 9, 10};
     Crc32 crc;
