@@ -23,13 +23,6 @@ bool AssemblyLogReader::attach() {
     return true;
 }
 
-bool AssemblyLogReader::news() const {
-    if (!attached_) {
-        return board_.load(0) == msg::kBlockMagic;
-    }
-    return ring_window_.load(msg::kRingHeadWord) != last_head_word_;
-}
-
 unsigned AssemblyLogReader::poll(AssemblyLogListener& listener) {
     if (!attached_ && !attach()) {
         return 0;

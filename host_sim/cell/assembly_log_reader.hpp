@@ -8,6 +8,7 @@
 
 #include "hal/messaging/messages.hpp"
 #include "hal/messaging/ring.hpp"
+#include "hal/messaging/shared_block.hpp"
 #include "hal/shared_window.hpp"
 
 namespace mitpar::cell {
@@ -35,8 +36,13 @@ class AssemblyLogReader {
     // Attaches if it can, then drains everything waiting. Returns the messages handed on.
     unsigned poll(AssemblyLogListener& listener);
     // True when the ring's head moved since the last drain: one word read, cheap enough to
-    // ask after every simulated instant.
-    bool news() const;
+    // ask after every simulated instant (inline: it is asked after every one).
+    bool news() const {
+        if (!attached_) {
+            return board_.load(0) == hal::messaging::kBlockMagic;
+        }
+        return ring_window_.load(hal::messaging::kRingHeadWord) != last_head_word_;
+    }
     bool attached() const { return attached_; }
     const AssemblyLogStats& stats() const { return stats_; }
     const hal::messaging::ConsumerStats& ring_stats() const { return ring_.stats(); }
