@@ -87,49 +87,11 @@ TEST(Mc68230Timing, StrobePredictionFollowsTheWordInterval) {
     EXPECT_EQ(p.model.words_waiting(), 0u);
 }
 
-// The kept prediction must be the fresh one after whatever happened: time short of the
-// event, the event itself, words pushed, the latch emptied, the timer stopped, restarted
-// and reloaded.
-TEST(Mc68230Timing, KeptNextEventIsAlwaysTheFreshPrediction) {
-    Pit p;
-    const auto fresh = [&] {
-        return std::min(p.model.clocks_to_zero_detect(), p.model.clocks_to_word_strobe());
-    };
-    const auto take_word = [&] {
-        p.bus.read8(kBase + pit::kLane.offset_of(pit::reg::kPadr));
-        p.bus.read8(kBase + pit::kLane.offset_of(pit::reg::kPbdr));
-    };
-    EXPECT_EQ(p.model.clocks_to_next_event(), Mc68230Model::kNever);
-    p.set(pit::reg::kPgcr, pit::kPgcrMode16Bit | pit::kPgcrH12Enable);
-    p.set(pit::reg::kPacr, pit::kPcrH2Interlocked | pit::kPcrH1ServiceRequest);
-    p.model.set_word_interval(70);
-    p.start(3, 0);
-    std::uint64_t seed = 12345;
-    for (int step = 0; step < 20000; ++step) {
-        seed = seed * 6364136223846793005ULL + 1442695040888963407ULL;
-        const unsigned action = static_cast<unsigned>(seed >> 59);  // 0..31
-        const std::uint64_t next = p.model.clocks_to_next_event();
-        ASSERT_EQ(next, fresh()) << "step " << step;
-        if (action < 20 && next != Mc68230Model::kNever) {
-            p.model.advance(1 + (seed >> 20) % next);  // up to and onto the event
-        } else if (action < 24) {
-            p.model.push_word(static_cast<std::uint16_t>(step));
-        } else if (action < 28) {
-            take_word();
-        } else if (action < 29) {
-            p.set(pit::reg::kTsr, pit::kTsrZeroDetect);
-        } else if (action < 30) {
-            p.set(pit::reg::kTcr, 0);  // stopped
-        } else if (action < 31) {
-            p.start(static_cast<std::uint32_t>(1 + (seed >> 40) % 9), 0);
-        } else {
-            p.start(static_cast<std::uint32_t>((seed >> 40) % 3), pit::kTcrRollOver);
-        }
-    }
-}
-
 // A model that defers time (as the cage does at instants that are not its own) reads,
-// interrupts and predicts exactly as one advanced eagerly, through the same script.
+// interrupts and predicts exactly as one advanced eagerly, through the same script; and
+// the kept next event is always the fresh prediction, whatever happened: time short of
+// the event, the event itself, words pushed, the latch emptied, the timer stopped,
+// restarted and reloaded.
 TEST(Mc68230Timing, DeferredTimeIsSeenExactlyAsAdvancedTime) {
     Pit eager;
     Pit lazy;
@@ -152,6 +114,9 @@ TEST(Mc68230Timing, DeferredTimeIsSeenExactlyAsAdvancedTime) {
         seed = seed * 6364136223846793005ULL + 1442695040888963407ULL;
         const unsigned action = static_cast<unsigned>(seed >> 59);  // 0..31
         const std::uint64_t next = eager.model.clocks_to_next_event();
+        ASSERT_EQ(next, std::min(eager.model.clocks_to_zero_detect(),
+                                 eager.model.clocks_to_word_strobe()))
+            << "step " << step;
         ASSERT_EQ(lazy.model.clocks_to_next_event(), next) << "step " << step;
         ASSERT_EQ(lazy.model.clocks_to_zero_detect(), eager.model.clocks_to_zero_detect());
         ASSERT_EQ(lazy.model.clocks_to_word_strobe(), eager.model.clocks_to_word_strobe());
