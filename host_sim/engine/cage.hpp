@@ -10,8 +10,10 @@
 // on the real backplane; the cage table says whose drivers and interrupts each one is.
 //
 // Time: the cage holds the simulated time and advances the models to it on request
-// (advance_to); it says when the models next do something on their own
-// (next_device_event). The scheduler owns the order of everything else.
+// (advance_to; the PI/Ts defer it, working it through at their own events or their next
+// access, which is indistinguishable from advancing them); it says when the models next
+// do something on their own (next_device_event). The scheduler owns the order of
+// everything else.
 #pragma once
 
 #include <array>
