@@ -54,9 +54,7 @@ void Mc68230Model::write_tcr(std::uint8_t value) {
     }
 }
 
-std::uint8_t Mc68230Model::read_register(unsigned reg) {
-    catch_up();
-    stale_ = true;  // reading PBDR frees the latch: the next strobe may be due
+std::uint8_t Mc68230Model::read_other_register(unsigned reg) const {
     switch (reg) {
         case pit::reg::kPgcr:
             return pgcr_;
@@ -74,23 +72,12 @@ std::uint8_t Mc68230Model::read_register(unsigned reg) {
             return pacr_;
         case pit::reg::kPbcr:
             return pbcr_;
-        case pit::reg::kPadr:
         case pit::reg::kPaar:
             return static_cast<std::uint8_t>(latch_ >> 8);
-        case pit::reg::kPbdr:
-            if (h1s_) {  // the second half of a word read completes the transfer
-                h1s_ = false;
-                latch_full_ = false;
-                ++words_taken_;
-            }
-            return static_cast<std::uint8_t>(latch_);
         case pit::reg::kPbar:
             return static_cast<std::uint8_t>(latch_);
         case pit::reg::kPcdr:
             return pcdr_;
-        case pit::reg::kPsr:
-            return static_cast<std::uint8_t>((h1s_ ? pit::kPsrH1s : 0) |
-                                             (latch_full_ ? 0 : pit::kPsrH2l));
         case pit::reg::kTcr:
             return tcr_;
         case pit::reg::kTivr:

@@ -100,15 +100,39 @@ class Mc68230Model final : public ByteRegisterModel<Mc68230Model> {
 
   private:
     friend class ByteRegisterModel<Mc68230Model>;
-    std::uint8_t read_register(unsigned reg);
+    // The JR3 port's three registers inline (four reads a word), the others out of line.
+    std::uint8_t read_register(unsigned reg) {
+        namespace pit = board::mvme340;
+        catch_up();
+        stale_ = true;  // reading PBDR frees the latch: the next strobe may be due
+        switch (reg) {
+            case pit::reg::kPsr:
+                return static_cast<std::uint8_t>((h1s_ ? pit::kPsrH1s : 0) |
+                                                 (latch_full_ ? 0 : pit::kPsrH2l));
+            case pit::reg::kPadr:
+                return static_cast<std::uint8_t>(latch_ >> 8);
+            case pit::reg::kPbdr:
+                if (h1s_) {  // the second half of a word read completes the transfer
+                    h1s_ = false;
+                    latch_full_ = false;
+                    ++words_taken_;
+                }
+                return static_cast<std::uint8_t>(latch_);
+            default:
+                return read_other_register(reg);
+        }
+    }
+    std::uint8_t read_other_register(unsigned reg) const;
     void write_register(unsigned reg, std::uint8_t value);
 
     // Works the deferred time through: the timer (prescaler, then counter) and the port.
     void catch_up() {
-        const std::uint64_t clk_cycles = time_ - synced_;
-        if (clk_cycles == 0) {
-            return;
+        if (time_ != synced_) {
+            work_through();
         }
+    }
+    void work_through() {
+        const std::uint64_t clk_cycles = time_ - synced_;
         synced_ = time_;
         if (timer_counting()) {
             const std::uint64_t total = prescaler_ + clk_cycles;
