@@ -17,6 +17,10 @@ void Iv3201aMailboxModel::ring() {
     ++rings_;
 }
 
+template class ByteRegisterModel<Iv3201aMailboxModel::Local>;
+
+Iv3201aMailboxModel::Local::~Local() = default;
+
 Iv3201aMailboxModel::Local::Local(Iv3201aMailboxModel& owner)
     : ByteRegisterModel(mailbox::kLane), owner_(owner) {}
 

@@ -30,6 +30,7 @@ class Iv3201aMailboxModel {
     class Local final : public ByteRegisterModel<Local> {
       public:
         explicit Local(Iv3201aMailboxModel& owner);
+        ~Local() override;  // the key function: the vtable lives in the devices library
 
       private:
         friend class ByteRegisterModel<Local>;
@@ -59,5 +60,7 @@ class Iv3201aMailboxModel {
     std::uint8_t vector_ = 0x0F;  // uninitialised-interrupt vector until set
     std::uint64_t rings_ = 0;
 };
+
+extern template class ByteRegisterModel<Iv3201aMailboxModel::Local>;
 
 }  // namespace mitpar::devices

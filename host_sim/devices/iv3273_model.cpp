@@ -6,6 +6,10 @@ namespace mitpar::devices {
 
 namespace iv3273 = board::iv3273;
 
+template class ByteRegisterModel<Iv3273Model>;
+
+Iv3273Model::~Iv3273Model() = default;
+
 Iv3273Model::Iv3273Model() : ByteRegisterModel(iv3273::kLane) {}
 
 std::uint32_t Iv3273Model::timeout_period_us() const {

@@ -13,6 +13,7 @@ namespace mitpar::devices {
 class Iv3273Model final : public ByteRegisterModel<Iv3273Model>, public BusFaultListener {
   public:
     Iv3273Model();
+    ~Iv3273Model() override;  // the key function: the vtable lives in the devices library
 
     void on_bus_fault(const BusFault& fault) override;
 
@@ -31,5 +32,7 @@ class Iv3273Model final : public ByteRegisterModel<Iv3273Model>, public BusFault
     bool write_ = false;
     std::uint64_t timeouts_ = 0;
 };
+
+extern template class ByteRegisterModel<Iv3273Model>;
 
 }  // namespace mitpar::devices

@@ -6,6 +6,10 @@ namespace mitpar::devices {
 
 namespace pit = board::mvme340;
 
+template class ByteRegisterModel<Mc68230Model>;
+
+Mc68230Model::~Mc68230Model() = default;
+
 Mc68230Model::Mc68230Model()
     : ByteRegisterModel(pit::kLane), tivr_(pit::kResetVector), pivr_(pit::kResetVector) {}
 

@@ -28,6 +28,7 @@ namespace mitpar::devices {
 class Mc68230Model final : public ByteRegisterModel<Mc68230Model> {
   public:
     Mc68230Model();
+    ~Mc68230Model() override;  // the key function: the vtable lives in the devices library
 
     // Inline, with the queries below: the scheduler asks them at every instant.
     void advance(std::uint64_t clk_cycles) override {
@@ -244,5 +245,7 @@ class Mc68230Model final : public ByteRegisterModel<Mc68230Model> {
     mutable std::uint64_t next_event_at_ = kNever;
     mutable bool stale_ = true;
 };
+
+extern template class ByteRegisterModel<Mc68230Model>;
 
 }  // namespace mitpar::devices

@@ -6,6 +6,10 @@ namespace mitpar::devices {
 
 namespace duart = board::iv3201a::duart;
 
+template class ByteRegisterModel<Mc68681Model>;
+
+Mc68681Model::~Mc68681Model() = default;
+
 Mc68681Model::Mc68681Model() : ByteRegisterModel(duart::kLane) {}
 
 void Mc68681Model::push_input(const std::string& text) {

@@ -14,6 +14,7 @@ namespace mitpar::devices {
 class Mc68681Model final : public ByteRegisterModel<Mc68681Model> {
   public:
     Mc68681Model();
+    ~Mc68681Model() override;  // the key function: the vtable lives in the devices library
 
     void push_input(const std::string& text);
     const std::string& transmitted() const { return transmitted_; }
@@ -43,5 +44,7 @@ class Mc68681Model final : public ByteRegisterModel<Mc68681Model> {
     bool rx_enabled_ = false;
     bool tx_enabled_ = false;
 };
+
+extern template class ByteRegisterModel<Mc68681Model>;
 
 }  // namespace mitpar::devices

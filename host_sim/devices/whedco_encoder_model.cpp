@@ -17,6 +17,10 @@ std::int64_t floor_div(std::int64_t value, std::int64_t divisor) {
 }
 }  // namespace
 
+template class ByteRegisterModel<WhedcoEncoderModel>;
+
+WhedcoEncoderModel::~WhedcoEncoderModel() = default;
+
 WhedcoEncoderModel::WhedcoEncoderModel() : ByteRegisterModel(wh::kLane) {}
 
 unsigned WhedcoEncoderModel::checked(unsigned channel) const {

@@ -14,6 +14,7 @@ namespace mitpar::devices {
 class WhedcoEncoderModel final : public ByteRegisterModel<WhedcoEncoderModel> {
   public:
     WhedcoEncoderModel();
+    ~WhedcoEncoderModel() override;  // the key function: the vtable lives in the devices library
 
     // Moves the encoder; the counter follows by the decoded number of counts.
     void set_position(unsigned channel, std::int64_t quadrature_edges);
@@ -41,5 +42,7 @@ class WhedcoEncoderModel final : public ByteRegisterModel<WhedcoEncoderModel> {
 
     std::array<Channel, 2> channels_{};
 };
+
+extern template class ByteRegisterModel<WhedcoEncoderModel>;
 
 }  // namespace mitpar::devices
