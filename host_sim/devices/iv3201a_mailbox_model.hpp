@@ -17,7 +17,7 @@ class Iv3201aMailboxModel {
     DeviceModel& vme() { return vme_; }
 
     // The board's interrupt request: a doorbell pending and enabled.
-    bool irq_asserted() const { return pending_ && (control_ & kEnableBit) != 0; }
+    bool irq_asserted() const { return pending_ & ((control_ & kEnableBit) != 0); }
     unsigned irq_level() const { return control_ & kLevelMask; }
     std::uint8_t vector() const { return vector_; }
     bool pending() const { return pending_; }
@@ -27,15 +27,16 @@ class Iv3201aMailboxModel {
     static constexpr std::uint8_t kEnableBit = 0x80;
     static constexpr std::uint8_t kLevelMask = 0x07;
 
-    class Local final : public ByteRegisterModel {
+    class Local final : public ByteRegisterModel<Local> {
       public:
         explicit Local(Iv3201aMailboxModel& owner);
-
-      protected:
-        std::uint8_t read_register(unsigned reg) override;
-        void write_register(unsigned reg, std::uint8_t value) override;
+        ~Local() override;  // the key function: the vtable lives in the devices library
 
       private:
+        friend class ByteRegisterModel<Local>;
+        std::uint8_t read_register(unsigned reg);
+        void write_register(unsigned reg, std::uint8_t value);
+
         Iv3201aMailboxModel& owner_;
     };
 
@@ -59,5 +60,7 @@ class Iv3201aMailboxModel {
     std::uint8_t vector_ = 0x0F;  // uninitialised-interrupt vector until set
     std::uint64_t rings_ = 0;
 };
+
+extern template class ByteRegisterModel<Iv3201aMailboxModel::Local>;
 
 }  // namespace mitpar::devices

@@ -16,6 +16,7 @@
 // output handshakes, port C, TIN clock modes, DMA.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <deque>
 
@@ -24,25 +25,134 @@
 
 namespace mitpar::devices {
 
-class Mc68230Model final : public ByteRegisterModel {
+class Mc68230Model final : public ByteRegisterModel<Mc68230Model> {
   public:
     Mc68230Model();
+    ~Mc68230Model() override;  // the key function: the vtable lives in the devices library
 
     // Inline, with the queries below: the scheduler asks them at every instant.
     void advance(std::uint64_t clk_cycles) override {
-        if (timer_counting()) {
-            const std::uint64_t total = prescaler_ + clk_cycles;
-            prescaler_ = static_cast<std::uint32_t>(total % board::mvme340::kPrescaler);
-            timer_clocks(total / board::mvme340::kPrescaler);
+        time_ += clk_cycles;
+        catch_up();
+    }
+    // Time passes, but the model works it through only when it must: at its next event
+    // (which so happens when the time reaches it, as with advance) or at the next
+    // register access or pushed word. Every access, event and query sees what advance()
+    // would have made, for a fraction of the work at the instants that are not its own
+    // (time short of an event composes: the counts just fall by the time passed).
+    void defer(std::uint64_t clk_cycles) {
+        time_ += clk_cycles;
+        if (time_ >= next_event_at()) {
+            catch_up();
         }
-        port_clocks(clk_cycles);
     }
 
     // What a lockstep scheduler needs to advance straight to the next thing that happens
     // (kNever when nothing will): CLK cycles until the timer's next zero detect, and until
     // the port strobes the next waiting word into its latch.
     static constexpr std::uint64_t kNever = ~std::uint64_t{0};
-    std::uint64_t clocks_to_zero_detect() const {
+    std::uint64_t clocks_to_zero_detect() const { return from_now(zero_detect_after_sync()); }
+    std::uint64_t clocks_to_word_strobe() const { return from_now(word_strobe_after_sync()); }
+    // The nearer of the two, kept as an absolute time between the accesses that can move
+    // it and the event itself.
+    std::uint64_t clocks_to_next_event() const {
+        const std::uint64_t at = next_event_at();
+        return at == kNever ? kNever : at - time_;
+    }
+
+    // Timer side.
+    bool timer_irq_asserted() const {
+        namespace pit = board::mvme340;
+        const std::uint8_t tout = tcr_ & pit::kTcrToutMask;
+        const bool irq_enabled =
+            (tout == pit::kTcrToutVectored) | (tout == pit::kTcrToutAutovectored);
+        return irq_enabled & ((tsr_ & pit::kTsrZeroDetect) != 0);
+    }
+    bool timer_vectored() const;  // TIVR answers the acknowledge (else autovector)
+    std::uint8_t timer_vector() const { return tivr_; }
+    std::uint32_t counter() {
+        catch_up();
+        return counter_;
+    }
+    std::uint32_t preload() const { return cpr_; }
+    std::uint64_t zero_detects() const { return zero_detects_; }
+
+    // Port side.
+    void push_word(std::uint16_t word) {
+        catch_up();
+        sender_.push_back(word);
+        stale_ = true;
+    }
+    void set_word_interval(std::uint64_t clk_cycles) {
+        catch_up();
+        word_interval_ = clk_cycles;
+        stale_ = true;
+    }
+    bool port_irq_asserted() const {
+        namespace pit = board::mvme340;
+        return h1s_ & ((pacr_ & pit::kPcrH1ServiceRequest) != 0) &
+               ((psrr_ & pit::kPsrrPirqPiack) == pit::kPsrrPirqPiack);
+    }
+    // PIVR with the source (0: H1) in the low two bits, as the PI/T answers PIACK.
+    std::uint8_t port_vector() const { return pivr_; }
+    bool h2_ready() const { return !latch_full_; }
+    std::size_t words_waiting() const { return sender_.size(); }
+    std::uint64_t words_taken() const { return words_taken_; }
+
+  private:
+    friend class ByteRegisterModel<Mc68230Model>;
+    // The JR3 port's three registers inline (four reads a word), the others out of line.
+    std::uint8_t read_register(unsigned reg) {
+        namespace pit = board::mvme340;
+        catch_up();
+        stale_ = true;  // reading PBDR frees the latch: the next strobe may be due
+        switch (reg) {
+            case pit::reg::kPsr:
+                return static_cast<std::uint8_t>((h1s_ ? pit::kPsrH1s : 0) |
+                                                 (latch_full_ ? 0 : pit::kPsrH2l));
+            case pit::reg::kPadr:
+                return static_cast<std::uint8_t>(latch_ >> 8);
+            case pit::reg::kPbdr:
+                if (h1s_) {  // the second half of a word read completes the transfer
+                    h1s_ = false;
+                    latch_full_ = false;
+                    ++words_taken_;
+                }
+                return static_cast<std::uint8_t>(latch_);
+            default:
+                return read_other_register(reg);
+        }
+    }
+    std::uint8_t read_other_register(unsigned reg) const;
+    void write_register(unsigned reg, std::uint8_t value);
+
+    // Works the deferred time through: the timer (prescaler, then counter) and the port.
+    void catch_up() {
+        if (time_ != synced_) {
+            work_through();
+        }
+    }
+    void work_through() {
+        const std::uint64_t clk_cycles = time_ - synced_;
+        synced_ = time_;
+        if (timer_counting()) {
+            const std::uint64_t total = prescaler_ + clk_cycles;
+            prescaler_ = static_cast<std::uint32_t>(total % board::mvme340::kPrescaler);
+            const std::uint64_t clocks = total / board::mvme340::kPrescaler;
+            // Mostly a plain count down, short of zero: timer_clocks' first step inline.
+            if (!reload_pending_ && clocks < counter_) {
+                counter_ -= static_cast<std::uint32_t>(clocks);
+            } else {
+                timer_clocks(clocks);
+            }
+        }
+        port_clocks(clk_cycles);
+        if (synced_ >= next_event_at_) {
+            stale_ = true;  // the predicted event happened: predict the next one
+        }
+    }
+    // Clocks from the worked-through state (synced_) to each event.
+    std::uint64_t zero_detect_after_sync() const {
         namespace pit = board::mvme340;
         if (!timer_counting()) {
             return kNever;
@@ -52,45 +162,27 @@ class Mc68230Model final : public ByteRegisterModel {
             (reload_pending_ ? 1 : 0) + (from == 0 ? std::uint64_t{pit::kCounterMax} + 1 : from);
         return (pit::kPrescaler - prescaler_) + pit::kPrescaler * (timer_clocks - 1);
     }
-    std::uint64_t clocks_to_word_strobe() const {
+    std::uint64_t word_strobe_after_sync() const {
         if (!strobe_waiting()) {
             return kNever;
         }
         return until_strobe_ == 0 ? 1 : until_strobe_;
     }
-
-    // Timer side.
-    bool timer_irq_asserted() const {
-        namespace pit = board::mvme340;
-        const std::uint8_t tout = tcr_ & pit::kTcrToutMask;
-        const bool irq_enabled = tout == pit::kTcrToutVectored || tout == pit::kTcrToutAutovectored;
-        return irq_enabled && (tsr_ & pit::kTsrZeroDetect) != 0;
+    // Time deferred is always short of both events (defer catches up on reaching one).
+    std::uint64_t from_now(std::uint64_t after_sync) const {
+        return after_sync == kNever ? kNever : after_sync - (time_ - synced_);
     }
-    bool timer_vectored() const;  // TIVR answers the acknowledge (else autovector)
-    std::uint8_t timer_vector() const { return tivr_; }
-    std::uint32_t counter() const { return counter_; }
-    std::uint32_t preload() const { return cpr_; }
-    std::uint64_t zero_detects() const { return zero_detects_; }
-
-    // Port side.
-    void push_word(std::uint16_t word) { sender_.push_back(word); }
-    void set_word_interval(std::uint64_t clk_cycles) { word_interval_ = clk_cycles; }
-    bool port_irq_asserted() const {
-        namespace pit = board::mvme340;
-        return h1s_ && (pacr_ & pit::kPcrH1ServiceRequest) != 0 &&
-               (psrr_ & pit::kPsrrPirqPiack) == pit::kPsrrPirqPiack;
+    // Recomputed only after an access, a pushed word or an event: every path that sets
+    // stale_ has caught up first, so synced_ is then the model's time.
+    std::uint64_t next_event_at() const {
+        if (stale_) {
+            const std::uint64_t clocks =
+                std::min(zero_detect_after_sync(), word_strobe_after_sync());
+            next_event_at_ = clocks == kNever ? kNever : synced_ + clocks;
+            stale_ = false;
+        }
+        return next_event_at_;
     }
-    // PIVR with the source (0: H1) in the low two bits, as the PI/T answers PIACK.
-    std::uint8_t port_vector() const { return pivr_; }
-    bool h2_ready() const { return !latch_full_; }
-    std::size_t words_waiting() const { return sender_.size(); }
-    std::uint64_t words_taken() const { return words_taken_; }
-
-  protected:
-    std::uint8_t read_register(unsigned reg) override;
-    void write_register(unsigned reg, std::uint8_t value) override;
-
-  private:
     void write_tcr(std::uint8_t value);
     void timer_clocks(std::uint64_t clocks);
     bool timer_counting() const {
@@ -146,6 +238,14 @@ class Mc68230Model final : public ByteRegisterModel {
     std::uint16_t latch_ = 0;
     bool h1s_ = false;
     std::uint64_t words_taken_ = 0;
+
+    // Time: the model's (time_), the part worked through (synced_), the next event.
+    std::uint64_t time_ = 0;
+    std::uint64_t synced_ = 0;
+    mutable std::uint64_t next_event_at_ = kNever;
+    mutable bool stale_ = true;
 };
+
+extern template class ByteRegisterModel<Mc68230Model>;
 
 }  // namespace mitpar::devices

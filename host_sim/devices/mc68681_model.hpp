@@ -11,9 +11,10 @@
 
 namespace mitpar::devices {
 
-class Mc68681Model final : public ByteRegisterModel {
+class Mc68681Model final : public ByteRegisterModel<Mc68681Model> {
   public:
     Mc68681Model();
+    ~Mc68681Model() override;  // the key function: the vtable lives in the devices library
 
     void push_input(const std::string& text);
     const std::string& transmitted() const { return transmitted_; }
@@ -25,11 +26,11 @@ class Mc68681Model final : public ByteRegisterModel {
     bool receiver_enabled() const { return rx_enabled_; }
     bool transmitter_enabled() const { return tx_enabled_; }
 
-  protected:
-    std::uint8_t read_register(unsigned reg) override;
-    void write_register(unsigned reg, std::uint8_t value) override;
-
   private:
+    friend class ByteRegisterModel<Mc68681Model>;
+    std::uint8_t read_register(unsigned reg);
+    void write_register(unsigned reg, std::uint8_t value);
+
     void command(std::uint8_t value);
 
     std::deque<char> input_;
@@ -43,5 +44,7 @@ class Mc68681Model final : public ByteRegisterModel {
     bool rx_enabled_ = false;
     bool tx_enabled_ = false;
 };
+
+extern template class ByteRegisterModel<Mc68681Model>;
 
 }  // namespace mitpar::devices

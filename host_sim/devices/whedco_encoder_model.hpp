@@ -11,20 +11,21 @@
 
 namespace mitpar::devices {
 
-class WhedcoEncoderModel final : public ByteRegisterModel {
+class WhedcoEncoderModel final : public ByteRegisterModel<WhedcoEncoderModel> {
   public:
     WhedcoEncoderModel();
+    ~WhedcoEncoderModel() override;  // the key function: the vtable lives in the devices library
 
     // Moves the encoder; the counter follows by the decoded number of counts.
     void set_position(unsigned channel, std::int64_t quadrature_edges);
     std::int32_t counter(unsigned channel) const;
     std::uint8_t quadrature_mode(unsigned channel) const;
 
-  protected:
-    std::uint8_t read_register(unsigned reg) override;
-    void write_register(unsigned reg, std::uint8_t value) override;
-
   private:
+    friend class ByteRegisterModel<WhedcoEncoderModel>;
+    std::uint8_t read_register(unsigned reg);
+    void write_register(unsigned reg, std::uint8_t value);
+
     struct Channel {
         std::int64_t edges = 0;
         std::uint32_t counter = 0;
@@ -41,5 +42,7 @@ class WhedcoEncoderModel final : public ByteRegisterModel {
 
     std::array<Channel, 2> channels_{};
 };
+
+extern template class ByteRegisterModel<WhedcoEncoderModel>;
 
 }  // namespace mitpar::devices

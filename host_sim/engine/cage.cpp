@@ -193,7 +193,7 @@ void Cage::advance_to(SimTime t) {
     const std::uint64_t pit_clocks = t / cage::kNanosecondsPerPitClock;
     if (pit_clocks != pit_clocks_) {
         for (auto& pit : pits_) {
-            pit.advance(pit_clocks - pit_clocks_);
+            pit.defer(pit_clocks - pit_clocks_);
         }
         pit_clocks_ = pit_clocks;
     }
@@ -207,7 +207,7 @@ void Cage::advance_to(SimTime t) {
 SimTime Cage::next_device_event() const {
     std::uint64_t clocks = devices::Mc68230Model::kNever;
     for (const auto& pit : pits_) {
-        clocks = std::min({clocks, pit.clocks_to_zero_detect(), pit.clocks_to_word_strobe()});
+        clocks = std::min(clocks, pit.clocks_to_next_event());
     }
     if (clocks == devices::Mc68230Model::kNever) {
         return kNever;
@@ -279,12 +279,13 @@ bool Cage::irq_pending(const cage::IrqRoute& route) const {
 
 namespace {
 
-// Unrolled over the constant route table, so each route's source and board fold away.
+// Unrolled over the constant route table, so each route's source and board fold away;
+// the request and the mask combined without a branch (asked twice at every instant).
 template <std::size_t R>
 std::uint32_t deliverable_bit(const Cage& self) {
     constexpr cage::IrqRoute kRoute = cage::kIrqRoutes[R];
-    const bool up = self.irq_pending(kRoute) && self.interrupts(kRoute.board).accepts(kRoute.level);
-    return up ? std::uint32_t{1} << R : 0;
+    const bool up = self.irq_pending(kRoute) & self.interrupts(kRoute.board).accepts(kRoute.level);
+    return static_cast<std::uint32_t>(up) << R;
 }
 
 template <std::size_t... R>
