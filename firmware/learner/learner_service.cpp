@@ -48,6 +48,20 @@ msg::AssemblyReason wire_reason(msg::AbortReason reason) {
 
 }  // namespace
 
+namespace {
+
+msg::SetPoint grip_set_point(std::uint32_t move_id, const lrn::GripCommand& pose) {
+    msg::SetPoint set_point;
+    set_point.move_id = move_id;
+    set_point.frame = msg::SetPointFrame::kGrip;
+    set_point.grip_x_in = static_cast<float>(pose.x);
+    set_point.grip_z_in = static_cast<float>(pose.z);
+    set_point.grip_theta_rad = static_cast<float>(pose.theta);
+    return set_point;
+}
+
+}  // namespace
+
 std::uint64_t seed_for(std::uint64_t seed, std::uint32_t assembly) {
     return seed * 0x9E3779B97F4A7C15ull + assembly;
 }
@@ -156,13 +170,7 @@ void LearnerService::send_move(const lrn::GripCommand& command) {
     before_ = commanded_;
     commanded_ = command;
     reported_fresh_ = false;
-    msg::SetPoint set_point;
-    set_point.move_id = move_id_;
-    set_point.frame = msg::SetPointFrame::kGrip;
-    set_point.grip_x_in = static_cast<float>(command.x);
-    set_point.grip_z_in = static_cast<float>(command.z);
-    set_point.grip_theta_rad = static_cast<float>(command.theta);
-    if (out_.send_set_point(set_point) != hal::Status::kOk) {
+    if (out_.send_set_point(grip_set_point(move_id_, command)) != hal::Status::kOk) {
         // The servo will never settle a move it did not get: stop rather than wait.
         ++send_failures_;
         end_assembly(msg::AssemblyOutcome::kAborted, msg::AssemblyReason::kLinkLost, false, true);
@@ -411,17 +419,13 @@ void LearnerService::report_probe(msg::ProbeOutcome outcome, msg::AssemblyReason
 }
 
 std::uint32_t LearnerService::send_retract() {
-    msg::SetPoint retract;
-    retract.move_id = take_move_id();
-    retract.frame = msg::SetPointFrame::kGrip;
-    retract.grip_x_in = static_cast<float>(commanded_.x);
-    retract.grip_z_in = static_cast<float>(settings_.retract_z);
-    retract.grip_theta_rad = static_cast<float>(commanded_.theta);
-    if (out_.send_set_point(retract) != hal::Status::kOk) {
+    const std::uint32_t id = take_move_id();
+    const lrn::GripCommand up{commanded_.x, settings_.retract_z, commanded_.theta};
+    if (out_.send_set_point(grip_set_point(id, up)) != hal::Status::kOk) {
         ++send_failures_;
         return 0;
     }
-    return retract.move_id;
+    return id;
 }
 
 // The servo refused a set point (outside an axis's travel): it holds where it was, still
