@@ -267,18 +267,14 @@ void LearnerService::on_abort(const msg::Abort& abort) {
     // until the operator's `reset` has the servo running again (on_servo_status).
     const bool overload = abort.reason == msg::AbortReason::kForceOverload;
     faulted_ = faulted_ || !overload;
-    if (state_ == SeriesState::kAwaitingServo) {
-        if (!overload) {
-            state_ = SeriesState::kIdle;  // a fault ends the series
-        }
-        return;
-    }
-    if (state_ == SeriesState::kWithdrawing) {
-        // No assembly to end; a fault ends the series, an overload retries the withdraw.
-        move_id_ = 0;
-        state_ = SeriesState::kIdle;
+    if (state_ == SeriesState::kAwaitingServo || state_ == SeriesState::kWithdrawing) {
+        // No assembly to end; a fault ends the series (saying why), an overload retries the
+        // withdraw once the servo is reset.
         if (overload) {
+            move_id_ = 0;
             await_servo();
+        } else {
+            stop_between_assemblies(wire_reason(abort.reason));
         }
         return;
     }

@@ -63,7 +63,12 @@ bool learner_idle(Cell& cell) {
 
 bool await_idle(Cell& cell, engine::SimTime limit, Stop& stop) {
     const engine::SimTime until = cell.now() + limit;
+    engine::SimTime looked = cell.now();
     while (!learner_idle(cell)) {
+        if (cell.now() - looked >= kOperatorRound) {
+            looked = cell.now();
+            attend_to_cell(cell);  // the last withdraw may have overloaded
+        }
         if (cell.now() >= until) {
             stop.message = "the learner did not go idle after its series or probe";
             return false;

@@ -273,6 +273,30 @@ TEST(LearnerService, ARefusedMoveFailsTheAssemblyAndRetractsFromTheLastAcceptedP
     EXPECT_EQ(rig.out.results().size(), 2u);
 }
 
+// A fault while the peg is being withdrawn ends the series between two assemblies: there is
+// no assembly to record it, so the status says why.
+TEST(LearnerService, AFaultDuringTheWithdrawStopsTheSeriesAndSaysWhy) {
+    Rig rig;
+    ASSERT_EQ(rig.service.start(3), hal::Status::kOk);
+    rig.pump(6);
+    rig.out.pending.clear();
+    msg::Abort abort;
+    abort.reason = msg::AbortReason::kMoveRejected;
+    abort.source = hal::BoardId::kServo;
+    abort.move_id = rig.out.set_points.back().move_id;
+    rig.service.on_abort(abort);  // the assembly fails; the retract is on its way
+    ASSERT_EQ(rig.service.status().state, SeriesState::kWithdrawing);
+    EXPECT_EQ(rig.service.status().stopped_between, msg::AssemblyReason::kNone);
+
+    abort.reason = msg::AbortReason::kSensorFault;
+    abort.source = hal::BoardId::kForceIo;
+    rig.service.on_abort(abort);
+    const LearnerStatus s = rig.service.status();
+    EXPECT_EQ(s.state, SeriesState::kIdle);
+    EXPECT_EQ(s.stopped_between, msg::AssemblyReason::kSensorFault);
+    EXPECT_EQ(rig.out.results().size(), 1u);
+}
+
 TEST(LearnerService, FaultAbortsEndTheSeriesAndFlagTheHeartbeat) {
     const std::pair<msg::AbortReason, msg::AssemblyReason> cases[] = {
         {msg::AbortReason::kSensorFault, msg::AssemblyReason::kSensorFault},
