@@ -66,11 +66,12 @@ void FakeMonitor::on_line(const std::string& line) {
 
 void FakeMonitor::on_record(const std::string& line) {
     ++records_;
+    std::string echo;
     if (script_.echo) {
-        std::string echo = line;
+        echo = line;
         if (script_.garble_echo == records_)
             echo[echo.size() / 2] ^= 0x01;
-        say(echo + "\r\n");
+        echo += "\r\n";
     }
     srec::Record record;
     try {
@@ -79,10 +80,14 @@ void FakeMonitor::on_record(const std::string& line) {
         script_.reject_record = records_;
     }
     if (script_.reject_record == records_) {
-        say("S-Record Checksum Error\r\n" + script_.prompt);
+        // One write, as a monitor's serial output runs on from the echo into the error: two
+        // writes could reach the loader's side of the pty apart (the kernel pushes them
+        // later), and the loader would send the next record meanwhile.
+        say(echo + "S-Record Checksum Error\r\n" + script_.prompt);
         state_ = State::kRejected;
         return;
     }
+    say(echo);
     say(script_.record_ack);
     if (srec::is_data(record.type))
         memory_.add(record.address, record.data);
