@@ -175,4 +175,15 @@ hal::Status validate(const ServoConfig& config) {
     return hal::Status::kOk;
 }
 
+unsigned first_axis_outside_travel(const ServoConfig& config, const AxisPositions& target) {
+    for (unsigned i = 0; i < kAxisCount; ++i) {
+        const AxisLimits& l = config.axes[i].limits;
+        // Written so that a NaN fails too.
+        if (!(target[i] >= l.travel_min && target[i] <= l.travel_max)) {
+            return i;
+        }
+    }
+    return kAxisCount;
+}
+
 }  // namespace mitpar::firmware::servo

@@ -80,4 +80,7 @@ ServoConfig default_servo_config();
 // float set point resolves to a fraction of a count.
 hal::Status validate(const ServoConfig& config);
 
+// The first axis whose target is outside its travel (a NaN is), or kAxisCount if none.
+unsigned first_axis_outside_travel(const ServoConfig& config, const AxisPositions& target);
+
 }  // namespace mitpar::firmware::servo

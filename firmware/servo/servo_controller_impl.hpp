@@ -114,12 +114,8 @@ hal::Status BasicServoController<E, D, I>::set_target(const AxisPositions& targe
     if (state_ != ServoState::kRunning) {
         return hal::Status::kNotReady;
     }
-    for (unsigned i = 0; i < kAxisCount; ++i) {
-        const AxisLimits& l = config_.axes[i].limits;
-        // Written so that a NaN fails too.
-        if (!(target[i] >= l.travel_min && target[i] <= l.travel_max)) {
-            return hal::Status::kInvalidArgument;
-        }
+    if (first_axis_outside_travel(config_, target) != kAxisCount) {
+        return hal::Status::kInvalidArgument;
     }
     for (Axis& axis : axes_) {
         axis.limiter.set_target(target[axis.index] * config_.axes[axis.index].counts_per_unit);

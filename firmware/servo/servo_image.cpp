@@ -225,15 +225,13 @@ void ServoImage::refuse(std::uint32_t move_id, const AxisPositions& target) {
     abort.reason = msg::AbortReason::kMoveRejected;
     abort.source = BoardId::kServo;
     abort.move_id = move_id;
-    for (unsigned i = 0; i < kAxisCount; ++i) {
+    const unsigned i = first_axis_outside_travel(config_.servo, target);
+    if (i < kAxisCount) {
         const AxisLimits& l = config_.servo.axes[i].limits;
-        if (!(target[i] >= l.travel_min && target[i] <= l.travel_max)) {
-            abort.component =
-                static_cast<msg::Component>(static_cast<std::uint32_t>(msg::Component::kAxisX) + i);
-            abort.value = target[i];
-            abort.limit = target[i] < l.travel_min ? l.travel_min : l.travel_max;
-            break;
-        }
+        abort.component =
+            static_cast<msg::Component>(static_cast<std::uint32_t>(msg::Component::kAxisX) + i);
+        abort.value = target[i];
+        abort.limit = target[i] < l.travel_min ? l.travel_min : l.travel_max;
     }
     count(to_learner_.send(abort));
 }
