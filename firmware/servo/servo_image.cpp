@@ -20,6 +20,7 @@ namespace {
 constexpr unsigned kX = static_cast<unsigned>(AxisId::kX);
 constexpr unsigned kZ = static_cast<unsigned>(AxisId::kZ);
 constexpr unsigned kTilt = static_cast<unsigned>(AxisId::kTilt);
+constexpr unsigned kPoseAxes[] = {kX, kZ, kTilt};  // the grip pose's axes, still_ order
 
 unsigned lowest_bit(std::uint16_t mask) {
     unsigned bit = 0;
@@ -99,7 +100,12 @@ ServoImage::ServoImage(hal::ServoPlatform& platform, const ServoImageConfig& con
                   HalServoDevices{encoders_, platform.amplifier_io,
                                   bind_dacs<hal::AnalogOutput>(config_.servo, platform.aux_dacs,
                                                                platform.axis_dacs)}),
-      console_(platform.console, "servo> ", &ServoImage::on_command, this) {}
+      console_(platform.console, "servo> ", &ServoImage::on_command, this) {
+    for (unsigned i = 0; i < 3; ++i) {
+        still_[i].configure(config_.move_done.still_band_counts /
+                            config_.servo.axes[kPoseAxes[i]].counts_per_unit);
+    }
+}
 
 Status ServoImage::start() {
     if (const Status status = controller_.init(); status != Status::kOk) {
@@ -277,7 +283,6 @@ void ServoImage::track_move(const ServoStatus& status) {
     bool arrived = true;
     bool at_targets = true;
     std::uint32_t still_ticks = limits.stalled_ticks;
-    constexpr unsigned kPoseAxes[] = {kX, kZ, kTilt};
     for (unsigned i = 0; i < 3; ++i) {
         const AxisStatus& a = status.axes[kPoseAxes[i]];
         const bool rotary = kPoseAxes[i] == kTilt;
@@ -287,9 +292,7 @@ void ServoImage::track_move(const ServoStatus& status) {
                   near(a.velocity, rotary ? limits.rest_rad_per_s : limits.rest_in_per_s) &&
                   near(a.target - a.position, rotary ? limits.position_rad : limits.position_in);
         if (at_target) {
-            const float band =
-                limits.still_band_counts / config_.servo.axes[kPoseAxes[i]].counts_per_unit;
-            const std::uint32_t t = still_[i].update(a.position, band);
+            const std::uint32_t t = still_[i].update(a.position);
             still_ticks = t < still_ticks ? t : still_ticks;
         } else {
             still_[i].restart(a.position);

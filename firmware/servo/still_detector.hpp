@@ -9,17 +9,20 @@ namespace mitpar::firmware::servo {
 
 class StillDetector {
   public:
+    // The band in the position's units, set once (a division, kept off the servo tick).
+    void configure(float band) { band_ = band; }
+
     void restart(float position) {
         low_ = position;
         high_ = position;
         ticks_ = 0;
     }
 
-    // The ticks the position has stayed within `band` (units), this one included.
-    std::uint32_t update(float position, float band) {
+    // The ticks the position has stayed within the band, this one included.
+    std::uint32_t update(float position) {
         const float low = position < low_ ? position : low_;
         const float high = position > high_ ? position : high_;
-        if (high - low > band) {
+        if (high - low > band_) {
             restart(position);
             return 0;
         }
@@ -29,6 +32,7 @@ class StillDetector {
     }
 
   private:
+    float band_ = 0.0f;
     float low_ = 0.0f;
     float high_ = 0.0f;
     std::uint32_t ticks_ = 0;

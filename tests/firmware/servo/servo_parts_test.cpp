@@ -204,20 +204,21 @@ namespace {
 
 TEST(StillDetector, CountsTicksInsideTheBandAndRestartsOutsideIt) {
     StillDetector still;
+    still.configure(3.0f);
     still.restart(10.0f);
     // A count of dither either way stays inside a 3-count band: the ticks add up.
     const float dither[] = {10.0f, 11.0f, 10.0f, 9.0f, 10.0f, 11.0f};
     std::uint32_t ticks = 0;
     for (const float p : dither) {
-        ticks = still.update(p, 3.0f);
+        ticks = still.update(p);
     }
     EXPECT_EQ(ticks, 6u);
     // Creeping one way leaves the band (9 .. 12.5 is wider than 3): start over from there.
-    EXPECT_EQ(still.update(12.5f, 3.0f), 0u);
-    EXPECT_EQ(still.update(12.5f, 3.0f), 1u);
-    EXPECT_EQ(still.update(13.0f, 3.0f), 2u);
+    EXPECT_EQ(still.update(12.5f), 0u);
+    EXPECT_EQ(still.update(12.5f), 1u);
+    EXPECT_EQ(still.update(13.0f), 2u);
     still.restart(0.0f);
-    EXPECT_EQ(still.update(0.0f, 3.0f), 1u);
+    EXPECT_EQ(still.update(0.0f), 1u);
 }
 
 }  // namespace
