@@ -29,14 +29,18 @@ struct LearnerConfig {
     // Fx and Fθ from the §4.1 probe (`mitpar-sim probe`, coke can, 1-5°, through the cell):
     // at the limit |Fx| 0.52-0.96 lb, |Fθ| 1.95-3.17 in·lb, ΔFx/ΔZ about 6-20 lb/in; in an
     // assembly the lead-in and two-point contacts reach further. ±2 in·lb put every Fθ in
-    // bin 0 or 5.
+    // bin 0 or 5. The derivatives' ranges were then widened as §2.3 says the thesis did
+    // ("the ranges were adjusted so that the state measurements spanned the range of each
+    // of the states"): at ±40 lb/in and ±120 in·lb/in the two end bins took 54% and 59% of
+    // basic's branch points (seed 1), at twice that 49% and 47%; PI1 after 50 went from
+    // 0.73 to 0.82 (basic, seeds 1-10) and 0.74 to 0.86 (seeds 11-15).
     StateRanges ranges = {{
         {-1.5, 1.5, 6},      // Fx, lb
         {-2.0, 2.0, 6},      // Fz, lb
         {-4.5, 4.5, 6},      // Fθ, in·lb
-        {-40.0, 40.0, 6},    // ΔFx/ΔZ, lb/in
+        {-80.0, 80.0, 6},    // ΔFx/ΔZ, lb/in
         {-10.0, 10.0, 6},    // ΔFz/ΔZ, lb/in
-        {-120.0, 120.0, 6},  // ΔFθ/ΔZ, in·lb/in
+        {-240.0, 240.0, 6},  // ΔFθ/ΔZ, in·lb/in
         {0.0, 3.0, 6},       // Z, in
     }};
     bool flexible_range = false;  // Test3

@@ -339,6 +339,9 @@ TEST_F(MoveDriverTest, UsesExperienceForTheFirstXDirection) {
 TEST_F(MoveDriverTest, ForceDerivativesComeFromTheLastNapIncrement) {
     LearnerConfig c = test_config();
     c.state_set = StateSet::kTest6;  // ΔFx/ΔZ, ΔFθ/ΔZ, Z
+    c.ranges[static_cast<std::size_t>(StateQuantity::kDFxDz)] = {-40.0, 40.0, 6};
+    c.ranges[static_cast<std::size_t>(StateQuantity::kDFthetaDz)] = {-120.0, 120.0, 6};
+    c.ranges[static_cast<std::size_t>(StateQuantity::kZ)] = {0.0, 3.0, 6};
     MoveDriver d(c, table_, 8);
     StepResult r = d.step({0.5, 0.0, 1.0, 0.0, 1.0, 0.0});
     r = d.step({2.5, 0.0, -2.0, 0.0, 0.9, 0.0});
