@@ -50,6 +50,10 @@ msg::AssemblyReason wire_reason(msg::AbortReason reason) {
 
 namespace {
 
+// A withdraw that overloads the sensor this many times in a row (the peg wedged in the
+// hole) leaves it there, amplifiers off: it takes the operator's hands, not another reset.
+constexpr std::uint32_t kMaxWithdrawOverloads = 3;
+
 msg::SetPoint grip_set_point(std::uint32_t move_id, const lrn::GripCommand& pose) {
     msg::SetPoint set_point;
     set_point.move_id = move_id;
@@ -103,6 +107,7 @@ hal::Status LearnerService::begin_run(RunKind kind, std::uint32_t count, std::ui
     kind_ = kind;
     series_length_ = count;
     stopped_between_ = msg::AssemblyReason::kNone;
+    withdraw_overloads_ = 0;
     assembly_ = 0;
     completed_ = 0;
     inserted_ = 0;
@@ -214,6 +219,7 @@ void LearnerService::on_servo_status(const msg::ServoStatus& status) {
 void LearnerService::on_settled(const msg::Settled& settled) {
     if (state_ == SeriesState::kWithdrawing && settled.move_id == move_id_) {
         move_id_ = 0;
+        withdraw_overloads_ = 0;
         if (completed_ < series_length_) {
             begin_assembly();
         } else {
@@ -269,8 +275,10 @@ void LearnerService::on_abort(const msg::Abort& abort) {
     faulted_ = faulted_ || !overload;
     if (state_ == SeriesState::kAwaitingServo || state_ == SeriesState::kWithdrawing) {
         // No assembly to end; a fault ends the series (saying why), an overload retries the
-        // withdraw once the servo is reset.
-        if (overload) {
+        // withdraw once the servo is reset, up to kMaxWithdrawOverloads withdraws.
+        const bool withdraw_overloaded = overload && state_ == SeriesState::kWithdrawing;
+        withdraw_overloads_ += withdraw_overloaded ? 1 : 0;
+        if (overload && withdraw_overloads_ < kMaxWithdrawOverloads) {
             move_id_ = 0;
             await_servo();
         } else {

@@ -179,8 +179,9 @@ class LearnerService {
     hal::Microseconds last_heartbeat_ = 0;
     std::uint32_t heartbeat_counter_ = 0;
     bool faulted_ = false;
-    std::uint32_t servo_resets_ = 0;       // the servo's trip_resets before the last trip
-    hal::Microseconds waiting_since_ = 0;  // when the awaited Settled was asked for
+    std::uint32_t servo_resets_ = 0;        // the servo's trip_resets before the last trip
+    std::uint32_t withdraw_overloads_ = 0;  // overloaded withdraws since the last settled one
+    hal::Microseconds waiting_since_ = 0;   // when the awaited Settled was asked for
     hal::messaging::AssemblyReason stopped_between_ = hal::messaging::AssemblyReason::kNone;
 
     bool have_last_ = false;

@@ -239,6 +239,72 @@ TEST(LearnerService, OverloadAbortWithdrawsOnceTheServoIsResetAndTheSeriesGoesOn
     EXPECT_EQ(rig.out.results().size(), 3u);
 }
 
+// A peg wedged in the hole overloads every withdraw: after the third the learner stops
+// the series there, amplifiers off, instead of asking for resets for ever.
+TEST(LearnerService, AWithdrawThatOverloadsThreeTimesStopsTheSeriesThere) {
+    Rig rig;
+    ASSERT_EQ(rig.service.start(3), hal::Status::kOk);
+    rig.pump(6);
+    rig.out.pending.clear();
+    msg::Abort overload;
+    overload.reason = msg::AbortReason::kForceOverload;
+    overload.move_id = rig.out.set_points.back().move_id;
+    rig.service.on_abort(overload);  // the assembly's own overload: not a withdraw's
+    std::uint32_t resets = 0;
+    const auto reset_servo = [&] {
+        msg::ServoStatus reset;
+        reset.amplifiers_enabled = 0x3F;
+        reset.trip_resets = ++resets;
+        rig.service.on_servo_status(reset);
+    };
+    for (int withdraw = 1; withdraw <= 3; ++withdraw) {
+        ASSERT_EQ(rig.service.status().state, SeriesState::kAwaitingServo);
+        rig.service.on_abort(overload);  // seen again while waiting: counts nothing
+        reset_servo();
+        ASSERT_EQ(rig.service.status().state, SeriesState::kWithdrawing) << withdraw;
+        rig.out.pending.clear();  // the retract overloads instead of settling
+        overload.move_id = rig.out.set_points.back().move_id;
+        rig.service.on_abort(overload);
+    }
+    const LearnerStatus s = rig.service.status();
+    EXPECT_EQ(s.state, SeriesState::kIdle);
+    EXPECT_EQ(s.stopped_between, msg::AssemblyReason::kForceOverload);
+    const std::size_t sent = rig.out.set_points.size();
+    reset_servo();
+    EXPECT_EQ(rig.out.set_points.size(), sent);  // no fourth withdraw
+    EXPECT_EQ(rig.out.results().size(), 1u);
+}
+
+// Withdraws that overloaded but then settled do not count against the next assembly's.
+TEST(LearnerService, ASettledWithdrawForgetsItsOverloads) {
+    Rig rig;
+    ASSERT_EQ(rig.service.start(3), hal::Status::kOk);
+    std::uint32_t resets = 0;
+    for (int assembly = 1; assembly <= 3; ++assembly) {
+        rig.pump(6);
+        rig.out.pending.clear();
+        msg::Abort overload;
+        overload.reason = msg::AbortReason::kForceOverload;
+        overload.move_id = rig.out.set_points.back().move_id;
+        rig.service.on_abort(overload);
+        for (int withdraw = 1; withdraw <= 2; ++withdraw) {
+            msg::ServoStatus reset;
+            reset.amplifiers_enabled = 0x3F;
+            reset.trip_resets = ++resets;
+            rig.service.on_servo_status(reset);
+            ASSERT_EQ(rig.service.status().state, SeriesState::kWithdrawing);
+            if (withdraw == 1) {
+                rig.out.pending.clear();
+                overload.move_id = rig.out.set_points.back().move_id;
+                rig.service.on_abort(overload);
+            }
+        }
+        rig.pump(1);  // the second withdraw settles
+    }
+    EXPECT_EQ(rig.out.results().size(), 3u);
+    EXPECT_EQ(rig.service.status().stopped_between, msg::AssemblyReason::kNone);
+}
+
 // The servo refused a search move (outside an axis's travel): the assembly fails, the
 // retract starts from the last pose the servo accepted, and the series goes on.
 TEST(LearnerService, ARefusedMoveFailsTheAssemblyAndRetractsFromTheLastAcceptedPose) {
