@@ -77,12 +77,14 @@ constexpr bool is_header_word(std::uint16_t word) {
     return (word & 1U) != 0;
 }
 
+// Folded by halves (four shifts, not sixteen): every word of the stream is checked.
 constexpr bool has_even_parity(std::uint16_t word) {
-    unsigned ones = 0;
-    for (unsigned bit = 0; bit < 16; ++bit) {
-        ones += (word >> bit) & 1U;
-    }
-    return ones % 2 == 0;
+    unsigned folded = word;
+    folded ^= folded >> 8;
+    folded ^= folded >> 4;
+    folded ^= folded >> 2;
+    folded ^= folded >> 1;
+    return (folded & 1U) == 0;
 }
 
 constexpr std::uint16_t encode_header(std::uint8_t channel, std::uint8_t counter) {

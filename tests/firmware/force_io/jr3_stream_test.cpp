@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <vector>
 
 namespace mitpar::firmware::force_io {
@@ -44,6 +45,13 @@ TEST(Jr3Header, EveryChannelAndCounterEncodesAValidHeaderThatDecodesBack) {
             EXPECT_EQ(header_channel(header), channel);
             EXPECT_EQ(header_counter(header), counter);
         }
+    }
+}
+
+TEST(Jr3Parity, EvenParityMeansAnEvenNumberOfOnesForEveryWord) {
+    for (unsigned word = 0; word <= 0xFFFF; ++word) {
+        ASSERT_EQ(has_even_parity(static_cast<std::uint16_t>(word)), std::popcount(word) % 2 == 0)
+            << word;
     }
 }
 
