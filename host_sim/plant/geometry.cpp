@@ -30,8 +30,15 @@ const Face* nearest_exit(const Face (&faces)[N], int used) {
     return best;
 }
 
-// Peg tip corner p against the hole's solid (two side blocks and the bottom half-plane).
-void corner_in_hole(const HoleGeometry& hole, Vec2 p, ContactGeometry& out) {
+// The chamfer face's outward normal (left side), once per evaluation for both corners.
+Vec2 chamfer_normal(const HoleGeometry& hole) {
+    const double len = std::hypot(hole.chamfer_width, hole.chamfer_depth);
+    return {-hole.chamfer_depth / len, hole.chamfer_width / len};
+}
+
+// Peg tip corner p against the hole's solid (two side blocks and the bottom half-plane);
+// chamfer_n is chamfer_normal(hole) when the hole has a chamfer.
+void corner_in_hole(const HoleGeometry& hole, Vec2 chamfer_n, Vec2 p, ContactGeometry& out) {
     const double hw = hole.half_width();
     const double side = p.x < 0.0 ? -1.0 : 1.0;
     // Mirror the right side onto the left so one set of faces serves both.
@@ -42,9 +49,7 @@ void corner_in_hole(const HoleGeometry& hole, Vec2 p, ContactGeometry& out) {
     faces[used++] = {q.z, {0.0, 1.0}, Surface::kHoleTop};
     if (hole.has_chamfer()) {
         const Vec2 a{hw + hole.chamfer_width, 0.0};
-        const double len = std::hypot(hole.chamfer_width, hole.chamfer_depth);
-        const Vec2 n{-hole.chamfer_depth / len, hole.chamfer_width / len};
-        faces[used++] = {dot(n, q - a), n, Surface::kHoleChamfer};
+        faces[used++] = {dot(chamfer_n, q - a), chamfer_n, Surface::kHoleChamfer};
     }
     const Face* exit = nearest_exit(faces, used);
     double best_pen = exit != nullptr ? -exit->distance : 0.0;
@@ -115,14 +120,19 @@ const char* to_string(ContactMode mode) {
 
 void evaluate_contacts(const PegGeometry& peg, const HoleGeometry& hole, const Pose2& pose,
                        ContactSet& out) {
-    const Rot2 rot = Rot2::of(pose.theta);
+    evaluate_contacts(peg, hole, pose, Rot2::of(pose.theta), out);
+}
+
+void evaluate_contacts(const PegGeometry& peg, const HoleGeometry& hole, const Pose2& pose,
+                       const Rot2& rot, ContactSet& out) {
     const Vec2 origin{pose.x, pose.z};
     const double r = peg.radius();
     for (auto& c : out.c) {
         c.active = false;
     }
-    corner_in_hole(hole, origin + rot.apply({-r, 0.0}), out.c[0]);
-    corner_in_hole(hole, origin + rot.apply({r, 0.0}), out.c[1]);
+    const Vec2 chamfer_n = hole.has_chamfer() ? chamfer_normal(hole) : Vec2{};
+    corner_in_hole(hole, chamfer_n, origin + rot.apply({-r, 0.0}), out.c[0]);
+    corner_in_hole(hole, chamfer_n, origin + rot.apply({r, 0.0}), out.c[1]);
     const double hw = hole.half_width();
     if (hole.has_chamfer()) {
         const double ow = hw + hole.chamfer_width;

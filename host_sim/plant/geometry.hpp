@@ -109,6 +109,9 @@ struct ContactSet {
 // Evaluates all candidate contacts for a peg at pose `peg` (tip centre in the hole frame).
 void evaluate_contacts(const PegGeometry& peg, const HoleGeometry& hole, const Pose2& peg_pose,
                        ContactSet& out);
+// The same with rot = Rot2::of(peg_pose.theta), for a caller that has it already.
+void evaluate_contacts(const PegGeometry& peg, const HoleGeometry& hole, const Pose2& peg_pose,
+                       const Rot2& rot, ContactSet& out);
 
 ContactMode classify(const ContactSet& contacts);
 

@@ -50,6 +50,7 @@ PegEquilibrium::PegEquilibrium(const PegModel& model, std::uint64_t seed)
 
 void PegEquilibrium::reset(const Pose2& gripper) {
     gripper_ = gripper;
+    gripper_rot_ = Rot2::of(gripper.theta);
     peg_ = gripper;
     friction_.fill(FrictionState{});
     force_.fill(Vec2{});
@@ -59,11 +60,11 @@ void PegEquilibrium::reset(const Pose2& gripper) {
 void PegEquilibrium::evaluate(const Pose2& q, Residual& out,
                               std::array<FrictionForce, kMaxCandidates>& ff) {
     ++evaluations_;
-    evaluate_contacts(model_.peg, model_.hole, q, contacts_);
+    const Rot2 rq = Rot2::of(q.theta);
+    evaluate_contacts(model_.peg, model_.hole, q, rq, contacts_);
     const Compliance& cm = model_.compliance;
     // Spring: the centre of compliance of the peg against its place on the gripper.
-    const Rot2 rg = Rot2::of(gripper_.theta);
-    const Rot2 rq = Rot2::of(q.theta);
+    const Rot2& rg = gripper_rot_;
     const Vec2 vc = rq.apply({0.0, cm.centre});
     const Vec2 c = Vec2{q.x, q.z} + vc;
     const Vec2 c0 = Vec2{gripper_.x, gripper_.z} + rg.apply({0.0, cm.centre});
@@ -116,6 +117,7 @@ SolveStats PegEquilibrium::solve(const Pose2& gripper) {
     evaluations_ = 0;
     force_slip_.fill(false);
     gripper_ = gripper;
+    gripper_rot_ = Rot2::of(gripper.theta);
     std::array<FrictionForce, kMaxCandidates> ff{};
     Residual r{};
     // Fast path: free of the hole at the undeflected pose, and not held by friction from the

@@ -66,6 +66,7 @@ class PegEquilibrium {
 
     const Pose2& peg_pose() const { return peg_; }
     const Pose2& gripper_pose() const { return gripper_; }
+    const Rot2& gripper_rotation() const { return gripper_rot_; }  // Rot2::of(its theta)
     const ContactSet& contacts() const { return contacts_; }
     ContactMode mode() const { return classify(contacts_); }
     // Total force of the hole on the peg, hole frame, moment about `point` (hole frame).
@@ -89,6 +90,7 @@ class PegEquilibrium {
     PegModel model_;
     Rng rng_;
     Pose2 gripper_;
+    Rot2 gripper_rot_;  // of gripper_.theta: every evaluation of a solve uses it
     Pose2 peg_;
     ContactSet contacts_;
     std::array<FrictionState, kMaxCandidates> friction_{};

@@ -18,16 +18,24 @@ void Plant::set_hole_error(double theta, double x) {
     peg_.reset(gripper_from_axes());
 }
 
+double Plant::hole_tilt() const {
+    return axes_[static_cast<int>(AxisId::kTilt)].position() + hole_theta_;
+}
+
 Pose2 Plant::gripper_from_axes() const {
+    const double beta = hole_tilt();
+    return gripper_from_axes(beta, Rot2::of(beta));
+}
+
+Pose2 Plant::gripper_from_axes(double beta, const Rot2& hole_rot) const {
     // World: X, Z from the axes with the tip start_height above the mouth at zero. The hole
     // frame is the world turned by the table's tilt about the tilt axis, tilt_axis_depth
     // under the mouth centre (at hole_x_).
-    const double beta = axes_[static_cast<int>(AxisId::kTilt)].position() + hole_theta_;
     const double depth = config_.tilt_axis_depth;
     const Vec2 from_axis{
         axes_[static_cast<int>(AxisId::kX)].position() - hole_x_,
         axes_[static_cast<int>(AxisId::kZ)].position() + config_.start_height + depth};
-    const Vec2 h = Rot2::of(beta).inverse(from_axis);
+    const Vec2 h = hole_rot.inverse(from_axis);
     return {h.x, h.z - depth, -beta};
 }
 
@@ -35,12 +43,14 @@ PlantStepStats Plant::step(double dt) {
     for (int i = 0; i < kAxisCount; ++i) {
         axes_[i].step(dt, volts_[i], loads_[i]);
     }
-    PlantStepStats st = step_with_gripper(dt, gripper_from_axes());
+    // One tilt for the whole step: the solve does not move the axes.
+    const double beta = hole_tilt();
+    const Rot2 hole_rot = Rot2::of(beta);
+    PlantStepStats st = step_with_gripper(dt, gripper_from_axes(beta, hole_rot));
     // Reactions for the next step: the peg pushes the gripper with the contact force; the
     // hole takes the opposite force, a moment about the tilt axis.
-    const double beta = axes_[static_cast<int>(AxisId::kTilt)].position() + hole_theta_;
     const Wrench2 w = peg_.contact_wrench({0.0, -config_.tilt_axis_depth});
-    const Vec2 fw = Rot2::of(beta).apply({w.fx, w.fz});
+    const Vec2 fw = hole_rot.apply({w.fx, w.fz});
     loads_[static_cast<int>(AxisId::kX)] = fw.x;
     loads_[static_cast<int>(AxisId::kZ)] = fw.z;
     loads_[static_cast<int>(AxisId::kTilt)] = -w.my;
@@ -74,7 +84,7 @@ void Plant::sense(double dt) {
     // The sensor sits on the gripper, sensor_offset up the undeflected peg axis; it reads
     // the force of the peg on the gripper, which in equilibrium is the contact force.
     const Pose2& g = peg_.gripper_pose();
-    const Rot2 rg = Rot2::of(g.theta);
+    const Rot2& rg = peg_.gripper_rotation();
     const Vec2 origin = Vec2{g.x, g.z} + rg.apply({0.0, config_.sensor_offset});
     const Wrench2 w = peg_.contact_wrench(origin);
     const Vec2 f = rg.inverse({w.fx, w.fz});

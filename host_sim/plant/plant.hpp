@@ -71,6 +71,9 @@ class Plant {
     const PlantConfig& config() const { return config_; }
 
   private:
+    double hole_tilt() const;  // beta: the table's Tilt axis plus the hole's error
+    // From the tilt and its rotation (hole_rot = Rot2::of(beta)).
+    Pose2 gripper_from_axes(double beta, const Rot2& hole_rot) const;
     void sense(double dt);
 
     PlantConfig config_;
