@@ -75,15 +75,21 @@ void ForceIoService::start(hal::Microseconds now) {
 
 StepResult ForceIoService::push_word(std::uint16_t word, hal::Microseconds now) {
     StepResult result{};
+    push_word(word, now, result);
+    return result;
+}
+
+void ForceIoService::push_word(std::uint16_t word, hal::Microseconds now, StepResult& merged) {
     const DecodeOutcome outcome = decoder_.push(word);
     if (outcome != DecodeOutcome::kNone) {
         liveness_.frame(now);
     }
     if (outcome == DecodeOutcome::kSample) {
+        StepResult result{};
         result.sample = true;
         process_sample(result);
+        merge(merged, result);
     }
-    return result;
 }
 
 StepResult ForceIoService::poll(hal::Microseconds now) {

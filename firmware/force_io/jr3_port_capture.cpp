@@ -17,7 +17,7 @@ StepResult Jr3PortCapture::drain(ForceIoService& service, hal::Microseconds now,
     StepResult merged{};
     std::uint16_t word = 0;
     for (std::size_t i = 0; i < max_words && ring_.pop(word); ++i) {
-        merge(merged, service.push_word(word, now));
+        service.push_word(word, now, merged);
     }
     merge(merged, service.poll(now));
     return merged;

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
+
 #include "tests/firmware/force_io/simulated_jr3.hpp"
 
 namespace mitpar::firmware::force_io {
@@ -195,6 +197,38 @@ TEST_F(ForceIoServiceTest, ContactDuringOffsetResetFailsIt) {
     }
     EXPECT_EQ(step.event, ForceEvent::kOffsetResetFailed);
     EXPECT_FLOAT_EQ(service_.offsets()[index(Axis::kFz)], 0.0F);
+}
+
+TEST(ForceIoServiceBatch, WordsMergedIntoABatchGiveTheMergeOfTheirOwnSteps) {
+    ForceIoService single;
+    ForceIoService batched;
+    for (ForceIoService* service : {&single, &batched}) {
+        ASSERT_EQ(service->configure(test_config()), hal::Status::kOk);
+        service->start(0);
+        service->begin_offset_reset();
+    }
+    Jr3Encoder encoder;
+    std::array<std::uint16_t, kWordsPerScan> words{};
+    bool reset_seen = false;
+    for (std::uint32_t n = 0; n < kOffsetSamples; ++n) {
+        const auto value = static_cast<std::int16_t>(100 + 2 * n);
+        encoder.scan(RawCounts{value, value, value, value, value, value}, kChannelExcitation, 0,
+                     words);
+        StepResult expected{};
+        StepResult got{};
+        for (const std::uint16_t word : words) {
+            merge(expected, single.push_word(word, n));
+            batched.push_word(word, n, got);
+        }
+        EXPECT_EQ(got.sample, expected.sample) << n;
+        EXPECT_EQ(got.event, expected.event) << n;
+        EXPECT_EQ(static_cast<bool>(got.abort), static_cast<bool>(expected.abort)) << n;
+        reset_seen = reset_seen || got.event == ForceEvent::kOffsetsReset;
+    }
+    EXPECT_TRUE(reset_seen);
+    for (std::size_t i = 0; i < kAxisCount; ++i) {
+        EXPECT_EQ(batched.status().offsets[i], single.status().offsets[i]) << i;
+    }
 }
 
 TEST(ForceIoConfigTest, InvalidConfigurationIsRefusedAndTheOldOneKept) {
