@@ -17,6 +17,37 @@ bool Mc68230Model::timer_vectored() const {
     return (tcr_ & pit::kTcrToutMask) == pit::kTcrToutVectored;
 }
 
+void Mc68230Model::work_through() {
+    const std::uint64_t clk_cycles = time_ - synced_;
+    synced_ = time_;
+    if (timer_counting()) {
+        const std::uint64_t total = prescaler_ + clk_cycles;
+        prescaler_ = static_cast<std::uint32_t>(total % pit::kPrescaler);
+        const std::uint64_t clocks = total / pit::kPrescaler;
+        // Mostly a plain count down, short of zero: timer_clocks' first step inline.
+        if (!reload_pending_ && clocks < counter_) {
+            counter_ -= static_cast<std::uint32_t>(clocks);
+        } else {
+            timer_clocks(clocks);
+        }
+    }
+    port_clocks(clk_cycles);
+    if (synced_ >= next_event_at_) {
+        stale_ = true;  // the predicted event happened: predict the next one
+    }
+}
+
+void Mc68230Model::port_clocks(std::uint64_t cycles) {
+    if (cycles == 0 || !strobe_waiting()) {
+        return;
+    }
+    if (until_strobe_ > cycles) {
+        until_strobe_ -= cycles;
+        return;
+    }
+    strobe_word();
+}
+
 // Prescaled clocks in closed form: a load takes one clock, then the counter needs as many
 // decrements as it holds to reach zero (from zero it wraps through the full 24 bits).
 void Mc68230Model::timer_clocks(std::uint64_t clocks) {

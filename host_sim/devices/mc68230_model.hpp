@@ -102,10 +102,10 @@ class Mc68230Model final : public ByteRegisterModel<Mc68230Model> {
   private:
     friend class ByteRegisterModel<Mc68230Model>;
     // The JR3 port's three registers inline (four reads a word), the others out of line.
+    // Only taking a word changes what happens next; the other reads leave the prediction.
     std::uint8_t read_register(unsigned reg) {
         namespace pit = board::mvme340;
         catch_up();
-        stale_ = true;  // reading PBDR frees the latch: the next strobe may be due
         switch (reg) {
             case pit::reg::kPsr:
                 return static_cast<std::uint8_t>((h1s_ ? pit::kPsrH1s : 0) |
@@ -117,6 +117,7 @@ class Mc68230Model final : public ByteRegisterModel<Mc68230Model> {
                     h1s_ = false;
                     latch_full_ = false;
                     ++words_taken_;
+                    stale_ = true;  // the latch is free: the next strobe may be due
                 }
                 return static_cast<std::uint8_t>(latch_);
             default:
@@ -127,30 +128,14 @@ class Mc68230Model final : public ByteRegisterModel<Mc68230Model> {
     void write_register(unsigned reg, std::uint8_t value);
 
     // Works the deferred time through: the timer (prescaler, then counter) and the port.
+    // Out of line: a register access mostly finds the model caught up already, and the
+    // check alone keeps the inlined accesses small.
     void catch_up() {
         if (time_ != synced_) {
             work_through();
         }
     }
-    void work_through() {
-        const std::uint64_t clk_cycles = time_ - synced_;
-        synced_ = time_;
-        if (timer_counting()) {
-            const std::uint64_t total = prescaler_ + clk_cycles;
-            prescaler_ = static_cast<std::uint32_t>(total % board::mvme340::kPrescaler);
-            const std::uint64_t clocks = total / board::mvme340::kPrescaler;
-            // Mostly a plain count down, short of zero: timer_clocks' first step inline.
-            if (!reload_pending_ && clocks < counter_) {
-                counter_ -= static_cast<std::uint32_t>(clocks);
-            } else {
-                timer_clocks(clocks);
-            }
-        }
-        port_clocks(clk_cycles);
-        if (synced_ >= next_event_at_) {
-            stale_ = true;  // the predicted event happened: predict the next one
-        }
-    }
+    void work_through();
     // Clocks from the worked-through state (synced_) to each event.
     std::uint64_t zero_detect_after_sync() const {
         namespace pit = board::mvme340;
@@ -199,16 +184,7 @@ class Mc68230Model final : public ByteRegisterModel<Mc68230Model> {
     }
     // A word waits for the latch and the handshake takes it.
     bool strobe_waiting() const { return handshake_running() && !latch_full_ && !sender_.empty(); }
-    void port_clocks(std::uint64_t cycles) {
-        if (cycles == 0 || !strobe_waiting()) {
-            return;
-        }
-        if (until_strobe_ > cycles) {
-            until_strobe_ -= cycles;
-            return;
-        }
-        strobe_word();
-    }
+    void port_clocks(std::uint64_t cycles);
     void strobe_word();
 
     // Timer.

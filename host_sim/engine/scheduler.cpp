@@ -143,6 +143,7 @@ void Scheduler::run_instant(SimTime t) {
     cage_.advance_to(t);
     if (faults_.next_time() <= t) {
         faults_.apply_due(t, cage_, stalled_, trace_);
+        update_stalled_routes();
     }
     // Most instants are only a device's (a JR3 word, a tick): interrupts and nothing else.
     if (t != next_own_) {
@@ -188,22 +189,25 @@ void Scheduler::run_own_instant(SimTime t) {
     }
 }
 
+void Scheduler::update_stalled_routes() {
+    stalled_routes_ = 0;
+    for (std::size_t r = 0; r < kRouteCount; ++r) {
+        if (stalled_[hal::index_of(cage::kIrqRoutes[r].board)]) {
+            stalled_routes_ |= std::uint32_t{1} << r;
+        }
+    }
+}
+
 bool Scheduler::deliver_interrupts() {
     static_assert(kRouteCount <= 32, "the route mask is 32 bits");
     unsigned delivered = 0;
     for (;;) {
         // Rescanned after every handler: it may have raised a higher request.
-        std::uint32_t routes = cage_.deliverable_routes();
-        std::size_t r = 0;
-        for (; routes != 0; routes &= routes - 1) {
-            r = static_cast<std::size_t>(std::countr_zero(routes));
-            if (!stalled_[hal::index_of(cage::kIrqRoutes[r].board)]) {
-                break;
-            }
-        }
+        const std::uint32_t routes = cage_.deliverable_routes() & ~stalled_routes_;
         if (routes == 0) {
             return true;
         }
+        const auto r = static_cast<std::size_t>(std::countr_zero(routes));
         const cage::IrqRoute& route = cage::kIrqRoutes[r];
         const unsigned b = hal::index_of(route.board);
         if (++delivered > config_.max_interrupts_per_instant) {

@@ -90,6 +90,7 @@ class Scheduler {
     void run_instant(SimTime t);
     void run_own_instant(SimTime t);  // the plant, background passes or watchdog are due
     bool deliver_interrupts();
+    void update_stalled_routes();  // after stalled_ changes
     void check_watchdog(SimTime t);
 
     Cage& cage_;
@@ -98,6 +99,7 @@ class Scheduler {
     Trace trace_;
     Slot slots_[hal::kBoardCount];
     bool stalled_[hal::kBoardCount] = {};
+    std::uint32_t stalled_routes_ = 0;  // bit r: route r's board is stalled (held, not lost)
     bool started_ = false;
     SimTime next_plant_ = 0;
     SimTime next_watchdog_ = 0;
