@@ -22,14 +22,29 @@ class ByteRegisterModel : public DeviceModel {
         : lane_(lane),
           stride_shift_(std::has_single_bit(lane.stride) ? std::countr_zero(lane.stride) : -1) {}
 
+    // Byte accesses (what the drivers make) inline; the wider ones out of line, so the
+    // byte path stays a leaf without the loop's registers to save.
     std::uint32_t read(std::uint32_t offset, AccessSize size) final {
-        unsigned reg = 0;
-        if (size != AccessSize::kByte) {
+        if (size != AccessSize::kByte) [[unlikely]] {
             return read_wide(offset, size);
         }
+        unsigned reg = 0;
         return decode(offset, reg) ? device().read_register(reg) : 0xFF;
     }
     void write(std::uint32_t offset, AccessSize size, std::uint32_t value) final {
+        if (size != AccessSize::kByte) [[unlikely]] {
+            write_wide(offset, size, value);
+            return;
+        }
+        unsigned reg = 0;
+        if (decode(offset, reg)) {
+            device().write_register(reg, static_cast<std::uint8_t>(value));
+        }
+    }
+
+  private:
+    Device& device() { return static_cast<Device&>(*this); }
+    [[gnu::noinline]] void write_wide(std::uint32_t offset, AccessSize size, std::uint32_t value) {
         const auto bytes = static_cast<unsigned>(size);
         for (unsigned i = 0; i < bytes; ++i) {
             unsigned reg = 0;
@@ -39,10 +54,7 @@ class ByteRegisterModel : public DeviceModel {
             }
         }
     }
-
-  private:
-    Device& device() { return static_cast<Device&>(*this); }
-    std::uint32_t read_wide(std::uint32_t offset, AccessSize size) {
+    [[gnu::noinline]] std::uint32_t read_wide(std::uint32_t offset, AccessSize size) {
         const auto bytes = static_cast<unsigned>(size);
         std::uint32_t value = 0;
         for (unsigned i = 0; i < bytes; ++i) {
@@ -53,7 +65,7 @@ class ByteRegisterModel : public DeviceModel {
         return value;
     }
     bool decode(std::uint32_t offset, unsigned& reg) const {
-        if (stride_shift_ < 0) {
+        if (stride_shift_ < 0) [[unlikely]] {
             return lane_.decode(offset, reg);
         }
         // A power-of-two stride (every board here): the lane's decode without a division.

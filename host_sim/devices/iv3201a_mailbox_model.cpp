@@ -15,6 +15,7 @@ void Iv3201aMailboxModel::ring() {
     rung_again_ = rung_again_ || pending_;
     pending_ = true;
     ++rings_;
+    line_.drive(irq_asserted());
 }
 
 template class ByteRegisterModel<Iv3201aMailboxModel::Local>;
@@ -57,6 +58,7 @@ void Iv3201aMailboxModel::Local::write_register(unsigned reg, std::uint8_t value
         default:
             break;
     }
+    owner_.line_.drive(owner_.irq_asserted());
 }
 
 std::uint32_t Iv3201aMailboxModel::Vme::read(std::uint32_t, AccessSize) {

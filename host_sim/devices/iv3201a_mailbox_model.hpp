@@ -6,6 +6,7 @@
 #include <cstdint>
 
 #include "host_sim/devices/byte_register_model.hpp"
+#include "host_sim/devices/irq_line.hpp"
 
 namespace mitpar::devices {
 
@@ -16,8 +17,12 @@ class Iv3201aMailboxModel {
     DeviceModel& local() { return local_; }
     DeviceModel& vme() { return vme_; }
 
-    // The board's interrupt request: a doorbell pending and enabled.
+    // The board's interrupt request: a doorbell pending and enabled; also as a line.
     bool irq_asserted() const { return pending_ & ((control_ & kEnableBit) != 0); }
+    void connect_irq(std::uint32_t& requests, unsigned bit) {
+        line_.connect(requests, bit);
+        line_.drive(irq_asserted());
+    }
     unsigned irq_level() const { return control_ & kLevelMask; }
     std::uint8_t vector() const { return vector_; }
     bool pending() const { return pending_; }
@@ -59,6 +64,7 @@ class Iv3201aMailboxModel {
     std::uint8_t control_ = 0;
     std::uint8_t vector_ = 0x0F;  // uninitialised-interrupt vector until set
     std::uint64_t rings_ = 0;
+    IrqLine line_;
 };
 
 extern template class ByteRegisterModel<Iv3201aMailboxModel::Local>;

@@ -35,6 +35,7 @@ void Mc68230Model::work_through() {
     if (synced_ >= next_event_at_) {
         stale_ = true;  // the predicted event happened: predict the next one
     }
+    drive_irq_lines();  // a zero detect or a strobe may have raised a request
 }
 
 void Mc68230Model::port_clocks(std::uint64_t cycles) {
@@ -188,6 +189,7 @@ void Mc68230Model::write_register(unsigned reg, std::uint8_t value) {
         default:
             break;  // data registers of input ports, PSR levels, counters: read-only here
     }
+    drive_irq_lines();
 }
 
 }  // namespace mitpar::devices

@@ -22,6 +22,7 @@
 
 #include "board/mvme340/board_table.hpp"
 #include "host_sim/devices/byte_register_model.hpp"
+#include "host_sim/devices/irq_line.hpp"
 
 namespace mitpar::devices {
 
@@ -58,6 +59,17 @@ class Mc68230Model final : public ByteRegisterModel<Mc68230Model> {
     std::uint64_t clocks_to_next_event() const {
         const std::uint64_t at = next_event_at();
         return at == kNever ? kNever : at - time_;
+    }
+
+    // The request outputs, TOUT and PIRQ, as lines (irq_line.hpp): each follows its
+    // *_irq_asserted() below.
+    void connect_timer_irq(std::uint32_t& requests, unsigned bit) {
+        timer_line_.connect(requests, bit);
+        drive_irq_lines();
+    }
+    void connect_port_irq(std::uint32_t& requests, unsigned bit) {
+        port_line_.connect(requests, bit);
+        drive_irq_lines();
     }
 
     // Timer side.
@@ -118,6 +130,7 @@ class Mc68230Model final : public ByteRegisterModel<Mc68230Model> {
                     latch_full_ = false;
                     ++words_taken_;
                     stale_ = true;  // the latch is free: the next strobe may be due
+                    drive_irq_lines();
                 }
                 return static_cast<std::uint8_t>(latch_);
             default:
@@ -136,6 +149,11 @@ class Mc68230Model final : public ByteRegisterModel<Mc68230Model> {
         }
     }
     void work_through();
+    // After every change of what the requests depend on (TCR, TSR, H1S, PACR, PSRR).
+    void drive_irq_lines() const {
+        timer_line_.drive(timer_irq_asserted());
+        port_line_.drive(port_irq_asserted());
+    }
     // Clocks from the worked-through state (synced_) to each event.
     std::uint64_t zero_detect_after_sync() const {
         namespace pit = board::mvme340;
@@ -220,6 +238,9 @@ class Mc68230Model final : public ByteRegisterModel<Mc68230Model> {
     std::uint64_t synced_ = 0;
     mutable std::uint64_t next_event_at_ = kNever;
     mutable bool stale_ = true;
+
+    IrqLine timer_line_;
+    IrqLine port_line_;
 };
 
 extern template class ByteRegisterModel<Mc68230Model>;

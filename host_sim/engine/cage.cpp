@@ -108,7 +108,28 @@ Cage::Cage(const plant::PlantConfig& plant_config, std::uint64_t seed)
     for (const BoardId board : kBoards) {
         map_cage(cpu(board));
     }
+    connect_irq_lines();
     init_drivers();
+}
+
+void Cage::connect_irq_lines() {
+    for (unsigned r = 0; r < std::size(cage::kIrqRoutes); ++r) {
+        const cage::IrqRoute& route = cage::kIrqRoutes[r];
+        switch (route.source) {
+            case cage::IrqSource::kServoTick:
+                pits_[cage::kServoTickPit].connect_timer_irq(irq_requests_, r);
+                break;
+            case cage::IrqSource::kForceIoTick:
+                pits_[cage::kForceIoTickPit].connect_timer_irq(irq_requests_, r);
+                break;
+            case cage::IrqSource::kJr3Port:
+                pits_[cage::kJr3PortPit].connect_port_irq(irq_requests_, r);
+                break;
+            case cage::IrqSource::kMailbox:
+                cpu(route.board).mailbox.connect_irq(irq_requests_, r);
+                break;
+        }
+    }
 }
 
 Cage::~Cage() = default;
@@ -279,24 +300,28 @@ bool Cage::irq_pending(const cage::IrqRoute& route) const {
 
 namespace {
 
-// Unrolled over the constant route table, so each route's source and board fold away;
-// the request and the mask combined without a branch (asked twice at every instant).
+// Unrolled over the constant route table, so each route's board folds away.
 template <std::size_t R>
-std::uint32_t deliverable_bit(const Cage& self) {
+std::uint32_t accepted_bit(const Cage& self) {
     constexpr cage::IrqRoute kRoute = cage::kIrqRoutes[R];
-    const bool up = self.irq_pending(kRoute) & self.interrupts(kRoute.board).accepts(kRoute.level);
-    return static_cast<std::uint32_t>(up) << R;
+    return static_cast<std::uint32_t>(self.interrupts(kRoute.board).accepts(kRoute.level)) << R;
 }
 
 template <std::size_t... R>
-std::uint32_t deliverable_bits(const Cage& self, std::index_sequence<R...>) {
-    return (deliverable_bit<R>(self) | ...);
+std::uint32_t accepted_bits(const Cage& self, std::index_sequence<R...>) {
+    return (accepted_bit<R>(self) | ...);
 }
 
 }  // namespace
 
 std::uint32_t Cage::deliverable_routes() const {
-    return deliverable_bits(*this, std::make_index_sequence<std::size(cage::kIrqRoutes)>{});
+    // Asked at every instant and after every handler, and mostly nothing is raised: the
+    // masks only matter when a line is up.
+    if (irq_requests_ == 0) {
+        return 0;
+    }
+    return irq_requests_ &
+           accepted_bits(*this, std::make_index_sequence<std::size(cage::kIrqRoutes)>{});
 }
 
 void Cage::service(const cage::IrqRoute& route) {

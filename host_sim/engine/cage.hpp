@@ -82,7 +82,8 @@ class Cage {
     // handle_interrupt, which calls the image's handler).
     bool irq_pending(const cage::IrqRoute& route) const;
     // Bit r set: route r (cage::kIrqRoutes) has its request up and its board's mask lets
-    // it through. One call per look, so an instant with nothing raised costs one pass.
+    // it through. The requests come from the models' lines (irq_line.hpp), bit r each,
+    // so an instant with nothing raised costs one load.
     std::uint32_t deliverable_routes() const;
     void service(const cage::IrqRoute& route);
     const SimInterruptControl& interrupts(hal::BoardId board) const;
@@ -111,10 +112,12 @@ class Cage {
 
     Processor& cpu(hal::BoardId board) const { return *cpus_[hal::index_of(board)]; }
     void map_cage(Processor& cpu);
+    void connect_irq_lines();
     void init_drivers();
     hal::ProcessorPlatform processor_platform(hal::BoardId board);
 
     std::uint64_t seed_;
+    std::uint32_t irq_requests_ = 0;  // bit r: route r's source has its request up
     SimTime now_ = 0;
     std::uint64_t pit_clocks_ = 0;
     std::uint64_t dt1401_ticks_ = 0;

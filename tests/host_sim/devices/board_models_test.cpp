@@ -2,6 +2,8 @@
 // later emulator relies on.
 #include <gtest/gtest.h>
 
+#include <stdexcept>
+
 #include "board/dt1401/board_table.hpp"
 #include "board/ironics_iv3201a/board_table.hpp"
 #include "host_sim/devices/dt1401_model.hpp"
@@ -51,6 +53,27 @@ TEST(Iv3201aMailboxModel, SecondRingBeforeTheClearIsFlaggedAndReadsDoNotRing) {
     bus.write8(status, mb::kStatusPending);
     EXPECT_EQ(bus.read8(status), mb::kStatusRungAgain);
     EXPECT_EQ(mailbox.ring_count(), 2u);
+}
+
+TEST(Iv3201aMailboxModel, RequestLineFollowsAnEnabledPendingDoorbell) {
+    Iv3201aMailboxModel mailbox;
+    ModelBus bus;
+    bus.map(0x0, 0x10, mailbox.local());
+    bus.map(0x100, 1, mailbox.vme());
+    std::uint32_t lines = 0;
+    mailbox.connect_irq(lines, 3);
+    const std::uint32_t control = mb::kLane.offset_of(mb::reg::kControl);
+    const std::uint32_t status = mb::kLane.offset_of(mb::reg::kStatus);
+    bus.write8(0x100, mb::kRingValue);
+    EXPECT_EQ(lines, 0u);  // pending, not enabled
+    bus.write8(control, mb::kControlEnable | 2);
+    EXPECT_EQ(lines, 1u << 3);
+    EXPECT_TRUE(mailbox.irq_asserted());
+    bus.write8(status, mb::kStatusPending);
+    EXPECT_EQ(lines, 0u);
+    bus.write8(0x100, mb::kRingValue);
+    EXPECT_EQ(lines, 1u << 3);
+    EXPECT_THROW(mailbox.connect_irq(lines, 4), std::logic_error);
 }
 
 }  // namespace

@@ -1,5 +1,5 @@
 // The timer advances in closed form and predicts its next zero detect; both must agree
-// with clocking the model one CLK cycle at a time.
+// with clocking the model one CLK cycle at a time. The request lines follow the requests.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -17,7 +17,15 @@ namespace pit = board::mvme340;
 constexpr std::uint32_t kBase = 0x1000;
 
 struct Pit {
-    Pit() { bus.map(kBase, pit::kWindowSize, model); }
+    Pit() {
+        bus.map(kBase, pit::kWindowSize, model);
+        model.connect_timer_irq(lines, 0);
+        model.connect_port_irq(lines, 1);
+    }
+    // What the request lines should show: bit 0 the timer's, bit 1 the port's.
+    std::uint32_t asserted() const {
+        return (model.timer_irq_asserted() ? 1U : 0U) | (model.port_irq_asserted() ? 2U : 0U);
+    }
     void set(unsigned reg, std::uint8_t v) { bus.write8(kBase + pit::kLane.offset_of(reg), v); }
     void start(std::uint32_t cpr, std::uint8_t extra_tcr) {
         set(pit::reg::kCprh, static_cast<std::uint8_t>(cpr >> 16));
@@ -26,6 +34,7 @@ struct Pit {
         set(pit::reg::kTcr,
             static_cast<std::uint8_t>(pit::kTcrToutVectored | extra_tcr | pit::kTcrEnable));
     }
+    std::uint32_t lines = 0;
     ModelBus bus;
     Mc68230Model model;
 };
@@ -122,6 +131,8 @@ TEST(Mc68230Timing, DeferredTimeIsSeenExactlyAsAdvancedTime) {
         ASSERT_EQ(lazy.model.clocks_to_word_strobe(), eager.model.clocks_to_word_strobe());
         ASSERT_EQ(lazy.model.timer_irq_asserted(), eager.model.timer_irq_asserted());
         ASSERT_EQ(lazy.model.port_irq_asserted(), eager.model.port_irq_asserted());
+        ASSERT_EQ(eager.lines, eager.asserted()) << "step " << step;
+        ASSERT_EQ(lazy.lines, lazy.asserted()) << "step " << step;
         ASSERT_EQ(lazy.model.zero_detects(), eager.model.zero_detects());
         ASSERT_EQ(lazy.model.words_waiting(), eager.model.words_waiting());
         if (action < 20 && next != Mc68230Model::kNever) {
