@@ -130,7 +130,7 @@ class Mc68230Model final : public ByteRegisterModel<Mc68230Model> {
                     latch_full_ = false;
                     ++words_taken_;
                     stale_ = true;  // the latch is free: the next strobe may be due
-                    drive_irq_lines();
+                    port_line_.drive(port_irq_asserted());  // H1S is what it hangs on
                 }
                 return static_cast<std::uint8_t>(latch_);
             default:
