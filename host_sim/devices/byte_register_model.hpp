@@ -4,10 +4,10 @@
 //
 // The model's own registers (Device::read_register / write_register, private, with this
 // base a friend) are called directly, not through a second virtual call: every driver
-// access of the simulation comes through here.
+// access of the simulation comes through here. The lane is a template argument, so the
+// decode folds to a mask and a shift.
 #pragma once
 
-#include <bit>
 #include <cstdint>
 
 #include "board/common/byte_lane.hpp"
@@ -15,13 +15,9 @@
 
 namespace mitpar::devices {
 
-template <class Device>
+template <class Device, board::ByteLane kLane>
 class ByteRegisterModel : public DeviceModel {
   public:
-    explicit ByteRegisterModel(board::ByteLane lane)
-        : lane_(lane),
-          stride_shift_(std::has_single_bit(lane.stride) ? std::countr_zero(lane.stride) : -1) {}
-
     // Byte accesses (what the drivers make) inline; the wider ones out of line, so the
     // byte path stays a leaf without the loop's registers to save.
     std::uint32_t read(std::uint32_t offset, AccessSize size) final {
@@ -64,21 +60,7 @@ class ByteRegisterModel : public DeviceModel {
         }
         return value;
     }
-    bool decode(std::uint32_t offset, unsigned& reg) const {
-        if (stride_shift_ < 0) [[unlikely]] {
-            return lane_.decode(offset, reg);
-        }
-        // A power-of-two stride (every board here): the lane's decode without a division.
-        const std::uint32_t on_lane = offset - lane_.lane;
-        if (offset < lane_.lane || (on_lane & (lane_.stride - 1)) != 0) {
-            return false;
-        }
-        reg = static_cast<unsigned>(on_lane >> stride_shift_);
-        return true;
-    }
-
-    board::ByteLane lane_;
-    int stride_shift_;  // log2 of the stride, or -1 if it is no power of two
+    static bool decode(std::uint32_t offset, unsigned& reg) { return kLane.decode(offset, reg); }
 };
 
 }  // namespace mitpar::devices

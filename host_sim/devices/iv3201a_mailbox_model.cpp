@@ -18,12 +18,11 @@ void Iv3201aMailboxModel::ring() {
     line_.drive(irq_asserted());
 }
 
-template class ByteRegisterModel<Iv3201aMailboxModel::Local>;
+template class ByteRegisterModel<Iv3201aMailboxModel::Local, mailbox::kLane>;
 
 Iv3201aMailboxModel::Local::~Local() = default;
 
-Iv3201aMailboxModel::Local::Local(Iv3201aMailboxModel& owner)
-    : ByteRegisterModel(mailbox::kLane), owner_(owner) {}
+Iv3201aMailboxModel::Local::Local(Iv3201aMailboxModel& owner) : owner_(owner) {}
 
 std::uint8_t Iv3201aMailboxModel::Local::read_register(unsigned reg) {
     switch (reg) {

@@ -5,6 +5,7 @@
 
 #include <cstdint>
 
+#include "board/ironics_iv3201a/board_table.hpp"
 #include "host_sim/devices/byte_register_model.hpp"
 #include "host_sim/devices/irq_line.hpp"
 
@@ -32,13 +33,13 @@ class Iv3201aMailboxModel {
     static constexpr std::uint8_t kEnableBit = 0x80;
     static constexpr std::uint8_t kLevelMask = 0x07;
 
-    class Local final : public ByteRegisterModel<Local> {
+    class Local final : public ByteRegisterModel<Local, board::iv3201a::mailbox::kLane> {
       public:
         explicit Local(Iv3201aMailboxModel& owner);
         ~Local() override;  // the key function: the vtable lives in the devices library
 
       private:
-        friend class ByteRegisterModel<Local>;
+        friend ByteRegisterModel;
         std::uint8_t read_register(unsigned reg);
         void write_register(unsigned reg, std::uint8_t value);
 
@@ -67,6 +68,6 @@ class Iv3201aMailboxModel {
     IrqLine line_;
 };
 
-extern template class ByteRegisterModel<Iv3201aMailboxModel::Local>;
+extern template class ByteRegisterModel<Iv3201aMailboxModel::Local, board::iv3201a::mailbox::kLane>;
 
 }  // namespace mitpar::devices

@@ -6,11 +6,11 @@ namespace mitpar::devices {
 
 namespace iv3273 = board::iv3273;
 
-template class ByteRegisterModel<Iv3273Model>;
+template class ByteRegisterModel<Iv3273Model, iv3273::kLane>;
 
 Iv3273Model::~Iv3273Model() = default;
 
-Iv3273Model::Iv3273Model() : ByteRegisterModel(iv3273::kLane) {}
+Iv3273Model::Iv3273Model() = default;
 
 std::uint32_t Iv3273Model::timeout_period_us() const {
     return iv3273::kTimeoutPeriodUs[timer_control_ & iv3273::kTimerPeriodMask];

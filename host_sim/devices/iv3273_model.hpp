@@ -5,12 +5,14 @@
 
 #include <cstdint>
 
+#include "board/ironics_iv3273/board_table.hpp"
 #include "host_sim/devices/byte_register_model.hpp"
 #include "host_sim/devices/model_bus.hpp"
 
 namespace mitpar::devices {
 
-class Iv3273Model final : public ByteRegisterModel<Iv3273Model>, public BusFaultListener {
+class Iv3273Model final : public ByteRegisterModel<Iv3273Model, board::iv3273::kLane>,
+                          public BusFaultListener {
   public:
     Iv3273Model();
     ~Iv3273Model() override;  // the key function: the vtable lives in the devices library
@@ -22,7 +24,7 @@ class Iv3273Model final : public ByteRegisterModel<Iv3273Model>, public BusFault
     std::uint64_t timeout_count() const { return timeouts_; }
 
   private:
-    friend class ByteRegisterModel<Iv3273Model>;
+    friend ByteRegisterModel;
     std::uint8_t read_register(unsigned reg);
     void write_register(unsigned reg, std::uint8_t value);
 
@@ -33,6 +35,6 @@ class Iv3273Model final : public ByteRegisterModel<Iv3273Model>, public BusFault
     std::uint64_t timeouts_ = 0;
 };
 
-extern template class ByteRegisterModel<Iv3273Model>;
+extern template class ByteRegisterModel<Iv3273Model, board::iv3273::kLane>;
 
 }  // namespace mitpar::devices

@@ -6,12 +6,11 @@ namespace mitpar::devices {
 
 namespace pit = board::mvme340;
 
-template class ByteRegisterModel<Mc68230Model>;
+template class ByteRegisterModel<Mc68230Model, pit::kLane>;
 
 Mc68230Model::~Mc68230Model() = default;
 
-Mc68230Model::Mc68230Model()
-    : ByteRegisterModel(pit::kLane), tivr_(pit::kResetVector), pivr_(pit::kResetVector) {}
+Mc68230Model::Mc68230Model() : tivr_(pit::kResetVector), pivr_(pit::kResetVector) {}
 
 bool Mc68230Model::timer_vectored() const {
     return (tcr_ & pit::kTcrToutMask) == pit::kTcrToutVectored;

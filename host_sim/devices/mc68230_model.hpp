@@ -26,7 +26,7 @@
 
 namespace mitpar::devices {
 
-class Mc68230Model final : public ByteRegisterModel<Mc68230Model> {
+class Mc68230Model final : public ByteRegisterModel<Mc68230Model, board::mvme340::kLane> {
   public:
     Mc68230Model();
     ~Mc68230Model() override;  // the key function: the vtable lives in the devices library
@@ -112,7 +112,7 @@ class Mc68230Model final : public ByteRegisterModel<Mc68230Model> {
     std::uint64_t words_taken() const { return words_taken_; }
 
   private:
-    friend class ByteRegisterModel<Mc68230Model>;
+    friend ByteRegisterModel;
     // The JR3 port's three registers inline (four reads a word), the others out of line.
     // Only taking a word changes what happens next; the other reads leave the prediction.
     std::uint8_t read_register(unsigned reg) {
@@ -243,6 +243,6 @@ class Mc68230Model final : public ByteRegisterModel<Mc68230Model> {
     IrqLine port_line_;
 };
 
-extern template class ByteRegisterModel<Mc68230Model>;
+extern template class ByteRegisterModel<Mc68230Model, board::mvme340::kLane>;
 
 }  // namespace mitpar::devices

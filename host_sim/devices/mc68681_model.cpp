@@ -6,11 +6,11 @@ namespace mitpar::devices {
 
 namespace duart = board::iv3201a::duart;
 
-template class ByteRegisterModel<Mc68681Model>;
+template class ByteRegisterModel<Mc68681Model, duart::kLane>;
 
 Mc68681Model::~Mc68681Model() = default;
 
-Mc68681Model::Mc68681Model() : ByteRegisterModel(duart::kLane) {}
+Mc68681Model::Mc68681Model() = default;
 
 void Mc68681Model::push_input(const std::string& text) {
     input_.insert(input_.end(), text.begin(), text.end());

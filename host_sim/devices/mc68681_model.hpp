@@ -7,11 +7,12 @@
 #include <deque>
 #include <string>
 
+#include "board/ironics_iv3201a/board_table.hpp"
 #include "host_sim/devices/byte_register_model.hpp"
 
 namespace mitpar::devices {
 
-class Mc68681Model final : public ByteRegisterModel<Mc68681Model> {
+class Mc68681Model final : public ByteRegisterModel<Mc68681Model, board::iv3201a::duart::kLane> {
   public:
     Mc68681Model();
     ~Mc68681Model() override;  // the key function: the vtable lives in the devices library
@@ -27,7 +28,7 @@ class Mc68681Model final : public ByteRegisterModel<Mc68681Model> {
     bool transmitter_enabled() const { return tx_enabled_; }
 
   private:
-    friend class ByteRegisterModel<Mc68681Model>;
+    friend ByteRegisterModel;
     std::uint8_t read_register(unsigned reg);
     void write_register(unsigned reg, std::uint8_t value);
 
@@ -45,6 +46,6 @@ class Mc68681Model final : public ByteRegisterModel<Mc68681Model> {
     bool tx_enabled_ = false;
 };
 
-extern template class ByteRegisterModel<Mc68681Model>;
+extern template class ByteRegisterModel<Mc68681Model, board::iv3201a::duart::kLane>;
 
 }  // namespace mitpar::devices

@@ -17,11 +17,11 @@ std::int64_t floor_div(std::int64_t value, std::int64_t divisor) {
 }
 }  // namespace
 
-template class ByteRegisterModel<WhedcoEncoderModel>;
+template class ByteRegisterModel<WhedcoEncoderModel, wh::kLane>;
 
 WhedcoEncoderModel::~WhedcoEncoderModel() = default;
 
-WhedcoEncoderModel::WhedcoEncoderModel() : ByteRegisterModel(wh::kLane) {}
+WhedcoEncoderModel::WhedcoEncoderModel() = default;
 
 unsigned WhedcoEncoderModel::checked(unsigned channel) const {
     if (channel >= channels_.size()) {

@@ -7,11 +7,13 @@
 #include <array>
 #include <cstdint>
 
+#include "board/whedco_encoder/board_table.hpp"
 #include "host_sim/devices/byte_register_model.hpp"
 
 namespace mitpar::devices {
 
-class WhedcoEncoderModel final : public ByteRegisterModel<WhedcoEncoderModel> {
+class WhedcoEncoderModel final
+    : public ByteRegisterModel<WhedcoEncoderModel, board::whedco::kLane> {
   public:
     WhedcoEncoderModel();
     ~WhedcoEncoderModel() override;  // the key function: the vtable lives in the devices library
@@ -22,7 +24,7 @@ class WhedcoEncoderModel final : public ByteRegisterModel<WhedcoEncoderModel> {
     std::uint8_t quadrature_mode(unsigned channel) const;
 
   private:
-    friend class ByteRegisterModel<WhedcoEncoderModel>;
+    friend ByteRegisterModel;
     std::uint8_t read_register(unsigned reg);
     void write_register(unsigned reg, std::uint8_t value);
 
@@ -43,6 +45,6 @@ class WhedcoEncoderModel final : public ByteRegisterModel<WhedcoEncoderModel> {
     std::array<Channel, 2> channels_{};
 };
 
-extern template class ByteRegisterModel<WhedcoEncoderModel>;
+extern template class ByteRegisterModel<WhedcoEncoderModel, board::whedco::kLane>;
 
 }  // namespace mitpar::devices
