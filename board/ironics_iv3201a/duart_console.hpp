@@ -15,7 +15,7 @@ namespace mitpar::board::iv3201a {
 template <Bus B>
 class DuartConsole final : public hal::Console {
   public:
-    constexpr DuartConsole(B& bus, std::uint32_t base) : regs_(bus, base, duart::kLane) {}
+    constexpr DuartConsole(B& bus, std::uint32_t base) : regs_(bus, base) {}
 
     // 8 data bits, no parity, 1 stop bit at 9600 baud, receiver and transmitter on.
     void init() {
@@ -73,7 +73,7 @@ class DuartConsole final : public hal::Console {
     std::uint8_t get(unsigned reg) { return regs_.get(reg); }
     void set(unsigned reg, std::uint8_t value) { regs_.set(reg, value); }
 
-    ByteRegisters<B> regs_;
+    ByteRegisters<B, duart::kLane> regs_;
 };
 
 }  // namespace mitpar::board::iv3201a

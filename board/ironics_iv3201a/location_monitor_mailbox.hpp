@@ -33,7 +33,7 @@ template <Bus B>
 class LocationMonitorMailbox final : public hal::Mailbox {
   public:
     explicit LocationMonitorMailbox(B& bus, const MailboxConfig& config = default_mailbox_config())
-        : bus_(bus), config_(config), regs_(bus, config.local_base, mailbox::kLane) {}
+        : bus_(bus), config_(config), regs_(bus, config.local_base) {}
 
     // Vector, a clear of any stale doorbell, then the enable at the tabled level.
     hal::Status init() {
@@ -81,7 +81,7 @@ class LocationMonitorMailbox final : public hal::Mailbox {
 
     B& bus_;
     MailboxConfig config_;
-    ByteRegisters<B> regs_;
+    ByteRegisters<B, mailbox::kLane> regs_;
     hal::DoorbellHandler handler_ = nullptr;
     void* context_ = nullptr;
 };

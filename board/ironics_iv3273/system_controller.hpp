@@ -22,7 +22,7 @@ template <Bus B>
 class SystemController {
   public:
     explicit SystemController(B& bus, const Config& config = kConfig)
-        : bus_(bus), regs_(bus, config.base, kLane) {}
+        : bus_(bus), regs_(bus, config.base) {}
 
     // Enables the time-out with the shortest tabled period of at least min_period_us.
     hal::Status enable_bus_timeout(std::uint32_t min_period_us, std::uint32_t& chosen_us) {
@@ -63,7 +63,7 @@ class SystemController {
 
   private:
     B& bus_;
-    ByteRegisters<B> regs_;
+    ByteRegisters<B, kLane> regs_;
 };
 
 }  // namespace mitpar::board::iv3273

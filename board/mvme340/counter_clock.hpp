@@ -23,7 +23,7 @@ template <Bus B>
 class Mc68230CounterClock final : public hal::Clock {
   public:
     Mc68230CounterClock(B& bus, std::uint32_t base, std::uint32_t clock_hz = kPitClockHz)
-        : bus_(bus), regs_(bus, base, kLane), clock_hz_(clock_hz) {}
+        : bus_(bus), regs_(bus, base), clock_hz_(clock_hz) {}
 
     // Halts the timer, preloads all ones and runs it. kInvalidArgument unless the clock
     // is a whole number of MHz (the count converts to microseconds exactly).
@@ -79,7 +79,7 @@ class Mc68230CounterClock final : public hal::Clock {
     }
 
     B& bus_;
-    ByteRegisters<B> regs_;
+    ByteRegisters<B, kLane> regs_;
     std::uint32_t clock_hz_;
     bool started_ = false;
     mutable std::uint32_t last_ = 0;

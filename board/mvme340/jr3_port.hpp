@@ -17,7 +17,7 @@ template <Bus B>
 class Mc68230Jr3Port final : public hal::ParallelInput {
   public:
     explicit Mc68230Jr3Port(B& bus, const PortConfig& config = kJr3PortConfig)
-        : bus_(bus), config_(config), regs_(bus, config.base, kLane) {}
+        : bus_(bus), config_(config), regs_(bus, config.base) {}
 
     // Handshakes off while the ports are set up, then on.
     hal::Status init() {
@@ -83,7 +83,7 @@ class Mc68230Jr3Port final : public hal::ParallelInput {
 
     B& bus_;
     PortConfig config_;
-    ByteRegisters<B> regs_;
+    ByteRegisters<B, kLane> regs_;
     void (*handler_)(void*) = nullptr;
     void* context_ = nullptr;
     std::uint64_t dropped_ = 0;

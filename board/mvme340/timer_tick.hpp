@@ -21,7 +21,7 @@ template <Bus B>
 class Mc68230Tick final : public hal::PeriodicTick {
   public:
     explicit Mc68230Tick(B& bus, const TickConfig& config = kTickConfig)
-        : bus_(bus), config_(config), regs_(bus, config.base, kLane) {}
+        : bus_(bus), config_(config), regs_(bus, config.base) {}
 
     hal::Status start(hal::Microseconds period, hal::TickHandler handler, void* context) override {
         const std::uint64_t clocks = prescaled_clocks(period);
@@ -82,7 +82,7 @@ class Mc68230Tick final : public hal::PeriodicTick {
 
     B& bus_;
     TickConfig config_;
-    ByteRegisters<B> regs_;
+    ByteRegisters<B, kLane> regs_;
     hal::TickHandler handler_ = nullptr;
     void* context_ = nullptr;
     hal::Microseconds period_ = 0;

@@ -15,7 +15,7 @@ template <Bus B>
 class WhedcoEncoderCard final : public hal::EncoderBank {
   public:
     WhedcoEncoderCard(B& bus, const Config& config)
-        : bus_(bus), config_(config), regs_(bus, config.base, kLane) {}
+        : bus_(bus), config_(config), regs_(bus, config.base) {}
 
     // Per channel: master reset (counter 0), inputs on, the tabled quadrature mode.
     hal::Status init() {
@@ -70,7 +70,7 @@ class WhedcoEncoderCard final : public hal::EncoderBank {
 
     B& bus_;
     Config config_;
-    ByteRegisters<B> regs_;
+    ByteRegisters<B, kLane> regs_;
 };
 
 }  // namespace mitpar::board::whedco
