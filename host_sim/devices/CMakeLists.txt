@@ -2,6 +2,7 @@
 # the board tables (register maps), never the drivers.
 mitpar_host_library(mitpar_devices
   model_bus.cpp
+  irq_line.cpp
   recording_bus.cpp
   mc68681_model.cpp
   iv3201a_mailbox_model.cpp

@@ -4,20 +4,14 @@
 #pragma once
 
 #include <cstdint>
-#include <stdexcept>
 
 namespace mitpar::devices {
 
 class IrqLine {
   public:
     // Throws std::logic_error if the line is already connected (one collector bit each).
-    void connect(std::uint32_t& requests, unsigned bit) {
-        if (requests_ != nullptr) {
-            throw std::logic_error("IrqLine: already connected");
-        }
-        requests_ = &requests;
-        mask_ = std::uint32_t{1} << bit;
-    }
+    // Out of line: driver tests built without exceptions include the models.
+    void connect(std::uint32_t& requests, unsigned bit);
 
     void drive(bool up) const {
         if (requests_ != nullptr) {
