@@ -1,6 +1,7 @@
 #include "host_sim/engine/cage.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <iterator>
 #include <stdexcept>
 #include <string>
@@ -298,30 +299,17 @@ bool Cage::irq_pending(const cage::IrqRoute& route) const {
     return false;
 }
 
-namespace {
-
-// Unrolled over the constant route table, so each route's board folds away.
-template <std::size_t R>
-std::uint32_t accepted_bit(const Cage& self) {
-    constexpr cage::IrqRoute kRoute = cage::kIrqRoutes[R];
-    return static_cast<std::uint32_t>(self.interrupts(kRoute.board).accepts(kRoute.level)) << R;
-}
-
-template <std::size_t... R>
-std::uint32_t accepted_bits(const Cage& self, std::index_sequence<R...>) {
-    return (accepted_bit<R>(self) | ...);
-}
-
-}  // namespace
-
 std::uint32_t Cage::deliverable_routes() const {
-    // Asked at every instant and after every handler, and mostly nothing is raised: the
-    // masks only matter when a line is up.
-    if (irq_requests_ == 0) {
-        return 0;
+    // Asked at every instant and after every handler, and mostly nothing is raised; when
+    // something is, it is one request or two: only their boards' masks are looked at.
+    std::uint32_t deliverable = 0;
+    for (std::uint32_t up = irq_requests_; up != 0; up &= up - 1) {
+        const cage::IrqRoute& route = cage::kIrqRoutes[std::countr_zero(up)];
+        if (interrupts(route.board).accepts(route.level)) {
+            deliverable |= up & (~up + 1);  // the lowest request: route r's bit
+        }
     }
-    return irq_requests_ &
-           accepted_bits(*this, std::make_index_sequence<std::size(cage::kIrqRoutes)>{});
+    return deliverable;
 }
 
 void Cage::service(const cage::IrqRoute& route) {
