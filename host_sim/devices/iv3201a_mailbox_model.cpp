@@ -15,14 +15,14 @@ void Iv3201aMailboxModel::ring() {
     rung_again_ = rung_again_ || pending_;
     pending_ = true;
     ++rings_;
+    line_.drive(irq_asserted());
 }
 
-template class ByteRegisterModel<Iv3201aMailboxModel::Local>;
+template class ByteRegisterModel<Iv3201aMailboxModel::Local, mailbox::kLane>;
 
 Iv3201aMailboxModel::Local::~Local() = default;
 
-Iv3201aMailboxModel::Local::Local(Iv3201aMailboxModel& owner)
-    : ByteRegisterModel(mailbox::kLane), owner_(owner) {}
+Iv3201aMailboxModel::Local::Local(Iv3201aMailboxModel& owner) : owner_(owner) {}
 
 std::uint8_t Iv3201aMailboxModel::Local::read_register(unsigned reg) {
     switch (reg) {
@@ -57,6 +57,7 @@ void Iv3201aMailboxModel::Local::write_register(unsigned reg, std::uint8_t value
         default:
             break;
     }
+    owner_.line_.drive(owner_.irq_asserted());
 }
 
 std::uint32_t Iv3201aMailboxModel::Vme::read(std::uint32_t, AccessSize) {

@@ -5,7 +5,9 @@
 
 #include <cstdint>
 
+#include "board/ironics_iv3201a/board_table.hpp"
 #include "host_sim/devices/byte_register_model.hpp"
+#include "host_sim/devices/irq_line.hpp"
 
 namespace mitpar::devices {
 
@@ -16,8 +18,12 @@ class Iv3201aMailboxModel {
     DeviceModel& local() { return local_; }
     DeviceModel& vme() { return vme_; }
 
-    // The board's interrupt request: a doorbell pending and enabled.
+    // The board's interrupt request: a doorbell pending and enabled; also as a line.
     bool irq_asserted() const { return pending_ & ((control_ & kEnableBit) != 0); }
+    void connect_irq(std::uint32_t& requests, unsigned bit) {
+        line_.connect(requests, bit);
+        line_.drive(irq_asserted());
+    }
     unsigned irq_level() const { return control_ & kLevelMask; }
     std::uint8_t vector() const { return vector_; }
     bool pending() const { return pending_; }
@@ -27,13 +33,13 @@ class Iv3201aMailboxModel {
     static constexpr std::uint8_t kEnableBit = 0x80;
     static constexpr std::uint8_t kLevelMask = 0x07;
 
-    class Local final : public ByteRegisterModel<Local> {
+    class Local final : public ByteRegisterModel<Local, board::iv3201a::mailbox::kLane> {
       public:
         explicit Local(Iv3201aMailboxModel& owner);
         ~Local() override;  // the key function: the vtable lives in the devices library
 
       private:
-        friend class ByteRegisterModel<Local>;
+        friend ByteRegisterModel;
         std::uint8_t read_register(unsigned reg);
         void write_register(unsigned reg, std::uint8_t value);
 
@@ -59,8 +65,9 @@ class Iv3201aMailboxModel {
     std::uint8_t control_ = 0;
     std::uint8_t vector_ = 0x0F;  // uninitialised-interrupt vector until set
     std::uint64_t rings_ = 0;
+    IrqLine line_;
 };
 
-extern template class ByteRegisterModel<Iv3201aMailboxModel::Local>;
+extern template class ByteRegisterModel<Iv3201aMailboxModel::Local, board::iv3201a::mailbox::kLane>;
 
 }  // namespace mitpar::devices

@@ -6,15 +6,46 @@ namespace mitpar::devices {
 
 namespace pit = board::mvme340;
 
-template class ByteRegisterModel<Mc68230Model>;
+template class ByteRegisterModel<Mc68230Model, pit::kLane>;
 
 Mc68230Model::~Mc68230Model() = default;
 
-Mc68230Model::Mc68230Model()
-    : ByteRegisterModel(pit::kLane), tivr_(pit::kResetVector), pivr_(pit::kResetVector) {}
+Mc68230Model::Mc68230Model() : tivr_(pit::kResetVector), pivr_(pit::kResetVector) {}
 
 bool Mc68230Model::timer_vectored() const {
     return (tcr_ & pit::kTcrToutMask) == pit::kTcrToutVectored;
+}
+
+void Mc68230Model::work_through() {
+    const std::uint64_t clk_cycles = time_ - synced_;
+    synced_ = time_;
+    if (timer_counting()) {
+        const std::uint64_t total = prescaler_ + clk_cycles;
+        prescaler_ = static_cast<std::uint32_t>(total % pit::kPrescaler);
+        const std::uint64_t clocks = total / pit::kPrescaler;
+        // Mostly a plain count down, short of zero: timer_clocks' first step inline.
+        if (!reload_pending_ && clocks < counter_) {
+            counter_ -= static_cast<std::uint32_t>(clocks);
+        } else {
+            timer_clocks(clocks);
+        }
+    }
+    port_clocks(clk_cycles);
+    if (synced_ >= next_event_at_) {
+        stale_ = true;  // the predicted event happened: predict the next one
+    }
+    drive_irq_lines();  // a zero detect or a strobe may have raised a request
+}
+
+void Mc68230Model::port_clocks(std::uint64_t cycles) {
+    if (cycles == 0 || !strobe_waiting()) {
+        return;
+    }
+    if (until_strobe_ > cycles) {
+        until_strobe_ -= cycles;
+        return;
+    }
+    strobe_word();
 }
 
 // Prescaled clocks in closed form: a load takes one clock, then the counter needs as many
@@ -157,6 +188,7 @@ void Mc68230Model::write_register(unsigned reg, std::uint8_t value) {
         default:
             break;  // data registers of input ports, PSR levels, counters: read-only here
     }
+    drive_irq_lines();
 }
 
 }  // namespace mitpar::devices

@@ -22,10 +22,11 @@
 
 #include "board/mvme340/board_table.hpp"
 #include "host_sim/devices/byte_register_model.hpp"
+#include "host_sim/devices/irq_line.hpp"
 
 namespace mitpar::devices {
 
-class Mc68230Model final : public ByteRegisterModel<Mc68230Model> {
+class Mc68230Model final : public ByteRegisterModel<Mc68230Model, board::mvme340::kLane> {
   public:
     Mc68230Model();
     ~Mc68230Model() override;  // the key function: the vtable lives in the devices library
@@ -58,6 +59,17 @@ class Mc68230Model final : public ByteRegisterModel<Mc68230Model> {
     std::uint64_t clocks_to_next_event() const {
         const std::uint64_t at = next_event_at();
         return at == kNever ? kNever : at - time_;
+    }
+
+    // The request outputs, TOUT and PIRQ, as lines (irq_line.hpp): each follows its
+    // *_irq_asserted() below.
+    void connect_timer_irq(std::uint32_t& requests, unsigned bit) {
+        timer_line_.connect(requests, bit);
+        drive_irq_lines();
+    }
+    void connect_port_irq(std::uint32_t& requests, unsigned bit) {
+        port_line_.connect(requests, bit);
+        drive_irq_lines();
     }
 
     // Timer side.
@@ -100,12 +112,12 @@ class Mc68230Model final : public ByteRegisterModel<Mc68230Model> {
     std::uint64_t words_taken() const { return words_taken_; }
 
   private:
-    friend class ByteRegisterModel<Mc68230Model>;
+    friend ByteRegisterModel;
     // The JR3 port's three registers inline (four reads a word), the others out of line.
+    // Only taking a word changes what happens next; the other reads leave the prediction.
     std::uint8_t read_register(unsigned reg) {
         namespace pit = board::mvme340;
         catch_up();
-        stale_ = true;  // reading PBDR frees the latch: the next strobe may be due
         switch (reg) {
             case pit::reg::kPsr:
                 return static_cast<std::uint8_t>((h1s_ ? pit::kPsrH1s : 0) |
@@ -117,6 +129,8 @@ class Mc68230Model final : public ByteRegisterModel<Mc68230Model> {
                     h1s_ = false;
                     latch_full_ = false;
                     ++words_taken_;
+                    stale_ = true;  // the latch is free: the next strobe may be due
+                    port_line_.drive(port_irq_asserted());  // H1S is what it hangs on
                 }
                 return static_cast<std::uint8_t>(latch_);
             default:
@@ -127,29 +141,18 @@ class Mc68230Model final : public ByteRegisterModel<Mc68230Model> {
     void write_register(unsigned reg, std::uint8_t value);
 
     // Works the deferred time through: the timer (prescaler, then counter) and the port.
+    // Out of line: a register access mostly finds the model caught up already, and the
+    // check alone keeps the inlined accesses small.
     void catch_up() {
         if (time_ != synced_) {
             work_through();
         }
     }
-    void work_through() {
-        const std::uint64_t clk_cycles = time_ - synced_;
-        synced_ = time_;
-        if (timer_counting()) {
-            const std::uint64_t total = prescaler_ + clk_cycles;
-            prescaler_ = static_cast<std::uint32_t>(total % board::mvme340::kPrescaler);
-            const std::uint64_t clocks = total / board::mvme340::kPrescaler;
-            // Mostly a plain count down, short of zero: timer_clocks' first step inline.
-            if (!reload_pending_ && clocks < counter_) {
-                counter_ -= static_cast<std::uint32_t>(clocks);
-            } else {
-                timer_clocks(clocks);
-            }
-        }
-        port_clocks(clk_cycles);
-        if (synced_ >= next_event_at_) {
-            stale_ = true;  // the predicted event happened: predict the next one
-        }
+    void work_through();
+    // After every change of what the requests depend on (TCR, TSR, H1S, PACR, PSRR).
+    void drive_irq_lines() const {
+        timer_line_.drive(timer_irq_asserted());
+        port_line_.drive(port_irq_asserted());
     }
     // Clocks from the worked-through state (synced_) to each event.
     std::uint64_t zero_detect_after_sync() const {
@@ -199,16 +202,7 @@ class Mc68230Model final : public ByteRegisterModel<Mc68230Model> {
     }
     // A word waits for the latch and the handshake takes it.
     bool strobe_waiting() const { return handshake_running() && !latch_full_ && !sender_.empty(); }
-    void port_clocks(std::uint64_t cycles) {
-        if (cycles == 0 || !strobe_waiting()) {
-            return;
-        }
-        if (until_strobe_ > cycles) {
-            until_strobe_ -= cycles;
-            return;
-        }
-        strobe_word();
-    }
+    void port_clocks(std::uint64_t cycles);
     void strobe_word();
 
     // Timer.
@@ -244,8 +238,11 @@ class Mc68230Model final : public ByteRegisterModel<Mc68230Model> {
     std::uint64_t synced_ = 0;
     mutable std::uint64_t next_event_at_ = kNever;
     mutable bool stale_ = true;
+
+    IrqLine timer_line_;
+    IrqLine port_line_;
 };
 
-extern template class ByteRegisterModel<Mc68230Model>;
+extern template class ByteRegisterModel<Mc68230Model, board::mvme340::kLane>;
 
 }  // namespace mitpar::devices

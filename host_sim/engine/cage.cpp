@@ -1,6 +1,7 @@
 #include "host_sim/engine/cage.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <iterator>
 #include <stdexcept>
 #include <string>
@@ -108,7 +109,28 @@ Cage::Cage(const plant::PlantConfig& plant_config, std::uint64_t seed)
     for (const BoardId board : kBoards) {
         map_cage(cpu(board));
     }
+    connect_irq_lines();
     init_drivers();
+}
+
+void Cage::connect_irq_lines() {
+    for (unsigned r = 0; r < std::size(cage::kIrqRoutes); ++r) {
+        const cage::IrqRoute& route = cage::kIrqRoutes[r];
+        switch (route.source) {
+            case cage::IrqSource::kServoTick:
+                pits_[cage::kServoTickPit].connect_timer_irq(irq_requests_, r);
+                break;
+            case cage::IrqSource::kForceIoTick:
+                pits_[cage::kForceIoTickPit].connect_timer_irq(irq_requests_, r);
+                break;
+            case cage::IrqSource::kJr3Port:
+                pits_[cage::kJr3PortPit].connect_port_irq(irq_requests_, r);
+                break;
+            case cage::IrqSource::kMailbox:
+                cpu(route.board).mailbox.connect_irq(irq_requests_, r);
+                break;
+        }
+    }
 }
 
 Cage::~Cage() = default;
@@ -277,26 +299,17 @@ bool Cage::irq_pending(const cage::IrqRoute& route) const {
     return false;
 }
 
-namespace {
-
-// Unrolled over the constant route table, so each route's source and board fold away;
-// the request and the mask combined without a branch (asked twice at every instant).
-template <std::size_t R>
-std::uint32_t deliverable_bit(const Cage& self) {
-    constexpr cage::IrqRoute kRoute = cage::kIrqRoutes[R];
-    const bool up = self.irq_pending(kRoute) & self.interrupts(kRoute.board).accepts(kRoute.level);
-    return static_cast<std::uint32_t>(up) << R;
-}
-
-template <std::size_t... R>
-std::uint32_t deliverable_bits(const Cage& self, std::index_sequence<R...>) {
-    return (deliverable_bit<R>(self) | ...);
-}
-
-}  // namespace
-
 std::uint32_t Cage::deliverable_routes() const {
-    return deliverable_bits(*this, std::make_index_sequence<std::size(cage::kIrqRoutes)>{});
+    // Asked at every instant and after every handler, and mostly nothing is raised; when
+    // something is, it is one request or two: only their boards' masks are looked at.
+    std::uint32_t deliverable = 0;
+    for (std::uint32_t up = irq_requests_; up != 0; up &= up - 1) {
+        const cage::IrqRoute& route = cage::kIrqRoutes[std::countr_zero(up)];
+        if (interrupts(route.board).accepts(route.level)) {
+            deliverable |= up & (~up + 1);  // the lowest request: route r's bit
+        }
+    }
+    return deliverable;
 }
 
 void Cage::service(const cage::IrqRoute& route) {
