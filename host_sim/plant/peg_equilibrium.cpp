@@ -112,44 +112,17 @@ void PegEquilibrium::evaluate(const Pose2& q, Residual& out,
     out.norm2 = out.q[0] * out.q[0] + out.q[1] * out.q[1] + out.q[2] * out.q[2];
 }
 
-SolveStats PegEquilibrium::solve(const Pose2& gripper) {
-    SolveStats stats;
-    evaluations_ = 0;
-    force_slip_.fill(false);
-    gripper_ = gripper;
-    gripper_rot_ = Rot2::of(gripper.theta);
-    std::array<FrictionForce, kMaxCandidates> ff{};
-    Residual r{};
-    // Fast path: free of the hole at the undeflected pose, and not held by friction from the
-    // last step (a wedged peg stays put while the gripper pulls), means no load at all.
-    bool held = false;
-    for (const FrictionState& fs : friction_) {
-        held = held || fs.anchored;
-    }
-    evaluate(gripper_, r, ff);
-    if (!held && classify(contacts_) == ContactMode::kNone) {
-        peg_ = gripper_;
-        commit(ff);
-        stats.evaluations = evaluations_;
-        return stats;
-    }
-    // Start from the last pose: stuck contacts keep the peg there, sliding ones are one
-    // (nearly linear) Newton step away.
-    Pose2 q = held ? peg_ : gripper_;
-    if (held) {
-        evaluate(q, r, ff);
-    }
-    // Newton with a trust radius: a step that makes the residual grow (an active-set change
-    // overshoots, penalty contacts are 30x stiffer than the compliance) is retried shorter.
+// Newton with a trust radius: a step that makes the residual grow (an active-set change
+// overshoots, penalty contacts are 30x stiffer than the compliance) is retried shorter.
+bool PegEquilibrium::newton(Pose2& q, Residual& r, std::array<FrictionForce, kMaxCandidates>& ff,
+                            SolveStats& stats) {
     double radius = kMaxStep;
     Residual trial{};
     std::array<FrictionForce, kMaxCandidates> trial_ff{};
-    stats.converged = false;
     for (int it = 0; it < kMaxIterations; ++it) {
-        stats.iterations = it + 1;
+        ++stats.iterations;
         if (r.norm2 < kTolerance * kTolerance) {
-            stats.converged = true;
-            break;
+            return true;
         }
         if (it >= kFreezeSlipAfter) {
             for (int i = 0; i < contacts_.count; ++i) {
@@ -179,8 +152,46 @@ SolveStats PegEquilibrium::solve(const Pose2& gripper) {
             evaluate(q, r, ff);  // restore the contact set of the accepted pose
         }
     }
+    return r.norm2 < kTolerance * kTolerance;
+}
+
+SolveStats PegEquilibrium::solve(const Pose2& gripper) {
+    SolveStats stats;
+    evaluations_ = 0;
+    force_slip_.fill(false);
+    gripper_ = gripper;
+    gripper_rot_ = Rot2::of(gripper.theta);
+    std::array<FrictionForce, kMaxCandidates> ff{};
+    Residual r{};
+    // Fast path: free of the hole at the undeflected pose, and not held by friction from the
+    // last step (a wedged peg stays put while the gripper pulls), means no load at all.
+    bool held = false;
+    for (const FrictionState& fs : friction_) {
+        held = held || fs.anchored;
+    }
+    evaluate(gripper_, r, ff);
+    if (!held && classify(contacts_) == ContactMode::kNone) {
+        peg_ = gripper_;
+        commit(ff);
+        stats.evaluations = evaluations_;
+        return stats;
+    }
+    // Start from the last pose: stuck contacts keep the peg there, sliding ones are one
+    // (nearly linear) Newton step away.
+    Pose2 q = held ? peg_ : gripper_;
+    if (held) {
+        evaluate(q, r, ff);
+    }
+    stats.converged = newton(q, r, ff, stats);
     if (!stats.converged) {
-        stats.converged = r.norm2 < kTolerance * kTolerance;
+        // Stuck contacts whose stick spring the Newton steps cannot get past (a kink at the
+        // static limit): friction cannot hold more than mu N, so let every contact slip and
+        // solve again from here, rather than leave the peg held while the spring stretches.
+        for (int i = 0; i < contacts_.count; ++i) {
+            force_slip_[i] = true;
+        }
+        evaluate(q, r, ff);
+        stats.converged = newton(q, r, ff, stats);
     }
     peg_ = q;
     commit(ff);

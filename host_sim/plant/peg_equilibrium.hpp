@@ -85,6 +85,9 @@ class PegEquilibrium {
         double norm2;
     };
     void evaluate(const Pose2& q, Residual& out, std::array<FrictionForce, kMaxCandidates>& ff);
+    // Newton from q (r, ff evaluated there) towards r = 0; true when it got there.
+    bool newton(Pose2& q, Residual& r, std::array<FrictionForce, kMaxCandidates>& ff,
+                SolveStats& stats);
     void commit(const std::array<FrictionForce, kMaxCandidates>& ff);
 
     PegModel model_;

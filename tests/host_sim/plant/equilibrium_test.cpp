@@ -204,3 +204,50 @@ TEST(PegEquilibrium, RandomFiveDegreeErrorsJamButNeverWedge) {
 
 }  // namespace
 }  // namespace mitpar::plant
+
+namespace mitpar::plant {
+namespace {
+
+// Test7's soft wrist tilts the peg in the hole, and pulling it out drags stuck contacts up
+// the walls to their static limit, where the stick slope's Newton steps get nowhere. The
+// solve must still find where the peg slips, every step, so that it follows the gripper out
+// instead of being left behind while the gripper stretches the wrist.
+TEST(PegEquilibrium, ASoftWristPegPulledOutFollowsTheGripper) {
+    PegModel m;
+    m.peg = {2.60, 4.83};
+    m.hole = {2.70, 4.0, 0.27, 0.35};
+    m.friction = {0.25, 0.20, false, 0.10};
+    m.compliance = {5.0, 100.0, 1.0 * 180.0 / kPi, 3.45};  // the test7_wrist preset's
+    const double tilt = 4.0 * kPi / 180.0;                 // the hole's; the gripper stays upright
+    PegEquilibrium eq(m, 3);
+    double x = 0.05;
+    double z = 0.3;
+    eq.reset({x, z, -tilt});
+    // Down the hole, stepping across whenever the side force passes 1 lb, until the bottom
+    // pushes back with 10 lb.
+    for (int step = 0; step < 20000 && eq.contact_wrench({0.0, 0.0}).fz <= 10.0; ++step) {
+        const Wrench2 w = eq.contact_wrench({0.0, 0.0});
+        if (std::fabs(w.fx) > 1.0) {
+            x += w.fx > 0.0 ? 0.002 : -0.002;
+        } else {
+            z -= 0.002;
+        }
+        eq.solve({x, z, -tilt});
+    }
+    ASSERT_GT(eq.contact_wrench({0.0, 0.0}).fz, 10.0) << "never reached the bottom";
+    int unconverged = 0;
+    double worst_lag = 0.0;
+    for (int step = 0; step < 4000 && eq.mode() != ContactMode::kNone; ++step) {
+        z += 0.002;  // 2 in/s, one solve a millisecond
+        unconverged += eq.solve({x, z, -tilt}).converged ? 0 : 1;
+        worst_lag = std::fmax(worst_lag, std::fabs(eq.peg_pose().z - eq.gripper_pose().z));
+    }
+    EXPECT_EQ(eq.mode(), ContactMode::kNone) << "still in the hole";
+    // Measured: 15 of about 2,100 solves and 0.08 in; with stuck contacts kept stuck, 405
+    // and 0.30 in (30 lb on the wrist, pulling the Z axis back).
+    EXPECT_LE(unconverged, 20);
+    EXPECT_LT(worst_lag, 0.1);  // in: 10 lb of the wrist's 100 lb/in
+}
+
+}  // namespace
+}  // namespace mitpar::plant
