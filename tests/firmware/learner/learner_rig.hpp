@@ -180,6 +180,16 @@ struct Rig {
         return n;
     }
 
+    // What force_io or the servo sends instead of the last move's Settled (the caller sets
+    // the source or component when they matter).
+    hal::messaging::Abort abort_instead_of_settling(hal::messaging::AbortReason reason) {
+        out.pending.clear();
+        hal::messaging::Abort abort;
+        abort.reason = reason;
+        abort.move_id = out.set_points.back().move_id;
+        return abort;
+    }
+
     std::string table_text() const {
         std::string text(64 * 1024, '\0');
         text.resize(lrn::dump_table_text(*table, text.data(), text.size()).bytes);

@@ -245,10 +245,7 @@ TEST(LearnerService, AWithdrawThatOverloadsThreeTimesStopsTheSeriesThere) {
     Rig rig;
     ASSERT_EQ(rig.service.start(3), hal::Status::kOk);
     rig.pump(6);
-    rig.out.pending.clear();
-    msg::Abort overload;
-    overload.reason = msg::AbortReason::kForceOverload;
-    overload.move_id = rig.out.set_points.back().move_id;
+    msg::Abort overload = rig.abort_instead_of_settling(msg::AbortReason::kForceOverload);
     rig.service.on_abort(overload);  // the assembly's own overload: not a withdraw's
     std::uint32_t resets = 0;
     const auto reset_servo = [&] {
@@ -262,9 +259,8 @@ TEST(LearnerService, AWithdrawThatOverloadsThreeTimesStopsTheSeriesThere) {
         rig.service.on_abort(overload);  // seen again while waiting: counts nothing
         reset_servo();
         ASSERT_EQ(rig.service.status().state, SeriesState::kWithdrawing) << withdraw;
-        rig.out.pending.clear();  // the retract overloads instead of settling
-        overload.move_id = rig.out.set_points.back().move_id;
-        rig.service.on_abort(overload);
+        overload = rig.abort_instead_of_settling(msg::AbortReason::kForceOverload);
+        rig.service.on_abort(overload);  // the retract's
     }
     const LearnerStatus s = rig.service.status();
     EXPECT_EQ(s.state, SeriesState::kIdle);
@@ -282,11 +278,7 @@ TEST(LearnerService, ASettledWithdrawForgetsItsOverloads) {
     std::uint32_t resets = 0;
     for (int assembly = 1; assembly <= 3; ++assembly) {
         rig.pump(6);
-        rig.out.pending.clear();
-        msg::Abort overload;
-        overload.reason = msg::AbortReason::kForceOverload;
-        overload.move_id = rig.out.set_points.back().move_id;
-        rig.service.on_abort(overload);
+        rig.service.on_abort(rig.abort_instead_of_settling(msg::AbortReason::kForceOverload));
         for (int withdraw = 1; withdraw <= 2; ++withdraw) {
             msg::ServoStatus reset;
             reset.amplifiers_enabled = 0x3F;
@@ -294,9 +286,8 @@ TEST(LearnerService, ASettledWithdrawForgetsItsOverloads) {
             rig.service.on_servo_status(reset);
             ASSERT_EQ(rig.service.status().state, SeriesState::kWithdrawing);
             if (withdraw == 1) {
-                rig.out.pending.clear();
-                overload.move_id = rig.out.set_points.back().move_id;
-                rig.service.on_abort(overload);
+                rig.service.on_abort(
+                    rig.abort_instead_of_settling(msg::AbortReason::kForceOverload));
             }
         }
         rig.pump(1);  // the second withdraw settles
@@ -345,11 +336,8 @@ TEST(LearnerService, AFaultDuringTheWithdrawStopsTheSeriesAndSaysWhy) {
     Rig rig;
     ASSERT_EQ(rig.service.start(3), hal::Status::kOk);
     rig.pump(6);
-    rig.out.pending.clear();
-    msg::Abort abort;
-    abort.reason = msg::AbortReason::kMoveRejected;
+    msg::Abort abort = rig.abort_instead_of_settling(msg::AbortReason::kMoveRejected);
     abort.source = hal::BoardId::kServo;
-    abort.move_id = rig.out.set_points.back().move_id;
     rig.service.on_abort(abort);  // the assembly fails; the retract is on its way
     ASSERT_EQ(rig.service.status().state, SeriesState::kWithdrawing);
     EXPECT_EQ(rig.service.status().stopped_between, msg::AssemblyReason::kNone);
