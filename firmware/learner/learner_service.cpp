@@ -50,10 +50,6 @@ msg::AssemblyReason wire_reason(msg::AbortReason reason) {
 
 namespace {
 
-// A withdraw that overloads the sensor this many times in a row (the peg wedged in the
-// hole) leaves it there, amplifiers off: it takes the operator's hands, not another reset.
-constexpr std::uint32_t kMaxWithdrawOverloads = 3;
-
 msg::SetPoint grip_set_point(std::uint32_t move_id, const lrn::GripCommand& pose) {
     msg::SetPoint set_point;
     set_point.move_id = move_id;

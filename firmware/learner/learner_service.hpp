@@ -80,6 +80,11 @@ struct LearnerStatus {
     hal::messaging::AssemblyReason stopped_between = hal::messaging::AssemblyReason::kNone;
 };
 
+// A withdraw that overloads the sensor this many times in a row (the peg wedged in the
+// hole) is left there, amplifiers off: it takes the operator's hands, not another reset.
+// Simulated bold-move series needed up to between 10 and 30 resets to free a peg.
+inline constexpr std::uint32_t kMaxWithdrawOverloads = 30;
+
 class LearnerService {
   public:
     // store may be null (no memory board): nothing is persisted.

@@ -239,9 +239,9 @@ TEST(LearnerService, OverloadAbortWithdrawsOnceTheServoIsResetAndTheSeriesGoesOn
     EXPECT_EQ(rig.out.results().size(), 3u);
 }
 
-// A peg wedged in the hole overloads every withdraw: after the third the learner stops
-// the series there, amplifiers off, instead of asking for resets for ever.
-TEST(LearnerService, AWithdrawThatOverloadsThreeTimesStopsTheSeriesThere) {
+// A peg wedged in the hole overloads every withdraw: after kMaxWithdrawOverloads the
+// learner stops the series there, amplifiers off, instead of asking for resets for ever.
+TEST(LearnerService, AWithdrawThatKeepsOverloadingStopsTheSeriesThere) {
     Rig rig;
     ASSERT_EQ(rig.service.start(3), hal::Status::kOk);
     rig.pump(6);
@@ -254,7 +254,7 @@ TEST(LearnerService, AWithdrawThatOverloadsThreeTimesStopsTheSeriesThere) {
         reset.trip_resets = ++resets;
         rig.service.on_servo_status(reset);
     };
-    for (int withdraw = 1; withdraw <= 3; ++withdraw) {
+    for (std::uint32_t withdraw = 1; withdraw <= kMaxWithdrawOverloads; ++withdraw) {
         ASSERT_EQ(rig.service.status().state, SeriesState::kAwaitingServo);
         rig.service.on_abort(overload);  // seen again while waiting: counts nothing
         reset_servo();
@@ -267,7 +267,7 @@ TEST(LearnerService, AWithdrawThatOverloadsThreeTimesStopsTheSeriesThere) {
     EXPECT_EQ(s.stopped_between, msg::AssemblyReason::kForceOverload);
     const std::size_t sent = rig.out.set_points.size();
     reset_servo();
-    EXPECT_EQ(rig.out.set_points.size(), sent);  // no fourth withdraw
+    EXPECT_EQ(rig.out.set_points.size(), sent);  // no more withdraws
     EXPECT_EQ(rig.out.results().size(), 1u);
 }
 
@@ -279,18 +279,18 @@ TEST(LearnerService, ASettledWithdrawForgetsItsOverloads) {
     for (int assembly = 1; assembly <= 3; ++assembly) {
         rig.pump(6);
         rig.service.on_abort(rig.abort_instead_of_settling(msg::AbortReason::kForceOverload));
-        for (int withdraw = 1; withdraw <= 2; ++withdraw) {
+        for (std::uint32_t withdraw = 1; withdraw <= kMaxWithdrawOverloads; ++withdraw) {
             msg::ServoStatus reset;
             reset.amplifiers_enabled = 0x3F;
             reset.trip_resets = ++resets;
             rig.service.on_servo_status(reset);
             ASSERT_EQ(rig.service.status().state, SeriesState::kWithdrawing);
-            if (withdraw == 1) {
+            if (withdraw < kMaxWithdrawOverloads) {
                 rig.service.on_abort(
                     rig.abort_instead_of_settling(msg::AbortReason::kForceOverload));
             }
         }
-        rig.pump(1);  // the second withdraw settles
+        rig.pump(1);  // the last withdraw settles
     }
     EXPECT_EQ(rig.out.results().size(), 3u);
     EXPECT_EQ(rig.service.status().stopped_between, msg::AssemblyReason::kNone);
