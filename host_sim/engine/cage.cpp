@@ -285,20 +285,6 @@ void Cage::freeze_encoder(unsigned axis, bool frozen) {
     frozen_[axis] = frozen;
 }
 
-bool Cage::irq_pending(const cage::IrqRoute& route) const {
-    switch (route.source) {
-        case cage::IrqSource::kServoTick:
-            return pits_[cage::kServoTickPit].timer_irq_asserted();
-        case cage::IrqSource::kForceIoTick:
-            return pits_[cage::kForceIoTickPit].timer_irq_asserted();
-        case cage::IrqSource::kJr3Port:
-            return pits_[cage::kJr3PortPit].port_irq_asserted();
-        case cage::IrqSource::kMailbox:
-            return cpu(route.board).mailbox.irq_asserted();
-    }
-    return false;
-}
-
 std::uint32_t Cage::deliverable_routes() const {
     // Asked at every instant and after every handler, and mostly nothing is raised; when
     // something is, it is one request or two: only their boards' masks are looked at.

@@ -78,12 +78,12 @@ class Cage {
     void set_jr3_saturation(std::uint8_t channel_mask) { jr3_saturate_ = channel_mask; }
     void set_jr3_connected(bool connected) { jr3_connected_ = connected; }
 
-    // Interrupts: whether a route's request is up, and its ISR (the driver's
-    // handle_interrupt, which calls the image's handler).
-    bool irq_pending(const cage::IrqRoute& route) const;
-    // Bit r set: route r (cage::kIrqRoutes) has its request up and its board's mask lets
-    // it through. The requests come from the models' lines (irq_line.hpp), bit r each,
-    // so an instant with nothing raised costs one load.
+    // Interrupts. Bit r set: route r (cage::kIrqRoutes) has its request up. The requests
+    // come from the models' lines (irq_line.hpp), bit r each, so an instant with nothing
+    // raised costs one load.
+    std::uint32_t raised_routes() const { return irq_requests_; }
+    // Those of the raised routes that their board's mask lets through; and a route's ISR
+    // (the driver's handle_interrupt, which calls the image's handler).
     std::uint32_t deliverable_routes() const;
     void service(const cage::IrqRoute& route);
     const SimInterruptControl& interrupts(hal::BoardId board) const;

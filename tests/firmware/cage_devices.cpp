@@ -1,5 +1,6 @@
 #include "tests/firmware/cage_devices.hpp"
 
+#include <iterator>
 #include <stdexcept>
 
 #include "board/common/vme.hpp"
@@ -103,8 +104,10 @@ toolchain::InterruptRequest CageDevices::poll(std::uint64_t instructions) {
         plant_time_ += plant_dt_;
         cage_.step_plant(plant_dt_);
     }
-    for (const engine::cage::IrqRoute& route : engine::cage::kIrqRoutes) {
-        if (route.board == board_ && cage_.irq_pending(route)) {
+    const std::uint32_t raised = cage_.raised_routes();
+    for (std::size_t r = 0; r < std::size(engine::cage::kIrqRoutes); ++r) {
+        const engine::cage::IrqRoute& route = engine::cage::kIrqRoutes[r];
+        if (route.board == board_ && (raised >> r & 1U) != 0) {
             return {route.level, vector_of(route)};  // the table lists levels highest first
         }
     }
