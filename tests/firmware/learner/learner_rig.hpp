@@ -190,6 +190,15 @@ struct Rig {
         return abort;
     }
 
+    // The operator's `reset` as the learner sees it: the servo running again, its trip
+    // resets one more.
+    void reset_servo() {
+        hal::messaging::ServoStatus reset;
+        reset.amplifiers_enabled = 0x3F;
+        reset.trip_resets = ++servo_resets;
+        service.on_servo_status(reset);
+    }
+
     std::string table_text() const {
         std::string text(64 * 1024, '\0');
         text.resize(lrn::dump_table_text(*table, text.data(), text.size()).bytes);
@@ -206,6 +215,7 @@ struct Rig {
     LearnerService service;
     lrn::Random errors;
     double goal = 0.0;
+    std::uint32_t servo_resets = 0;
 };
 
 }  // namespace mitpar::firmware::learner::fixture

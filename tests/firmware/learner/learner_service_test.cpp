@@ -247,17 +247,10 @@ TEST(LearnerService, AWithdrawThatKeepsOverloadingStopsTheSeriesThere) {
     rig.pump(6);
     msg::Abort overload = rig.abort_instead_of_settling(msg::AbortReason::kForceOverload);
     rig.service.on_abort(overload);  // the assembly's own overload: not a withdraw's
-    std::uint32_t resets = 0;
-    const auto reset_servo = [&] {
-        msg::ServoStatus reset;
-        reset.amplifiers_enabled = 0x3F;
-        reset.trip_resets = ++resets;
-        rig.service.on_servo_status(reset);
-    };
     for (std::uint32_t withdraw = 1; withdraw <= kMaxWithdrawOverloads; ++withdraw) {
         ASSERT_EQ(rig.service.status().state, SeriesState::kAwaitingServo);
         rig.service.on_abort(overload);  // seen again while waiting: counts nothing
-        reset_servo();
+        rig.reset_servo();
         ASSERT_EQ(rig.service.status().state, SeriesState::kWithdrawing) << withdraw;
         overload = rig.abort_instead_of_settling(msg::AbortReason::kForceOverload);
         rig.service.on_abort(overload);  // the retract's
@@ -266,7 +259,7 @@ TEST(LearnerService, AWithdrawThatKeepsOverloadingStopsTheSeriesThere) {
     EXPECT_EQ(s.state, SeriesState::kIdle);
     EXPECT_EQ(s.stopped_between, msg::AssemblyReason::kForceOverload);
     const std::size_t sent = rig.out.set_points.size();
-    reset_servo();
+    rig.reset_servo();
     EXPECT_EQ(rig.out.set_points.size(), sent);  // no more withdraws
     EXPECT_EQ(rig.out.results().size(), 1u);
 }
@@ -275,15 +268,11 @@ TEST(LearnerService, AWithdrawThatKeepsOverloadingStopsTheSeriesThere) {
 TEST(LearnerService, ASettledWithdrawForgetsItsOverloads) {
     Rig rig;
     ASSERT_EQ(rig.service.start(3), hal::Status::kOk);
-    std::uint32_t resets = 0;
     for (int assembly = 1; assembly <= 3; ++assembly) {
         rig.pump(6);
         rig.service.on_abort(rig.abort_instead_of_settling(msg::AbortReason::kForceOverload));
         for (std::uint32_t withdraw = 1; withdraw <= kMaxWithdrawOverloads; ++withdraw) {
-            msg::ServoStatus reset;
-            reset.amplifiers_enabled = 0x3F;
-            reset.trip_resets = ++resets;
-            rig.service.on_servo_status(reset);
+            rig.reset_servo();
             ASSERT_EQ(rig.service.status().state, SeriesState::kWithdrawing);
             if (withdraw < kMaxWithdrawOverloads) {
                 rig.service.on_abort(
