@@ -32,7 +32,7 @@ struct LearnerConfig {
     // bin 0 or 5. The derivatives' ranges were then widened as §2.3 says the thesis did
     // ("the ranges were adjusted so that the state measurements spanned the range of each
     // of the states"): at ±40 lb/in and ±120 in·lb/in the two end bins took 54% and 59% of
-    // basic's branch points (seed 1), at twice that 49% and 47%; PI1 after 50 went from
+    // basic's branch points (seed 1), at twice that 49% each; PI1 after 50 went from
     // 0.73 to 0.82 (basic, seeds 1-10) and 0.74 to 0.86 (seeds 11-15).
     StateRanges ranges = {{
         {-1.5, 1.5, 6},      // Fx, lb

@@ -82,7 +82,8 @@ struct LearnerStatus {
 
 // A withdraw that overloads the sensor this many times in a row (the peg wedged in the
 // hole) is left there, amplifiers off: it takes the operator's hands, not another reset.
-// Simulated bold-move series needed up to between 10 and 30 resets to free a peg.
+// Measured: one simulated bold-move series needed more than 10 resets to free a peg, none
+// more than 30.
 inline constexpr std::uint32_t kMaxWithdrawOverloads = 30;
 
 class LearnerService {
