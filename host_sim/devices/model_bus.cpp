@@ -53,6 +53,15 @@ const ModelBus::Window* ModelBus::search(std::uint32_t address, AccessSize size)
     return nullptr;
 }
 
+ModelBus::Window ModelBus::window_at(std::uint32_t address) const {
+    for (const Window& w : windows_) {
+        if (holds(w, address, AccessSize::kByte)) {
+            return w;
+        }
+    }
+    return {};
+}
+
 void ModelBus::fault(std::uint32_t address, AccessSize size, bool write) {
     bus_error_ = true;
     ++bus_error_count_;

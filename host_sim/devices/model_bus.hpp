@@ -66,12 +66,43 @@ class ModelBus {
     std::uint64_t bus_error_count() const { return bus_error_count_; }
     const BusFault& last_fault() const { return last_fault_; }
 
-  private:
     struct Window {
         std::uint32_t base = 0;
         std::uint32_t size = 0;
         DeviceModel* device = nullptr;
+
+        friend bool operator==(const Window&, const Window&) = default;
     };
+    // The window holding the address ({} if none), as mapped.
+    Window window_at(std::uint32_t address) const;
+
+    // Any access size; what read8..write32 do. Public for a WindowBus's other addresses.
+    std::uint32_t read(std::uint32_t address, AccessSize size) {
+        std::uint32_t value = kOpenBus;
+        if (const Window* w = find(address, size)) {
+            value = w->device->read(address - w->base, size);
+        } else {
+            fault(address, size, false);
+        }
+        after_access();
+        return value;
+    }
+    void write(std::uint32_t address, AccessSize size, std::uint32_t value) {
+        if (const Window* w = find(address, size)) {
+            w->device->write(address - w->base, size, value);
+        } else {
+            fault(address, size, true);
+        }
+        after_access();
+    }
+    // An access's share of model time (set_ticks_per_access), for a WindowBus's accesses.
+    void after_access() {
+        if (ticks_per_access_ != 0) {
+            advance(ticks_per_access_);
+        }
+    }
+
+  private:
     // The window each 16-byte granule was last found in, a copy (tag: granule + 1, 0
     // empty), direct mapped: the drivers keep touching the same few registers, so a
     // lookup is mostly one compare instead of a walk over the map. A granule two windows
@@ -97,30 +128,7 @@ class ModelBus {
         return search(address, size);
     }
     const Window* search(std::uint32_t address, AccessSize size);
-    std::uint32_t read(std::uint32_t address, AccessSize size) {
-        std::uint32_t value = kOpenBus;
-        if (const Window* w = find(address, size)) {
-            value = w->device->read(address - w->base, size);
-        } else {
-            fault(address, size, false);
-        }
-        after_access();
-        return value;
-    }
-    void write(std::uint32_t address, AccessSize size, std::uint32_t value) {
-        if (const Window* w = find(address, size)) {
-            w->device->write(address - w->base, size, value);
-        } else {
-            fault(address, size, true);
-        }
-        after_access();
-    }
     void fault(std::uint32_t address, AccessSize size, bool write);
-    void after_access() {
-        if (ticks_per_access_ != 0) {
-            advance(ticks_per_access_);
-        }
-    }
 
     std::vector<Window> windows_;
     std::array<CacheEntry, kCacheEntries> cache_{};

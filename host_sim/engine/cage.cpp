@@ -10,11 +10,13 @@
 #include "board/dt1406/board_table.hpp"
 #include "board/ironics_iv3201a/dpram_window.hpp"
 #include "board/ironics_iv3273/board_table.hpp"
+#include "host_sim/devices/window_bus.hpp"
 #include "host_sim/engine/jr3_words.hpp"
 
 namespace mitpar::engine {
 
 namespace iv = board::iv3201a;
+namespace mvme = board::mvme340;
 using hal::BoardId;
 
 namespace {
@@ -49,34 +51,77 @@ struct Cage::Processor {
     iv::DuartConsole<CpuBus> console_driver{bus, iv::kDuartBase};
 };
 
-struct Cage::ServoDrivers {
-    explicit ServoDrivers(CpuBus& bus)
-        : tick(bus),
-          cards{board::whedco::WhedcoEncoderCard<CpuBus>(bus, board::whedco::card_config(0)),
-                board::whedco::WhedcoEncoderCard<CpuBus>(bus, board::whedco::card_config(1)),
-                board::whedco::WhedcoEncoderCard<CpuBus>(bus, board::whedco::card_config(2))},
-          axis_dacs(bus),
-          aux_dacs(bus),
-          adc(bus),
-          amplifier_io(bus) {}
+// The drivers the images use every tick reach their own device through a WindowBus (one
+// compare, no lookup); the full bus answers everything else they touch, as before.
+using PitBus = devices::WindowBus<devices::Mc68230Model>;
+using WhedcoBus = devices::WindowBus<devices::WhedcoEncoderModel>;
+using Dt1406Bus = devices::WindowBus<devices::Dt1406Model>;
+using Dt1401Bus = devices::WindowBus<devices::Dt1401Model>;
 
-    board::mvme340::Mc68230Tick<CpuBus> tick;
-    board::whedco::WhedcoEncoderCard<CpuBus> cards[board::whedco::kCards];
-    board::dt1406::Dt1406AnalogOutput<CpuBus> axis_dacs;
-    board::dt1401::Dt1401AnalogOutput<CpuBus> aux_dacs;
-    board::dt1401::Dt1401AnalogInput<CpuBus> adc;
-    board::dt1401::Dt1401DigitalIo<CpuBus> amplifier_io;
+struct Cage::ServoDrivers {
+    ServoDrivers(CpuBus& bus, Cage& models)
+        : tick_bus(bus, mvme::kTickConfig.base, mvme::kWindowSize,
+                   models.pits_[cage::kServoTickPit]),
+          card_buses{whedco_bus(bus, models, 0), whedco_bus(bus, models, 1),
+                     whedco_bus(bus, models, 2)},
+          dt1406_bus(bus, board::dt1406::kConfig.base, board::dt1406::kWindowSize, models.dt1406_),
+          dt1401_bus(bus, board::dt1401::kConfig.base, board::dt1401::kWindowSize, models.dt1401_),
+          tick(tick_bus),
+          cards{board::whedco::WhedcoEncoderCard<WhedcoBus>(card_buses[0],
+                                                            board::whedco::card_config(0)),
+                board::whedco::WhedcoEncoderCard<WhedcoBus>(card_buses[1],
+                                                            board::whedco::card_config(1)),
+                board::whedco::WhedcoEncoderCard<WhedcoBus>(card_buses[2],
+                                                            board::whedco::card_config(2))},
+          axis_dacs(dt1406_bus),
+          aux_dacs(dt1401_bus),
+          adc(dt1401_bus),
+          amplifier_io(dt1401_bus) {}
+
+    static WhedcoBus whedco_bus(CpuBus& bus, Cage& models, unsigned card) {
+        return {bus, board::whedco::card_config(card).base, board::whedco::kWindowSize,
+                models.whedco_[card]};
+    }
+    bool maps_the_same() const {
+        return tick_bus.maps_the_same() && card_buses[0].maps_the_same() &&
+               card_buses[1].maps_the_same() && card_buses[2].maps_the_same() &&
+               dt1406_bus.maps_the_same() && dt1401_bus.maps_the_same();
+    }
+
+    PitBus tick_bus;
+    WhedcoBus card_buses[board::whedco::kCards];
+    Dt1406Bus dt1406_bus;
+    Dt1401Bus dt1401_bus;
+    board::mvme340::Mc68230Tick<PitBus> tick;
+    board::whedco::WhedcoEncoderCard<WhedcoBus> cards[board::whedco::kCards];
+    board::dt1406::Dt1406AnalogOutput<Dt1406Bus> axis_dacs;
+    board::dt1401::Dt1401AnalogOutput<Dt1401Bus> aux_dacs;
+    board::dt1401::Dt1401AnalogInput<Dt1401Bus> adc;
+    board::dt1401::Dt1401DigitalIo<Dt1401Bus> amplifier_io;
 };
 
 struct Cage::ForceIoDrivers {
-    explicit ForceIoDrivers(CpuBus& bus)
-        : tick(bus, cage::kForceIoTickConfig),
-          jr3_port(bus),
-          digital_io(bus, cage::kForceIoDigitalConfig) {}
+    ForceIoDrivers(CpuBus& bus, Cage& models)
+        : tick_bus(bus, cage::kForceIoTickConfig.base, mvme::kWindowSize,
+                   models.pits_[cage::kForceIoTickPit]),
+          jr3_bus(bus, mvme::kJr3PortConfig.base, mvme::kWindowSize,
+                  models.pits_[cage::kJr3PortPit]),
+          dt1401_bus(bus, cage::kForceIoDigitalConfig.base, board::dt1401::kWindowSize,
+                     models.dt1401_),
+          tick(tick_bus, cage::kForceIoTickConfig),
+          jr3_port(jr3_bus),
+          digital_io(dt1401_bus, cage::kForceIoDigitalConfig) {}
 
-    board::mvme340::Mc68230Tick<CpuBus> tick;
-    board::mvme340::Mc68230Jr3Port<CpuBus> jr3_port;
-    board::dt1401::Dt1401DigitalIo<CpuBus> digital_io;
+    bool maps_the_same() const {
+        return tick_bus.maps_the_same() && jr3_bus.maps_the_same() && dt1401_bus.maps_the_same();
+    }
+
+    PitBus tick_bus;
+    PitBus jr3_bus;
+    Dt1401Bus dt1401_bus;
+    board::mvme340::Mc68230Tick<PitBus> tick;
+    board::mvme340::Mc68230Jr3Port<PitBus> jr3_port;
+    board::dt1401::Dt1401DigitalIo<Dt1401Bus> digital_io;
 };
 
 namespace {
@@ -91,8 +136,8 @@ std::array<std::unique_ptr<P>, hal::kBoardCount> make_processors(const SimTime& 
 Cage::Cage(const plant::PlantConfig& plant_config, std::uint64_t seed)
     : seed_(seed),
       cpus_(make_processors<Processor>(now_)),
-      servo_drivers_(std::make_unique<ServoDrivers>(cpu(BoardId::kServo).bus)),
-      force_io_drivers_(std::make_unique<ForceIoDrivers>(cpu(BoardId::kForceIo).bus)),
+      servo_drivers_(std::make_unique<ServoDrivers>(cpu(BoardId::kServo).bus, *this)),
+      force_io_drivers_(std::make_unique<ForceIoDrivers>(cpu(BoardId::kForceIo).bus, *this)),
       plant_(plant_config, seed),
       servo_{processor_platform(BoardId::kServo),
              servo_drivers_->tick,
@@ -149,7 +194,6 @@ hal::ProcessorPlatform Cage::processor_platform(BoardId board) {
 
 // Hot devices first: the bus searches its windows in map order.
 void Cage::map_cage(Processor& p) {
-    namespace mvme = board::mvme340;
     for (unsigned i = 0; i < mvme::kPits; ++i) {
         p.bus.map(mvme::pit_base(i), mvme::kWindowSize, pits_[i]);
     }
@@ -175,6 +219,9 @@ void Cage::map_cage(Processor& p) {
 }
 
 void Cage::init_drivers() {
+    if (!servo_drivers_->maps_the_same() || !force_io_drivers_->maps_the_same()) {
+        throw std::logic_error("cage: a driver's window bus differs from the cage's map");
+    }
     for (const BoardId board : kBoards) {
         cpu(board).console_driver.init();
         check(cpu(board).mailbox_driver.init(), "mailbox", board);

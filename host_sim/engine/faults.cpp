@@ -50,6 +50,7 @@ void FaultInjector::schedule(const Fault& fault) {
         std::upper_bound(faults_.begin() + static_cast<std::ptrdiff_t>(next_), faults_.end(),
                          fault.at, [](SimTime at, const Fault& f) { return at < f.at; });
     faults_.insert(later, fault);
+    update_next_at();
 }
 
 void FaultInjector::drop_doorbells(SimTime at, hal::BoardId board, std::uint64_t rings) {
@@ -161,6 +162,7 @@ void FaultInjector::apply_due(SimTime now, Cage& cage, bool (&stalled)[hal::kBoa
         }
         trace.add(now, TraceKind::kFault, f.target, static_cast<std::uint64_t>(f.kind));
     }
+    update_next_at();
 }
 
 void FaultInjector::arm(const Fault& f) {

@@ -80,7 +80,7 @@ class FaultInjector {
     void reconnect_jr3(SimTime at);
 
     // For the scheduler.
-    SimTime next_time() const { return next_ < faults_.size() ? faults_[next_].at : kNever; }
+    SimTime next_time() const { return next_at_; }  // asked at every instant: kept, not found
     // Applies the faults due at `now` to the cage; stalls are returned through the flags.
     void apply_due(SimTime now, Cage& cage, bool (&stalled)[hal::kBoardCount], Trace& trace);
     // After any image code ran: fires an armed corruption whose range was written.
@@ -104,9 +104,11 @@ class FaultInjector {
     void schedule(const Fault& fault);
     void arm(const Fault& fault);
     void check_watchers(SimTime now, Trace& trace);
+    void update_next_at() { next_at_ = next_ < faults_.size() ? faults_[next_].at : kNever; }
 
     std::vector<Fault> faults_;  // sorted by time, stable
     std::size_t next_ = 0;
+    SimTime next_at_ = kNever;  // faults_[next_].at, or kNever when all are applied
     std::vector<Watcher> watchers_;
     std::vector<Corruption> corruptions_;
     plant::Rng rng_;

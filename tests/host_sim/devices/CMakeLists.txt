@@ -1,1 +1,1 @@
-mitpar_add_gtest(devices_test SOURCES model_bus_test.cpp mc68230_model_test.cpp mc68230_timing_test.cpp board_models_test.cpp LIBS mitpar_devices)
+mitpar_add_gtest(devices_test SOURCES model_bus_test.cpp window_bus_test.cpp mc68230_model_test.cpp mc68230_timing_test.cpp board_models_test.cpp LIBS mitpar_devices)

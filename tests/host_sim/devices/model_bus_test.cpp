@@ -7,39 +7,13 @@
 
 #include "board/common/bus.hpp"
 #include "host_sim/devices/recording_bus.hpp"
+#include "tests/host_sim/devices/probe_model.hpp"
 
 namespace mitpar::devices {
 namespace {
 
 static_assert(board::Bus<ModelBus>);
 static_assert(board::Bus<RecordingBus<ModelBus>>);
-
-// Remembers the last access and counts ticks.
-class ProbeModel final : public DeviceModel {
-  public:
-    std::uint32_t read(std::uint32_t offset, AccessSize size) override {
-        last_offset = offset;
-        last_size = size;
-        return 0x1000 + offset;
-    }
-    void write(std::uint32_t offset, AccessSize size, std::uint32_t value) override {
-        last_offset = offset;
-        last_size = size;
-        last_value = value;
-    }
-    void advance(std::uint64_t ticks) override { ticks_seen += ticks; }
-
-    std::uint32_t last_offset = 0;
-    AccessSize last_size = AccessSize::kByte;
-    std::uint32_t last_value = 0;
-    std::uint64_t ticks_seen = 0;
-};
-
-class FaultLog final : public BusFaultListener {
-  public:
-    void on_bus_fault(const BusFault& fault) override { faults.push_back(fault); }
-    std::vector<BusFault> faults;
-};
 
 TEST(ModelBus, DecodesAnAddressToItsModelAtTheOffset) {
     ModelBus bus;

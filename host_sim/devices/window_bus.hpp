@@ -1,0 +1,74 @@
+// One driver's bus on the host: its own device's window decoded once, every other
+// address through the full bus. A driver touches its own registers hundreds of times a
+// simulated millisecond; through ModelBus each access is a window lookup and a virtual
+// call, here it is one compare and the model's register decode, inlined. Which device
+// answers, what it answers, bus errors and access time are exactly the full bus's: the
+// window must be the one the full bus maps for that device (maps_the_same() says).
+// Satisfies the board/common/bus.hpp Bus concept.
+#pragma once
+
+#include <cstdint>
+
+#include "host_sim/devices/model_bus.hpp"
+
+namespace mitpar::devices {
+
+template <class Model>
+class WindowBus {
+  public:
+    WindowBus(ModelBus& bus, std::uint32_t base, std::uint32_t size, Model& model)
+        : bus_(bus), base_(base), size_(size), model_(model) {}
+
+    // True when the full bus maps exactly this window to this model (after the map is
+    // built): the fast path then changes nothing but the time an access takes.
+    bool maps_the_same() const {
+        return bus_.window_at(base_) == ModelBus::Window{base_, size_, &model_};
+    }
+
+    std::uint8_t read8(std::uint32_t address) {
+        return static_cast<std::uint8_t>(read(address, AccessSize::kByte));
+    }
+    std::uint16_t read16(std::uint32_t address) {
+        return static_cast<std::uint16_t>(read(address, AccessSize::kWord));
+    }
+    std::uint32_t read32(std::uint32_t address) { return read(address, AccessSize::kLong); }
+    void write8(std::uint32_t address, std::uint8_t value) {
+        write(address, AccessSize::kByte, value);
+    }
+    void write16(std::uint32_t address, std::uint16_t value) {
+        write(address, AccessSize::kWord, value);
+    }
+    void write32(std::uint32_t address, std::uint32_t value) {
+        write(address, AccessSize::kLong, value);
+    }
+    bool take_bus_error() { return bus_.take_bus_error(); }
+
+  private:
+    bool holds(std::uint32_t address, AccessSize size) const {
+        const std::uint32_t offset = address - base_;  // below the base wraps past the end
+        return offset < size_ && size_ - offset >= static_cast<std::uint32_t>(size);
+    }
+    std::uint32_t read(std::uint32_t address, AccessSize size) {
+        if (!holds(address, size)) [[unlikely]] {
+            return bus_.read(address, size);
+        }
+        const std::uint32_t value = model_.Model::read(address - base_, size);
+        bus_.after_access();
+        return value;
+    }
+    void write(std::uint32_t address, AccessSize size, std::uint32_t value) {
+        if (!holds(address, size)) [[unlikely]] {
+            bus_.write(address, size, value);
+            return;
+        }
+        model_.Model::write(address - base_, size, value);
+        bus_.after_access();
+    }
+
+    ModelBus& bus_;
+    std::uint32_t base_;
+    std::uint32_t size_;
+    Model& model_;
+};
+
+}  // namespace mitpar::devices
