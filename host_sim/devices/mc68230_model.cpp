@@ -188,6 +188,7 @@ void Mc68230Model::write_register(unsigned reg, std::uint8_t value) {
         default:
             break;  // data registers of input ports, PSR levels, counters: read-only here
     }
+    strobe_at_once();
     drive_irq_lines();
 }
 

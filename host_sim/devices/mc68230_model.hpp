@@ -12,7 +12,10 @@
 // word_interval clocks later, setting H1S (and the port interrupt request if H1
 // service requests are enabled and PSRR routes PIRQ). Reading PBDR (after PADR)
 // empties the latch and clears H1S. The sender never overruns the latch: it waits
-// for H2, as an interlocked handshake makes it. Not modelled: mode 0/2/3 data paths,
+// for H2, as an interlocked handshake makes it. A word interval of 0 is a sender that
+// answers H2 at once: the next word is in the latch when the read that freed it ends,
+// so a CPU polling PSR finds it (the host does not time the CPU's own accesses, which
+// on the board take longer than such a sender). Not modelled: mode 0/2/3 data paths,
 // output handshakes, port C, TIN clock modes, DMA.
 #pragma once
 
@@ -94,11 +97,17 @@ class Mc68230Model final : public ByteRegisterModel<Mc68230Model, board::mvme340
         catch_up();
         sender_.push_back(word);
         stale_ = true;
+        if (strobe_at_once()) {
+            drive_irq_lines();
+        }
     }
     void set_word_interval(std::uint64_t clk_cycles) {
         catch_up();
         word_interval_ = clk_cycles;
         stale_ = true;
+        if (strobe_at_once()) {
+            drive_irq_lines();
+        }
     }
     bool port_irq_asserted() const {
         namespace pit = board::mvme340;
@@ -124,15 +133,18 @@ class Mc68230Model final : public ByteRegisterModel<Mc68230Model, board::mvme340
                                                  (latch_full_ ? 0 : pit::kPsrH2l));
             case pit::reg::kPadr:
                 return static_cast<std::uint8_t>(latch_ >> 8);
-            case pit::reg::kPbdr:
+            case pit::reg::kPbdr: {
+                const auto low = static_cast<std::uint8_t>(latch_);
                 if (h1s_) {  // the second half of a word read completes the transfer
                     h1s_ = false;
                     latch_full_ = false;
                     ++words_taken_;
                     stale_ = true;  // the latch is free: the next strobe may be due
+                    strobe_at_once();
                     port_line_.drive(port_irq_asserted());  // H1S is what it hangs on
                 }
-                return static_cast<std::uint8_t>(latch_);
+                return low;
+            }
             default:
                 return read_other_register(reg);
         }
@@ -204,6 +216,15 @@ class Mc68230Model final : public ByteRegisterModel<Mc68230Model, board::mvme340
     bool strobe_waiting() const { return handshake_running() && !latch_full_ && !sender_.empty(); }
     void port_clocks(std::uint64_t cycles);
     void strobe_word();
+    // With a word interval of 0, after anything that may free the latch or start the
+    // handshake: true if a word was strobed (the caller drives the request lines).
+    bool strobe_at_once() {
+        if (word_interval_ != 0 || !strobe_waiting()) {
+            return false;
+        }
+        strobe_word();
+        return true;
+    }
 
     // Timer.
     std::uint8_t tcr_ = 0;

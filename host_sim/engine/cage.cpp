@@ -154,6 +154,7 @@ Cage::Cage(const plant::PlantConfig& plant_config, std::uint64_t seed)
     for (const BoardId board : kBoards) {
         map_cage(cpu(board));
     }
+    pits_[cage::kJr3PortPit].set_word_interval(cage::kJr3WordIntervalClocks);
     connect_irq_lines();
     init_drivers();
 }
@@ -322,7 +323,7 @@ std::uint64_t Cage::step_plant(SimTime dt) {
 
 void Cage::set_jr3_word_interval(SimTime interval) {
     const std::uint64_t clocks = interval / cage::kNanosecondsPerPitClock;
-    pits_[cage::kJr3PortPit].set_word_interval(clocks == 0 ? 1 : clocks);
+    pits_[cage::kJr3PortPit].set_word_interval(interval != 0 && clocks == 0 ? 1 : clocks);
 }
 
 void Cage::freeze_encoder(unsigned axis, bool frozen) {

@@ -71,7 +71,8 @@ class Cage {
     // line is on, else 0 V) in, encoder positions to the Whedco cards and one JR3 sample
     // queued at the port out. Returns a digest of what the plant produced, for the trace.
     std::uint64_t step_plant(SimTime dt);
-    // The JR3 interface strobes one word per interval while the port takes them.
+    // Paces the JR3 interface: one word per interval while the port takes them (0: as
+    // fast as the port takes them, the cage's own kJr3WordIntervalClocks). For tests.
     void set_jr3_word_interval(SimTime interval);
     // Faults on the plant side.
     void freeze_encoder(unsigned axis, bool frozen);

@@ -45,6 +45,11 @@ inline constexpr IrqRoute kIrqRoutes[] = {
     {hal::BoardId::kLearner, board::iv3201a::irq_level::kMailbox, IrqSource::kMailbox},
 };
 
+// The JR3 interface hands the port each scan as fast as the port takes it: its first
+// word at the plant step, each next one as soon as the read of the last frees the latch
+// (a PI/T word interval of 0), so the port ISR takes a whole scan in one interrupt.
+inline constexpr std::uint64_t kJr3WordIntervalClocks = 0;
+
 // Model time bases: the PI/T counts its CLK; the DT1401 model counts microseconds.
 inline constexpr std::uint64_t kNanosecondsPerPitClock =
     1'000'000'000 / board::mvme340::kPitClockHz;

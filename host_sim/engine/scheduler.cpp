@@ -5,8 +5,6 @@
 #include <cstdio>
 #include <stdexcept>
 
-#include "host_sim/engine/jr3_words.hpp"
-
 namespace mitpar::engine {
 
 using hal::BoardId;
@@ -51,12 +49,6 @@ Scheduler::Scheduler(Cage& cage, const SchedulerConfig& config)
             throw std::invalid_argument("scheduler: a background_period is zero");
         }
     }
-    const SimTime word_interval = config_.plant_dt / kJr3WordsPerSample;
-    if (word_interval < cage::kNanosecondsPerPitClock) {
-        throw std::invalid_argument("scheduler: plant_dt " + milliseconds(config_.plant_dt) +
-                                    " is too short for a JR3 sample of words");
-    }
-    cage_.set_jr3_word_interval(word_interval);
     trace_.keep_events(config_.keep_trace_events);
 }
 

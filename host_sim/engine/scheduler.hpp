@@ -3,7 +3,7 @@
 // event to the next; nothing waits on a wall clock.
 //
 // Events: the plant step (every plant_dt), the device models' own events (MC68230 timer
-// zero detects, JR3 words strobed into the port latch; the cage predicts them exactly),
+// zero detects, paced JR3 words strobed into the port latch; the cage predicts them),
 // each image's background slot (background_passes passes every background_period),
 // scheduled faults and the watchdog check. At one instant, in this fixed order:
 //   1. faults due at that time, in the order they were scheduled
@@ -57,7 +57,7 @@ struct RunResult {
 class Scheduler {
   public:
     // Throws std::invalid_argument for a zero plant step, background period or watchdog
-    // check, or a plant step that the JR3 words per sample do not divide into clocks.
+    // check.
     Scheduler(Cage& cage, const SchedulerConfig& config = {});
 
     // At most one image per board; images start (start()) when the first run begins.

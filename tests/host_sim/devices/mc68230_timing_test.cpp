@@ -96,6 +96,39 @@ TEST(Mc68230Timing, StrobePredictionFollowsTheWordInterval) {
     EXPECT_EQ(p.model.words_waiting(), 0u);
 }
 
+// Interval 0: the sender answers H2 at once, so a CPU that polls PSR after each word takes
+// a whole burst in one go, with no time passing and the request up until the last word.
+TEST(Mc68230Timing, AnAtOnceSenderRefillsTheLatchAsTheReadFreesIt) {
+    Pit p;
+    p.set(pit::reg::kPgcr, pit::kPgcrMode16Bit | pit::kPgcrH12Enable);
+    p.set(pit::reg::kPsrr, pit::kPsrrPirqPiack);
+    p.set(pit::reg::kPacr, pit::kPcrH2Interlocked | pit::kPcrH1ServiceRequest);
+    p.model.set_word_interval(0);
+    const auto read = [&](unsigned reg) { return p.bus.read8(kBase + pit::kLane.offset_of(reg)); };
+    const std::uint16_t sent[] = {0x1234, 0x5678, 0x9ABC};
+    for (const std::uint16_t word : sent) {
+        p.model.push_word(word);
+    }
+    EXPECT_EQ(p.lines, 2u);  // the first word is latched at once: the port requests
+    for (const std::uint16_t word : sent) {
+        ASSERT_NE(read(pit::reg::kPsr) & pit::kPsrH1s, 0) << std::hex << word;
+        const auto high = read(pit::reg::kPadr);
+        const auto low = read(pit::reg::kPbdr);
+        EXPECT_EQ(high << 8 | low, word);
+    }
+    EXPECT_EQ(read(pit::reg::kPsr) & pit::kPsrH1s, 0);
+    EXPECT_EQ(p.lines, 0u);
+    EXPECT_EQ(p.model.words_taken(), 3u);
+    EXPECT_EQ(p.model.clocks_to_word_strobe(), Mc68230Model::kNever);
+
+    p.set(pit::reg::kPgcr, pit::kPgcrMode16Bit);  // handshake off: words wait
+    p.model.push_word(0x4242);
+    EXPECT_EQ(read(pit::reg::kPsr) & pit::kPsrH1s, 0);
+    p.set(pit::reg::kPgcr, pit::kPgcrMode16Bit | pit::kPgcrH12Enable);  // and on: latched
+    EXPECT_NE(read(pit::reg::kPsr) & pit::kPsrH1s, 0);
+    EXPECT_EQ(p.lines, 2u);
+}
+
 // A model that defers time (as the cage does at instants that are not its own) reads,
 // interrupts and predicts exactly as one advanced eagerly, through the same script; and
 // the kept next event is always the fresh prediction, whatever happened: time short of

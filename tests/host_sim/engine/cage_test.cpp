@@ -6,6 +6,8 @@
 #include "board/ironics_iv3201a/dpram_window.hpp"
 #include "board/mvme340/board_table.hpp"
 #include "host_sim/plant/presets.hpp"
+#include "tests/host_sim/engine/dummy_images.hpp"
+#include "tests/host_sim/engine/engine_fixture.hpp"
 
 namespace mitpar::engine {
 namespace {
@@ -88,6 +90,35 @@ TEST(Cage, PredictsTheTickTimerExactly) {
     EXPECT_FALSE(cage.pit(cage::kServoTickPit).timer_irq_asserted());
     cage.advance_to(kMillisecond);
     EXPECT_TRUE(cage.pit(cage::kServoTickPit).timer_irq_asserted());
+}
+
+// The JR3 interface hands over each scan as fast as the port takes it: the port ISR takes
+// the whole scan in the one interrupt at the plant step, and nothing else happens between.
+TEST(Jr3Burst, EachScanIsTakenInOnePortInterruptAtThePlantStep) {
+    SchedulerConfig config;
+    config.keep_trace_events = true;
+    test::Rig rig(1, config);
+    test::DummyForceIo force_io{rig.cage.force_io()};
+    ImageAdapter<test::DummyForceIo> runner =
+        make_runner("force_io", force_io, rig.cage.force_io());
+    rig.scheduler.attach(BoardId::kForceIo, runner);
+    rig.scheduler.run_until(20 * kMillisecond);
+
+    std::size_t port_route = 0;
+    while (cage::kIrqRoutes[port_route].source != cage::IrqSource::kJr3Port) {
+        ++port_route;
+    }
+    std::uint64_t port_interrupts = 0;
+    for (const TraceEvent& e : rig.scheduler.trace().events()) {
+        if (e.kind == TraceKind::kInterrupt && e.value == port_route) {
+            ++port_interrupts;
+            EXPECT_EQ(e.time % kMillisecond, 0u) << e;  // at a plant step
+        }
+    }
+    EXPECT_EQ(port_interrupts, 20u);  // scans of the steps at 1, 2, ... 20 ms
+    EXPECT_EQ(force_io.words(), 20u * kJr3WordsPerSample);
+    EXPECT_EQ(force_io.samples(), 20u);
+    EXPECT_EQ(force_io.bad_samples(), 0u);
 }
 
 }  // namespace

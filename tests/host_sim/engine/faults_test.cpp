@@ -128,7 +128,7 @@ TEST_F(Jr3Rig, SamplesArriveWordByWordThroughThePort) {
 
 TEST_F(Jr3Rig, SaturatedChannelReadsFullScale) {
     rig.scheduler.faults().saturate_jr3(50 * kMillisecond, 2);
-    rig.scheduler.run_until(50 * kMillisecond);
+    rig.scheduler.run_until(49 * kMillisecond);  // the last scan before the fault
     EXPECT_NE(force_io.last_sample().counts[2], plant::kJr3CountMax);
     rig.scheduler.run_until(60 * kMillisecond);
     EXPECT_EQ(force_io.last_sample().counts[2], plant::kJr3CountMax);
