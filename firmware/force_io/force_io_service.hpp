@@ -97,10 +97,10 @@ class ForceIoService {
     // Starts the liveness clock.
     void start(hal::Microseconds now);
 
-    // now: when the word was taken (a complete frame resets the liveness clock).
+    // now: when the word was taken (a decoded value resets the liveness clock).
     StepResult push_word(std::uint16_t word, hal::Microseconds now);
     // The same merged into a batch's result: only a completed sample builds a step of its
-    // own (thirteen words in fourteen change nothing but the decoder).
+    // own (seven words in eight change nothing but the decoder).
     void push_word(std::uint16_t word, hal::Microseconds now, StepResult& merged);
     // The liveness check: call after each batch of words, and when none arrived.
     StepResult poll(hal::Microseconds now);

@@ -55,7 +55,7 @@ class WordRing {
     std::atomic<std::uint32_t> overruns_{0};
 };
 
-// 256 words: 18 scans, 18 ms at 1000 samples/s of background-loop latency.
+// 256 words: 32 scans, 32 ms at 1000 samples/s of background-loop latency.
 inline constexpr std::size_t kCaptureWords = 256;
 
 class Jr3PortCapture {

@@ -11,11 +11,11 @@ DecodeOutcome Jr3Decoder::push(std::uint16_t word) {
 
 DecodeOutcome Jr3Decoder::take_header(std::uint16_t word) {
     if (state_ == State::kDataExpected) {
-        // The pending header's data word never came: that frame is lost. One fault, one
-        // sync loss, even if this header turns out to be garbled too.
+        // The scan came short: the values it still owed are lost. One fault, one sync
+        // loss, even if this header turns out to be garbled too.
         ++counters_.sync_losses;
-        ++counters_.missed_frames;
-        drop_partial_sample();
+        counters_.missed_frames += static_cast<std::uint32_t>(kFramesPerScan - next_value_);
+        drop_partial_scan();
         state_ = is_valid_header(word) ? State::kHeaderExpected : State::kHunting;
     }
     if (!is_valid_header(word)) {
@@ -26,14 +26,12 @@ DecodeOutcome Jr3Decoder::take_header(std::uint16_t word) {
     const std::uint8_t counter = header_counter(word);
     if (counter_known_) {
         const unsigned gap = (counter + kCounterModulo - expected_counter_) % kCounterModulo;
-        if (gap != 0) {
-            counters_.missed_frames += gap;
-            drop_partial_sample();
-        }
+        counters_.missed_frames += static_cast<std::uint32_t>(gap * kFramesPerScan);
     }
     counter_known_ = true;
     expected_counter_ = static_cast<std::uint8_t>((counter + 1) % kCounterModulo);
     header_ = word;
+    next_value_ = 0;
     state_ = State::kDataExpected;
     return DecodeOutcome::kNone;
 }
@@ -44,38 +42,32 @@ DecodeOutcome Jr3Decoder::take_data(std::uint16_t word) {
         lose_sync();
         return DecodeOutcome::kNone;
     }
-    state_ = State::kHeaderExpected;
-    last_frame_ = Jr3Frame{header_channel(header_), header_counter(header_), decode_data(word)};
+    const std::int16_t value = decode_data(word);
+    const bool raw = next_value_ < kRawChannels;
+    const auto channel =
+        raw ? static_cast<std::uint8_t>(kChannelFx + next_value_) : header_channel(header_);
+    last_frame_ = Jr3Frame{channel, header_counter(header_), value};
     ++counters_.frames;
-    return assemble(last_frame_);
+    if (raw) {
+        partial_[next_value_] = value;
+    } else {
+        partial_aux_ = value;
+    }
+    if (++next_value_ < kFramesPerScan) {
+        return DecodeOutcome::kFrame;
+    }
+    return complete_scan();
 }
 
-DecodeOutcome Jr3Decoder::assemble(const Jr3Frame& frame) {
-    if (frame.channel == kChannelExcitation) {
-        excitation_ = frame.value;
-        return DecodeOutcome::kFrame;
+DecodeOutcome Jr3Decoder::complete_scan() {
+    state_ = State::kHeaderExpected;
+    next_value_ = 0;
+    const std::uint8_t aux = header_channel(header_);
+    if (aux == kChannelExcitation) {
+        excitation_ = partial_aux_;
+    } else if (aux == kChannelCalibration) {
+        calibration_ = partial_aux_;
     }
-    if (frame.channel == kChannelCalibration) {
-        calibration_ = frame.value;
-        return DecodeOutcome::kFrame;
-    }
-    if (frame.channel < kChannelFx || frame.channel > kChannelMz) {
-        return DecodeOutcome::kFrame;  // reserved channels 8-15
-    }
-    if (frame.channel == kChannelFx) {
-        drop_partial_sample();  // a scan restarting early (stream out of order)
-        next_channel_ = kChannelFx;
-    }
-    if (frame.channel != next_channel_) {
-        drop_partial_sample();
-        return DecodeOutcome::kFrame;
-    }
-    partial_[frame.channel - kChannelFx] = frame.value;
-    if (frame.channel != kChannelMz) {
-        ++next_channel_;
-        return DecodeOutcome::kFrame;
-    }
-    next_channel_ = 0;
     sample_ = partial_;
     ++counters_.samples;
     return DecodeOutcome::kSample;
@@ -84,16 +76,16 @@ DecodeOutcome Jr3Decoder::assemble(const Jr3Frame& frame) {
 void Jr3Decoder::lose_sync() {
     if (state_ != State::kHunting) {
         ++counters_.sync_losses;
-        drop_partial_sample();
+        drop_partial_scan();
         state_ = State::kHunting;
     }
 }
 
-void Jr3Decoder::drop_partial_sample() {
-    if (next_channel_ > kChannelFx) {
+void Jr3Decoder::drop_partial_scan() {
+    if (next_value_ > 0) {
         ++counters_.incomplete_samples;
     }
-    next_channel_ = 0;
+    next_value_ = 0;
 }
 
 }  // namespace mitpar::firmware::force_io

@@ -8,11 +8,15 @@
 //
 // Words: 16 bits, one per port handshake (the port delivers whole words).
 //
-// Frame: two words, a header word then a data word.
+// Scan: eight words, a header word then seven data words: channels 1, 2, 3, 4, 5, 6 in
+// that order, then one auxiliary channel (0 or 7; the encoder's caller chooses). One
+// header a scan, not one a value: the force/IO board's port ISR takes 8 words a
+// millisecond instead of 14.
 //   header  bits 15-12  sync pattern 1010 (kSyncPattern)
-//           bits 11-8   channel 0-15 (kChannel*; 8-15 are reserved: decoded, ignored)
-//           bits  7-4   frame counter: +1 (mod 16) for every frame sent, whatever the
-//                       channel, so a receiver can count lost frames
+//           bits 11-8   the scan's auxiliary channel (kChannel*; 1-6 and 8-15 are
+//                       reserved: that scan's auxiliary value is decoded, ignored)
+//           bits  7-4   scan counter: +1 (mod 16) for every scan sent, so a receiver
+//                       can count lost scans
 //           bits  3-2   zero
 //           bit   1     parity: set so that the whole header word has an even number
 //                       of ones (any single flipped bit makes the header invalid)
@@ -26,21 +30,20 @@
 //           bits 8-1 calibration byte (the firmware keeps the latest; the decoupling
 //           matrix itself is configured from the calibration sheet).
 //
-// Scan: frames of channels 1, 2, 3, 4, 5, 6 in that order, then one auxiliary frame
-// (channel 0 or 7; the encoder's caller chooses). A complete sample is channels 1-6 in
-// order in consecutive frames (consecutive counters). Auxiliary frames may appear
-// anywhere without breaking a sample; a receiver does not need them.
-//
 // Decoder behaviour (Jr3Decoder):
 //   - A word with bit 0 = 0 where a header is expected, or a header that fails its sync,
 //     zero bits or parity: one sync loss; words are then discarded until a valid header.
-//   - A header where a data word is expected (its data word was lost): one sync loss and
-//     one missed frame; the new header is used at once.
-//   - A gap in the frame counter between consecutive headers adds the gap to the missed
-//     frames (a gap of 16 or more frames aliases: liveness catches long outages).
-//   - Any loss discards the sample being assembled; a channel never shifts because every
-//     value is placed by the channel number in its own header.
-//   - A garbled data word that keeps bit 0 = 0 cannot be detected by this format.
+//   - A header where a data word is expected (the scan came short: a word was lost): one
+//     sync loss, the scan's missing values counted as missed frames; the new header is
+//     used at once.
+//   - A gap in the scan counter between consecutive headers adds the gap's values
+//     (kFramesPerScan a scan) to the missed frames (a gap of 16 or more scans aliases:
+//     liveness catches long outages).
+//   - A sample is handed out only when its whole scan has come: a lost word shifts the
+//     values after it, and only the next header arriving early shows that. Any loss
+//     discards the scan being assembled.
+//   - A garbled data word that keeps bit 0 = 0 cannot be detected by this format, nor
+//     can a lost data word followed by a lost header (the scan then looks whole).
 #pragma once
 
 #include <array>
@@ -60,13 +63,13 @@ inline constexpr std::uint8_t kChannelCalibration = 7;
 
 inline constexpr std::int16_t kFullScaleCounts = 16384;
 inline constexpr std::size_t kRawChannels = 6;
-inline constexpr std::size_t kWordsPerFrame = 2;
-inline constexpr std::size_t kFramesPerScan = kRawChannels + 1;
-inline constexpr std::size_t kWordsPerScan = kFramesPerScan * kWordsPerFrame;
+inline constexpr std::size_t kFramesPerScan = kRawChannels + 1;  // values: channels 1-6, aux
+inline constexpr std::size_t kWordsPerScan = 1 + kFramesPerScan;
 
 // Raw coupled counts of channels 1-6, in channel order.
 using RawCounts = std::array<std::int16_t, kRawChannels>;
 
+// One value of a scan: its channel, the scan's counter, the value.
 struct Jr3Frame {
     std::uint8_t channel = 0;  // 0-15
     std::uint8_t counter = 0;  // 0-15
@@ -115,27 +118,17 @@ constexpr std::int16_t decode_data(std::uint16_t word) {
     return static_cast<std::int16_t>(word);
 }
 
-constexpr std::array<std::uint16_t, kWordsPerFrame> encode_frame(const Jr3Frame& frame) {
-    return {encode_header(frame.channel, frame.counter), encode_data(frame.value)};
-}
-
 // Channel 7 payload: a 7-bit calibration address and a byte.
 constexpr std::int16_t calibration_value(std::uint8_t address, std::uint8_t byte) {
     return static_cast<std::int16_t>(
         static_cast<std::uint16_t>(((address & 0x7FU) << 9) | (static_cast<unsigned>(byte) << 1)));
 }
 
-// The sensor side: numbers the frames and lays out scans. Used by the plant simulation
-// and the tests.
+// The sensor side: numbers the scans and lays them out. Used by the plant simulation and
+// the tests.
 class Jr3Encoder {
   public:
-    std::array<std::uint16_t, kWordsPerFrame> frame(std::uint8_t channel, std::int16_t value) {
-        const Jr3Frame next{channel, counter_, value};
-        counter_ = static_cast<std::uint8_t>((counter_ + 1) % kCounterModulo);
-        return encode_frame(next);
-    }
-
-    // One scan (channels 1-6, then the auxiliary frame) into words; returns kWordsPerScan,
+    // One scan (channels 1-6, then the auxiliary value) into words; returns kWordsPerScan,
     // or 0 and writes nothing when words is too small.
     std::size_t scan(const RawCounts& raw, std::uint8_t aux_channel, std::int16_t aux_value,
                      std::span<std::uint16_t> words) {
@@ -143,14 +136,12 @@ class Jr3Encoder {
             return 0;
         }
         std::size_t at = 0;
-        for (std::size_t i = 0; i < kRawChannels; ++i) {
-            const auto pair = frame(static_cast<std::uint8_t>(kChannelFx + i), raw[i]);
-            words[at++] = pair[0];
-            words[at++] = pair[1];
+        words[at++] = encode_header(aux_channel, counter_);
+        for (const std::int16_t value : raw) {
+            words[at++] = encode_data(value);
         }
-        const auto aux = frame(aux_channel, aux_value);
-        words[at++] = aux[0];
-        words[at++] = aux[1];
+        words[at++] = encode_data(aux_value);
+        counter_ = static_cast<std::uint8_t>((counter_ + 1) % kCounterModulo);
         return at;
     }
 
@@ -161,18 +152,18 @@ class Jr3Encoder {
 };
 
 struct Jr3StreamCounters {
-    std::uint32_t frames = 0;              // complete frames decoded
+    std::uint32_t frames = 0;              // values decoded (kFramesPerScan a scan)
     std::uint32_t samples = 0;             // complete 6-channel samples
-    std::uint32_t sync_losses = 0;         // times the decoder lost the frame boundary
-    std::uint32_t missed_frames = 0;       // frames known lost (counter gaps, lost data)
+    std::uint32_t sync_losses = 0;         // times the decoder lost the scan boundary
+    std::uint32_t missed_frames = 0;       // values known lost (counter gaps, short scans)
     std::uint32_t discarded_words = 0;     // words thrown away while hunting for a header
-    std::uint32_t incomplete_samples = 0;  // partly assembled samples dropped by a loss
+    std::uint32_t incomplete_samples = 0;  // partly assembled scans dropped by a loss
 };
 
 enum class DecodeOutcome {
-    kNone,    // the word was consumed; no frame completed
-    kFrame,   // a frame completed (last_frame()); no sample yet
-    kSample,  // a frame completed a 6-channel sample (sample())
+    kNone,    // the word was consumed; no value completed (a header, a discarded word)
+    kFrame,   // a value was decoded (last_frame()); no sample yet
+    kSample,  // the value completed a scan and so a 6-channel sample (sample())
 };
 
 // Bounded work per word, no allocation: safe to run at the sensor's word rate.
@@ -192,16 +183,17 @@ class Jr3Decoder {
 
     DecodeOutcome take_header(std::uint16_t word);
     DecodeOutcome take_data(std::uint16_t word);
-    DecodeOutcome assemble(const Jr3Frame& frame);
+    DecodeOutcome complete_scan();
     void lose_sync();
-    void drop_partial_sample();
+    void drop_partial_scan();
 
     State state_ = State::kHunting;
     std::uint16_t header_ = 0;
     bool counter_known_ = false;
     std::uint8_t expected_counter_ = 0;
-    std::uint8_t next_channel_ = 0;  // 0: waiting for channel 1
+    std::size_t next_value_ = 0;  // index in the scan of the next data word
     RawCounts partial_{};
+    std::int16_t partial_aux_ = 0;
     RawCounts sample_{};
     Jr3Frame last_frame_{};
     std::int16_t excitation_ = 0;

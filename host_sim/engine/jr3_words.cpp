@@ -6,12 +6,10 @@ namespace jr3 = firmware::force_io;
 
 Jr3SampleWords jr3_sample_words(const plant::Jr3Words& latest, std::uint8_t saturate_mask) {
     Jr3SampleWords words = latest;
-    // A scan is channels 1-6 in order, a header and a data word each: data word of
-    // channel c + 1 is word 2c + 1.
+    // A scan is its header, then channels 1-6 in order: channel c + 1 is word c + 1.
     for (unsigned channel = 0; channel < kJr3RawChannels; ++channel) {
         if ((saturate_mask & (1U << channel)) != 0) {
-            words[2 * channel + 1] =
-                jr3::encode_data(static_cast<std::int16_t>(plant::kJr3CountMax));
+            words[channel + 1] = jr3::encode_data(static_cast<std::int16_t>(plant::kJr3CountMax));
         }
     }
     return words;
@@ -38,7 +36,7 @@ bool jr3_parse_sample(const Jr3SampleWords& words, Jr3Sample& sample) {
 }
 
 bool jr3_is_first_word(std::uint16_t word) {
-    return jr3::is_valid_header(word) && jr3::header_channel(word) == jr3::kChannelFx;
+    return jr3::is_valid_header(word);
 }
 
 }  // namespace mitpar::engine

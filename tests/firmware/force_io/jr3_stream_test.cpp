@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <bit>
+#include <functional>
 #include <vector>
 
 namespace mitpar::firmware::force_io {
@@ -10,6 +11,7 @@ namespace {
 
 constexpr RawCounts kFirst{100, -200, 300, -400, 500, -16384};
 constexpr RawCounts kSecond{1000, 2000, -3000, 4000, -5000, 16382};
+constexpr RawCounts kThird{-10, 20, -30, 40, -50, 60};
 
 std::vector<std::uint16_t> scan_words(Jr3Encoder& encoder, const RawCounts& raw,
                                       std::uint8_t aux_channel = kChannelExcitation,
@@ -71,31 +73,37 @@ TEST(Jr3Data, DataWordsNeverLookLikeHeaders) {
     }
 }
 
-TEST(Jr3Encoder, ScanIsChannelsOneToSixThenTheAuxiliaryWithRollingCounter) {
+TEST(Jr3Encoder, ScanIsAHeaderThenChannelsOneToSixThenTheAuxiliary) {
     Jr3Encoder encoder;
-    for (int s = 0; s < 3; ++s) {
+    for (unsigned s = 0; s < 20; ++s) {  // the counter wraps at 16
         const auto words =
             scan_words(encoder, kFirst, kChannelCalibration, calibration_value(5, 0xAB));
-        for (std::size_t f = 0; f < kFramesPerScan; ++f) {
-            const std::uint16_t header = words[2 * f];
-            ASSERT_TRUE(is_valid_header(header));
-            EXPECT_EQ(header_channel(header), f < kRawChannels ? f + 1 : kChannelCalibration);
-            EXPECT_EQ(header_counter(header), (s * kFramesPerScan + f) % kCounterModulo);
+        ASSERT_EQ(words.size(), 8U);
+        ASSERT_TRUE(is_valid_header(words[0]));
+        EXPECT_EQ(header_channel(words[0]), kChannelCalibration);
+        EXPECT_EQ(header_counter(words[0]), s % kCounterModulo);
+        for (std::size_t c = 0; c < kRawChannels; ++c) {
+            EXPECT_FALSE(is_header_word(words[1 + c]));
+            EXPECT_EQ(decode_data(words[1 + c]), kFirst[c] & ~1);
         }
+        EXPECT_EQ(decode_data(words[7]), calibration_value(5, 0xAB));
     }
 }
 
 TEST(Jr3Decoder, RoundTripsEncoderWords) {
     Jr3Encoder encoder;
     Jr3Decoder decoder;
-    const auto first = scan_words(encoder, kFirst);  // encoded in stream order
+    const auto first = scan_words(encoder, kFirst, kChannelExcitation, 1234);
     const auto second =
         scan_words(encoder, kSecond, kChannelCalibration, calibration_value(17, 0x5C));
     const auto samples = feed(decoder, join(first, second));
     ASSERT_EQ(samples.size(), 2U);
     EXPECT_EQ(samples[0], kFirst);
     EXPECT_EQ(samples[1], kSecond);
+    EXPECT_EQ(decoder.excitation(), 1234);
     EXPECT_EQ(decoder.calibration(), calibration_value(17, 0x5C));
+    EXPECT_EQ(decoder.last_frame().channel, kChannelCalibration);
+    EXPECT_EQ(decoder.last_frame().counter, 1U);
     const Jr3StreamCounters& counters = decoder.counters();
     EXPECT_EQ(counters.frames, 2 * kFramesPerScan);
     EXPECT_EQ(counters.samples, 2U);
@@ -108,28 +116,28 @@ TEST(Jr3Decoder, CounterWrapsWithoutCountingMissedFrames) {
     Jr3Encoder encoder;
     Jr3Decoder decoder;
     std::vector<std::uint16_t> words;
-    for (int s = 0; s < 10; ++s) {  // 70 frames: the counter wraps four times
+    for (int s = 0; s < 40; ++s) {  // the scan counter wraps twice
         words = join(words, scan_words(encoder, kFirst));
     }
-    EXPECT_EQ(feed(decoder, words).size(), 10U);
+    EXPECT_EQ(feed(decoder, words).size(), 40U);
     EXPECT_EQ(decoder.counters().missed_frames, 0U);
 }
 
-TEST(Jr3Decoder, StartingMidFrameDiscardsTheDataWordWithoutASyncLoss) {
+TEST(Jr3Decoder, StartingMidScanDiscardsItsDataWordsWithoutASyncLoss) {
     Jr3Encoder encoder;
     Jr3Decoder decoder;
     auto words = scan_words(encoder, kFirst);
-    words.erase(words.begin());  // the port opened after channel 1's header
+    words.erase(words.begin(), words.begin() + 3);  // the port opened after Fy
     const auto samples = feed(decoder, join(words, scan_words(encoder, kSecond)));
     ASSERT_EQ(samples.size(), 1U);
     EXPECT_EQ(samples[0], kSecond);
     EXPECT_EQ(decoder.counters().sync_losses, 0U);
-    EXPECT_EQ(decoder.counters().discarded_words, 1U);
+    EXPECT_EQ(decoder.counters().discarded_words, 5U);
 }
 
-// Word index of channel c's header (c = 1-6) within a scan.
-constexpr std::size_t header_index(std::size_t channel) {
-    return 2 * (channel - 1);
+// Word index of channel c's value (c = 1-6) within a scan; the auxiliary is word 7.
+constexpr std::size_t value_index(std::size_t channel) {
+    return channel;
 }
 
 struct Losses {
@@ -138,63 +146,60 @@ struct Losses {
     std::uint32_t discarded_words;
 };
 
-// A damaged first scan, then an intact one: only the intact sample may come out, with its
-// channels where they belong, and the losses counted as expected.
-void expect_recovery(Jr3Encoder& encoder, const std::vector<std::uint16_t>& damaged,
+// An intact scan, a damaged one, then another intact one: only the intact samples may
+// come out, with their channels where they belong, and the losses counted as expected.
+void expect_recovery(const std::function<void(std::vector<std::uint16_t>&)>& damage,
                      const Losses& expected) {
+    Jr3Encoder encoder;
     Jr3Decoder decoder;
-    const auto intact = scan_words(encoder, kSecond);
-    const auto samples = feed(decoder, join(damaged, intact));
-    ASSERT_EQ(samples.size(), 1U);
-    EXPECT_EQ(samples[0], kSecond);
+    const auto before = scan_words(encoder, kFirst);
+    auto damaged = scan_words(encoder, kThird);
+    damage(damaged);
+    const auto after = scan_words(encoder, kSecond);
+    const auto samples = feed(decoder, join(join(before, damaged), after));
+    ASSERT_EQ(samples.size(), 2U);
+    EXPECT_EQ(samples[0], kFirst);
+    EXPECT_EQ(samples[1], kSecond);
     const Jr3StreamCounters& counters = decoder.counters();
     EXPECT_EQ(counters.sync_losses, expected.sync_losses);
     EXPECT_EQ(counters.missed_frames, expected.missed_frames);
     EXPECT_EQ(counters.discarded_words, expected.discarded_words);
 }
 
-TEST(Jr3Decoder, DroppedDataWordLosesThatSampleOnly) {
-    Jr3Encoder encoder;
-    auto damaged = scan_words(encoder, kFirst);
-    damaged.erase(damaged.begin() + header_index(3) + 1);  // Fz's data word
-    expect_recovery(encoder, damaged, Losses{1, 1, 0});
+TEST(Jr3Decoder, DroppedDataWordLosesThatScanWithoutShiftingValues) {
+    // Mx..aux move up one place; the next header comes where the aux was due.
+    expect_recovery([](auto& w) { w.erase(w.begin() + value_index(3)); }, Losses{1, 1, 0});
 }
 
-TEST(Jr3Decoder, DroppedHeaderWordIsFoundByTheCounterGap) {
-    Jr3Encoder encoder;
-    auto damaged = scan_words(encoder, kFirst);
-    damaged.erase(damaged.begin() + header_index(5));  // My's header: its data is orphaned
-    expect_recovery(encoder, damaged, Losses{1, 1, 1});
+TEST(Jr3Decoder, DroppedHeaderLosesItsScanFoundByTheCounterGap) {
+    // The orphaned data: one sync loss, seven words discarded, seven values missed.
+    expect_recovery([](auto& w) { w.erase(w.begin()); }, Losses{1, 7, 7});
 }
 
 TEST(Jr3Decoder, GarbledHeaderIsDiscardedWithItsData) {
-    Jr3Encoder encoder;
-    auto damaged = scan_words(encoder, kFirst);
-    damaged[header_index(2)] ^= 0x0100;  // one bit of Fy's channel: would read as Fz
-    expect_recovery(encoder, damaged, Losses{1, 1, 2});
+    // One bit of the auxiliary channel: the parity no longer holds.
+    expect_recovery([](auto& w) { w[0] ^= 0x0100; }, Losses{1, 7, 8});
 }
 
 TEST(Jr3Decoder, DataWordWithBitZeroSetCountsOneSyncLoss) {
-    Jr3Encoder encoder;
-    auto damaged = scan_words(encoder, kFirst);
-    damaged[header_index(4) + 1] |= 1U;  // Mx's data now looks like a (bad) header
-    expect_recovery(encoder, damaged, Losses{1, 1, 1});
+    // Mx's value now looks like a (bad) header: Mx, My, Mz and the aux are lost, and the
+    // bad word and the three after it are discarded.
+    expect_recovery([](auto& w) { w[value_index(4)] |= 1U; }, Losses{1, 4, 4});
 }
 
-TEST(Jr3Decoder, WholeLostFramesAreCountedFromTheGapWithoutASyncLoss) {
-    Jr3Encoder encoder;
-    auto damaged = scan_words(encoder, kFirst);
-    damaged.erase(damaged.begin() + header_index(2), damaged.begin() + header_index(5));
-    expect_recovery(encoder, damaged, Losses{0, 3, 0});  // Fy, Fz, Mx frames gone
+TEST(Jr3Decoder, WholeLostScansAreCountedFromTheGapWithoutASyncLoss) {
+    expect_recovery([](auto& w) { w.clear(); }, Losses{0, kFramesPerScan, 0});
 }
 
-TEST(Jr3Decoder, ALossDropsThePartSampleAndCountsIt) {
+TEST(Jr3Decoder, ALossDropsThePartScanAndCountsIt) {
     Jr3Encoder encoder;
     Jr3Decoder decoder;
     auto damaged = scan_words(encoder, kFirst);
-    damaged.erase(damaged.begin() + header_index(3) + 1);
+    damaged.erase(damaged.begin() + value_index(3));
     const auto intact = scan_words(encoder, kSecond);
-    feed(decoder, join(damaged, intact));
+    const auto samples = feed(decoder, join(damaged, intact));
+    ASSERT_EQ(samples.size(), 1U);
+    EXPECT_EQ(samples[0], kSecond);
     EXPECT_EQ(decoder.counters().incomplete_samples, 1U);
     EXPECT_EQ(decoder.counters().frames, 2 * kFramesPerScan - 1);
     EXPECT_EQ(decoder.counters().samples, 1U);

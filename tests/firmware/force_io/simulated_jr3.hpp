@@ -1,5 +1,5 @@
 // A test JR3: turns forces into raw counts through the identity calibration and feeds
-// whole scans to a ForceIoService, advancing time one frame period per frame.
+// whole scans to a ForceIoService, advancing time one frame period per value.
 #pragma once
 
 #include <array>
@@ -31,7 +31,7 @@ class SimulatedJr3 {
         encoder_.scan(raw, kChannelExcitation, 0, words);
         StepResult merged{};
         for (std::size_t i = 0; i < words.size(); ++i) {
-            if (i % kWordsPerFrame == 0) {
+            if (i != 0) {  // a value's word
                 now_ += service_.config().frame_period;
             }
             merge(merged, service_.push_word(words[i], now_));
