@@ -19,6 +19,8 @@ struct ByteLane {
         reg = static_cast<unsigned>((offset - lane) / stride);
         return true;
     }
+
+    friend constexpr bool operator==(const ByteLane&, const ByteLane&) = default;
 };
 
 }  // namespace mitpar::board

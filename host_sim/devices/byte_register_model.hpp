@@ -18,6 +18,14 @@ namespace mitpar::devices {
 template <class Device, board::ByteLane kLane>
 class ByteRegisterModel : public DeviceModel {
   public:
+    static constexpr board::ByteLane lane = kLane;
+
+    // Register `reg` by number, as a byte access at kLane.offset_of(reg) decodes to it.
+    std::uint8_t read_byte_register(unsigned reg) { return device().read_register(reg); }
+    void write_byte_register(unsigned reg, std::uint8_t value) {
+        device().write_register(reg, value);
+    }
+
     // Byte accesses (what the drivers make) inline; the wider ones out of line, so the
     // byte path stays a leaf without the loop's registers to save.
     std::uint32_t read(std::uint32_t offset, AccessSize size) final {

@@ -9,6 +9,7 @@
 
 #include <cstdint>
 
+#include "board/common/byte_lane.hpp"
 #include "host_sim/devices/model_bus.hpp"
 
 namespace mitpar::devices {
@@ -43,7 +44,41 @@ class WindowBus {
     }
     bool take_bus_error() { return bus_.take_bus_error(); }
 
+    // A byte register by number (board/common/byte_registers.hpp): for this window's
+    // device on its own lane, the register the address would decode to, without the
+    // round trip through the address; anything else as the byte access at that address.
+    template <board::ByteLane kLane>
+    std::uint8_t read_register8(std::uint32_t base, unsigned reg) {
+        if constexpr (on_model_lane<kLane>()) {
+            if (base == base_ && kLane.offset_of(reg) < size_) {
+                const std::uint8_t value = model_.read_byte_register(reg);
+                bus_.after_access();
+                return value;
+            }
+        }
+        return read8(base + kLane.offset_of(reg));
+    }
+    template <board::ByteLane kLane>
+    void write_register8(std::uint32_t base, unsigned reg, std::uint8_t value) {
+        if constexpr (on_model_lane<kLane>()) {
+            if (base == base_ && kLane.offset_of(reg) < size_) {
+                model_.write_byte_register(reg, value);
+                bus_.after_access();
+                return;
+            }
+        }
+        write8(base + kLane.offset_of(reg), value);
+    }
+
   private:
+    template <board::ByteLane kLane>
+    static constexpr bool on_model_lane() {
+        if constexpr (requires { Model::lane; }) {
+            return Model::lane == kLane;
+        } else {
+            return false;
+        }
+    }
     bool holds(std::uint32_t address, AccessSize size) const {
         const std::uint32_t offset = address - base_;  // below the base wraps past the end
         return offset < size_ && size_ - offset >= static_cast<std::uint32_t>(size);

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include "board/common/bus.hpp"
+#include "board/common/byte_registers.hpp"
+#include "host_sim/devices/byte_register_model.hpp"
 #include "tests/host_sim/devices/probe_model.hpp"
 
 namespace mitpar::devices {
@@ -78,6 +80,62 @@ TEST(WindowBus, AnAccessTakesTheFullBussShareOfModelTime) {
     bus.read8(0x5000);  // a faulting access is still a bus cycle
     EXPECT_EQ(cage.own.ticks_seen, 9u);
     EXPECT_EQ(cage.other.ticks_seen, 9u);
+}
+
+constexpr board::ByteLane kOddLane{2, 1};
+
+// An 8-bit device on the odd lane: register n answers 0x40 + n, writes are logged.
+class LaneProbe final : public ByteRegisterModel<LaneProbe, kOddLane> {
+  public:
+    ~LaneProbe() override = default;
+    unsigned reads = 0;
+    unsigned last_written = 0;
+    std::uint8_t last_value = 0;
+
+  private:
+    friend ByteRegisterModel;
+    std::uint8_t read_register(unsigned reg) {
+        ++reads;
+        return static_cast<std::uint8_t>(0x40 + reg);
+    }
+    void write_register(unsigned reg, std::uint8_t value) {
+        last_written = reg;
+        last_value = value;
+    }
+};
+
+// Registers by number reach the register the address decodes to, and anything the
+// address path would not give to this device (another lane, base or window) goes that way.
+TEST(WindowBus, ARegisterByNumberIsTheRegisterItsAddressDecodesTo) {
+    ModelBus full;
+    LaneProbe lanes;
+    ProbeModel other;
+    full.map(0x1000, 0x20, lanes);  // registers 0-15
+    full.map(0x2000, 0x20, other);
+    WindowBus<LaneProbe> bus(full, 0x1000, 0x20, lanes);
+    ASSERT_TRUE(bus.maps_the_same());
+
+    board::ByteRegisters<WindowBus<LaneProbe>, kOddLane> by_number(bus, 0x1000);
+    board::ByteRegisters<ModelBus, kOddLane> by_address(full, 0x1000);
+    for (unsigned reg = 0; reg < 18; ++reg) {  // 16 and 17 are past the window
+        const std::uint8_t numbered = by_number.get(reg);
+        const bool numbered_error = bus.take_bus_error();
+        const std::uint8_t addressed = by_address.get(reg);
+        const bool addressed_error = full.take_bus_error();
+        EXPECT_EQ(numbered, addressed) << reg;
+        EXPECT_EQ(numbered_error, addressed_error) << reg;
+        EXPECT_EQ(numbered_error, reg >= 16) << reg;
+    }
+    EXPECT_EQ(lanes.reads, 2u * 16u);
+    by_number.set(5, 0x99);
+    EXPECT_EQ(lanes.last_written, 5u);
+    EXPECT_EQ(lanes.last_value, 0x99);
+
+    board::ByteRegisters<WindowBus<LaneProbe>, board::ByteLane{2, 0}> even_lane(bus, 0x1000);
+    EXPECT_EQ(even_lane.get(3), 0xFF);  // an even byte: no register of this device
+    board::ByteRegisters<WindowBus<LaneProbe>, kOddLane> elsewhere(bus, 0x2000);
+    EXPECT_EQ(elsewhere.get(2), 0x05);  // the other device, at offset 5
+    EXPECT_EQ(lanes.reads, 2u * 16u);
 }
 
 }  // namespace
