@@ -88,6 +88,8 @@ class TopicIn {
         const hal::Status status = reader_.read(wire_, update);
         return status != hal::Status::kOk ? status : hal::messaging::decode(wire_, out);
     }
+    // False while a read could only repeat the value already read (TopicReader::has_news).
+    bool has_news() const { return attached_ && reader_.has_news(); }
     const hal::messaging::TopicReaderStats& stats() const { return reader_.stats(); }
 
   private:

@@ -132,6 +132,9 @@ void LearnerImage::run_background_once() {
 }
 
 void LearnerImage::read_servo_status() {
+    if (!servo_status_.has_news()) {
+        return;  // the status last read: not worth its 20 words over the VME bus again
+    }
     msg::ServoStatus status;
     msg::TopicUpdate update;
     if (servo_status_.read(status, update) == Status::kOk && update.updates > 0) {
@@ -147,9 +150,10 @@ void LearnerImage::watch_peers(hal::Microseconds now) {
     };
     for (const Peer& peer : {Peer{servo_heartbeat_, servo_watch_, BoardId::kServo},
                              Peer{force_io_heartbeat_, force_io_watch_, BoardId::kForceIo}}) {
+        // No news is the counter already seen: the watch needs no second copy of it.
         msg::Heartbeat beat;
         msg::TopicUpdate update;
-        const bool have = peer.topic.read(beat, update) == Status::kOk;
+        const bool have = peer.topic.has_news() && peer.topic.read(beat, update) == Status::kOk;
         if (peer.watch.alive(have, beat.counter, now, config_.heartbeat_timeout)) {
             continue;
         }

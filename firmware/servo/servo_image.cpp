@@ -186,6 +186,9 @@ void ServoImage::on_tick() {
 
 void ServoImage::read_heartbeat(hal::Microseconds now) {
     heartbeat_fresh_ = false;
+    if (!learner_heartbeat_.has_news()) {
+        return;  // a beat already heard is not fresh again
+    }
     msg::Heartbeat heartbeat;
     msg::TopicUpdate update;
     if (learner_heartbeat_.read(heartbeat, update) != Status::kOk || update.updates == 0 ||

@@ -68,6 +68,12 @@ class TopicReader {
     // written, or the writer stayed mid-update for kMaxAttempts copies. kCorrupt: the
     // record is stable but fails its checks; nothing is handed over.
     Status read(Message& out, TopicUpdate& update);
+    // One word, not the record: false while the generation is the one last read kOk, so
+    // a read could only hand over the same value again (updates 0). A reader that acts on
+    // updates alone asks this first and leaves the record alone over the bus.
+    bool has_news() const {
+        return attached_ && window_.load(kTopicGenerationWord) != last_generation_;
+    }
     const TopicReaderStats& stats() const { return stats_; }
 
   private:

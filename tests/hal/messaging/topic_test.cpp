@@ -51,6 +51,31 @@ TEST_F(TopicFixture, ReaderGetsLatestValueAndCountsWhatItMissed) {
     EXPECT_EQ(reader.stats().missed, 2u);
 }
 
+// has_news is false exactly when a read could only hand over the value already read.
+TEST_F(TopicFixture, NewsIsAGenerationNotYetReadGood) {
+    EXPECT_FALSE(reader.has_news());  // never written
+    publish(1);
+    EXPECT_TRUE(reader.has_news());
+    ASSERT_EQ(reader.read(m, update), Status::kOk);
+    EXPECT_FALSE(reader.has_news());
+    ASSERT_EQ(reader.read(m, update), Status::kOk);
+    EXPECT_EQ(update.updates, 0u);  // what a reader skipping the read would have missed
+    publish(2);
+    EXPECT_TRUE(reader.has_news());
+
+    buffer.flip(kTopicEnvelopeWord + 1, 4);  // a corrupt new value stays news until good
+    EXPECT_EQ(reader.read(m, update), Status::kCorrupt);
+    EXPECT_TRUE(reader.has_news());
+    buffer.flip(kTopicEnvelopeWord + 1, 4);
+    ASSERT_EQ(reader.read(m, update), Status::kOk);
+    EXPECT_EQ(m.payload[0], 2u);
+    EXPECT_FALSE(reader.has_news());
+
+    buffer.words[kTopicGenerationWord] |= 1u;  // the writer mid-update: news to wait for
+    EXPECT_TRUE(reader.has_news());
+    EXPECT_FALSE(TopicReader{}.has_news());  // not attached
+}
+
 TEST_F(TopicFixture, WriterMidUpdateGivesNotReadyAfterBoundedRetries) {
     publish(1);
     buffer.words[kTopicGenerationWord] |= 1u;  // as if the writer were mid-update
