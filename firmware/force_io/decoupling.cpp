@@ -12,13 +12,20 @@ hal::Status validate(const Jr3Calibration& calibration) {
 }
 
 Wrench decouple(const Jr3Calibration& calibration, const RawCounts& raw) {
+    float counts_in[kRawChannels];
+    for (std::size_t j = 0; j < kRawChannels; ++j) {
+        counts_in[j] = static_cast<float>(raw[j]);
+    }
+    // Full scale is 2^14 counts: scaling by its reciprocal is exact, and no division.
+    constexpr float kPerCount = 1.0F / static_cast<float>(kFullScaleCounts);
+    static_assert(kFullScaleCounts == 1 << 14);
     Wrench out{};
     for (std::size_t i = 0; i < kAxisCount; ++i) {
         float counts = 0.0F;
         for (std::size_t j = 0; j < kRawChannels; ++j) {
-            counts += calibration.matrix[i][j] * static_cast<float>(raw[j]);
+            counts += calibration.matrix[i][j] * counts_in[j];
         }
-        out[i] = counts * (calibration.full_scale[i] / static_cast<float>(kFullScaleCounts));
+        out[i] = counts * (calibration.full_scale[i] * kPerCount);
     }
     return out;
 }

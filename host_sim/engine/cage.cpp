@@ -37,6 +37,14 @@ std::uint64_t mix(std::uint64_t hash, std::uint64_t value) {
 
 }  // namespace
 
+// The drivers the images use every tick or pass reach their own device through a
+// WindowBus (one compare, no lookup); the full bus answers everything else they touch.
+using DuartBus = devices::WindowBus<devices::Mc68681Model>;
+using PitBus = devices::WindowBus<devices::Mc68230Model>;
+using WhedcoBus = devices::WindowBus<devices::WhedcoEncoderModel>;
+using Dt1406Bus = devices::WindowBus<devices::Dt1406Model>;
+using Dt1401Bus = devices::WindowBus<devices::Dt1401Model>;
+
 struct Cage::Processor {
     explicit Processor(const SimTime& now) : clock(now) {}
 
@@ -48,15 +56,9 @@ struct Cage::Processor {
     SimClock clock;
     SimInterruptControl interrupts;
     iv::LocationMonitorMailbox<CpuBus> mailbox_driver{bus};
-    iv::DuartConsole<CpuBus> console_driver{bus, iv::kDuartBase};
+    DuartBus console_bus{bus, iv::kDuartBase, cage::kDuartWindowSize, duart};  // polled
+    iv::DuartConsole<DuartBus> console_driver{console_bus, iv::kDuartBase};
 };
-
-// The drivers the images use every tick reach their own device through a WindowBus (one
-// compare, no lookup); the full bus answers everything else they touch, as before.
-using PitBus = devices::WindowBus<devices::Mc68230Model>;
-using WhedcoBus = devices::WindowBus<devices::WhedcoEncoderModel>;
-using Dt1406Bus = devices::WindowBus<devices::Dt1406Model>;
-using Dt1401Bus = devices::WindowBus<devices::Dt1401Model>;
 
 struct Cage::ServoDrivers {
     ServoDrivers(CpuBus& bus, Cage& models)
@@ -220,7 +222,11 @@ void Cage::map_cage(Processor& p) {
 }
 
 void Cage::init_drivers() {
-    if (!servo_drivers_->maps_the_same() || !force_io_drivers_->maps_the_same()) {
+    const bool consoles_mapped = std::all_of(cpus_.begin(), cpus_.end(), [](const auto& cpu) {
+        return cpu->console_bus.maps_the_same();
+    });
+    if (!consoles_mapped || !servo_drivers_->maps_the_same() ||
+        !force_io_drivers_->maps_the_same()) {
         throw std::logic_error("cage: a driver's window bus differs from the cage's map");
     }
     for (const BoardId board : kBoards) {
