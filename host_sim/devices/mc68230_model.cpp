@@ -142,6 +142,7 @@ void Mc68230Model::write_register(unsigned reg, std::uint8_t value) {
     switch (reg) {
         case pit::reg::kPgcr:
             pgcr_ = value;
+            handshake_ = handshake_configured();
             break;
         case pit::reg::kPsrr:
             psrr_ = value & 0x7F;
@@ -160,6 +161,7 @@ void Mc68230Model::write_register(unsigned reg, std::uint8_t value) {
             break;
         case pit::reg::kPacr:
             pacr_ = value;
+            handshake_ = handshake_configured();
             break;
         case pit::reg::kPbcr:
             pbcr_ = value;

@@ -206,14 +206,15 @@ class Mc68230Model final : public ByteRegisterModel<Mc68230Model, board::mvme340
         const bool prescaled = clock == pit::kTcrClockPrescaled || clock == pit::kTcrClockGated;
         return (tcr_ & pit::kTcrEnable) != 0 && prescaled;
     }
-    bool handshake_running() const {
+    // What PGCR and PACR set up; kept in handshake_ as they are written (asked per word).
+    bool handshake_configured() const {
         namespace pit = board::mvme340;
         return (pgcr_ & pit::kPgcrModeMask) == pit::kPgcrMode16Bit &&
                (pgcr_ & pit::kPgcrH12Enable) != 0 &&
                (pacr_ & pit::kPcrH2Mask) == pit::kPcrH2Interlocked;
     }
     // A word waits for the latch and the handshake takes it.
-    bool strobe_waiting() const { return handshake_running() && !latch_full_ && !sender_.empty(); }
+    bool strobe_waiting() const { return handshake_ && !latch_full_ && !sender_.empty(); }
     void port_clocks(std::uint64_t cycles);
     void strobe_word();
     // With a word interval of 0, after anything that may free the latch or start the
@@ -246,6 +247,7 @@ class Mc68230Model final : public ByteRegisterModel<Mc68230Model, board::mvme340
     std::uint8_t pacr_ = 0;
     std::uint8_t pbcr_ = 0;
     std::uint8_t pcdr_ = 0;
+    bool handshake_ = false;  // handshake_configured()
     std::deque<std::uint16_t> sender_;
     std::uint64_t word_interval_ = 1;
     std::uint64_t until_strobe_ = 0;
