@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "host_sim/devices/device_model.hpp"
+#include "host_sim/devices/sized_access.hpp"
 
 namespace mitpar::devices {
 
@@ -30,7 +31,7 @@ class BusFaultListener {
 // An open bus: unmapped reads return all ones, as the 68020 sees a floating D bus.
 inline constexpr std::uint32_t kOpenBus = 0xFFFFFFFF;
 
-class ModelBus {
+class ModelBus : public SizedAccess<ModelBus> {
   public:
     // Throws std::invalid_argument if the window is empty, wraps, or overlaps another.
     void map(std::uint32_t base, std::uint32_t size, DeviceModel& device);
@@ -39,24 +40,6 @@ class ModelBus {
     // advance() moves time), so a polling driver sees a conversion finish.
     void set_ticks_per_access(std::uint64_t ticks) { ticks_per_access_ = ticks; }
     void advance(std::uint64_t ticks);
-
-    // Inline: every driver access comes through these.
-    std::uint8_t read8(std::uint32_t address) {
-        return static_cast<std::uint8_t>(read(address, AccessSize::kByte));
-    }
-    std::uint16_t read16(std::uint32_t address) {
-        return static_cast<std::uint16_t>(read(address, AccessSize::kWord));
-    }
-    std::uint32_t read32(std::uint32_t address) { return read(address, AccessSize::kLong); }
-    void write8(std::uint32_t address, std::uint8_t value) {
-        write(address, AccessSize::kByte, value);
-    }
-    void write16(std::uint32_t address, std::uint16_t value) {
-        write(address, AccessSize::kWord, value);
-    }
-    void write32(std::uint32_t address, std::uint32_t value) {
-        write(address, AccessSize::kLong, value);
-    }
 
     bool take_bus_error() {
         const bool error = bus_error_;
@@ -76,7 +59,8 @@ class ModelBus {
     // The window holding the address ({} if none), as mapped.
     Window window_at(std::uint32_t address) const;
 
-    // Any access size; what read8..write32 do. Public for a WindowBus's other addresses.
+    // Any access size (read8..write32 come from SizedAccess); public for a WindowBus's
+    // other addresses.
     std::uint32_t read(std::uint32_t address, AccessSize size) {
         std::uint32_t value = kOpenBus;
         if (const Window* w = find(address, size)) {

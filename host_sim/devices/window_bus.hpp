@@ -11,11 +11,12 @@
 
 #include "board/common/byte_lane.hpp"
 #include "host_sim/devices/model_bus.hpp"
+#include "host_sim/devices/sized_access.hpp"
 
 namespace mitpar::devices {
 
 template <class Model>
-class WindowBus {
+class WindowBus : public SizedAccess<WindowBus<Model>> {
   public:
     WindowBus(ModelBus& bus, std::uint32_t base, std::uint32_t size, Model& model)
         : bus_(bus), base_(base), size_(size), model_(model) {}
@@ -26,22 +27,6 @@ class WindowBus {
         return bus_.window_at(base_) == ModelBus::Window{base_, size_, &model_};
     }
 
-    std::uint8_t read8(std::uint32_t address) {
-        return static_cast<std::uint8_t>(read(address, AccessSize::kByte));
-    }
-    std::uint16_t read16(std::uint32_t address) {
-        return static_cast<std::uint16_t>(read(address, AccessSize::kWord));
-    }
-    std::uint32_t read32(std::uint32_t address) { return read(address, AccessSize::kLong); }
-    void write8(std::uint32_t address, std::uint8_t value) {
-        write(address, AccessSize::kByte, value);
-    }
-    void write16(std::uint32_t address, std::uint16_t value) {
-        write(address, AccessSize::kWord, value);
-    }
-    void write32(std::uint32_t address, std::uint32_t value) {
-        write(address, AccessSize::kLong, value);
-    }
     bool take_bus_error() { return bus_.take_bus_error(); }
 
     // A byte register by number (board/common/byte_registers.hpp): for this window's
@@ -56,7 +41,7 @@ class WindowBus {
                 return value;
             }
         }
-        return read8(base + kLane.offset_of(reg));
+        return this->read8(base + kLane.offset_of(reg));
     }
     template <board::ByteLane kLane>
     void write_register8(std::uint32_t base, unsigned reg, std::uint8_t value) {
@@ -67,10 +52,12 @@ class WindowBus {
                 return;
             }
         }
-        write8(base + kLane.offset_of(reg), value);
+        this->write8(base + kLane.offset_of(reg), value);
     }
 
   private:
+    friend SizedAccess<WindowBus>;  // read8..write32 over read and write below
+
     template <board::ByteLane kLane>
     static constexpr bool on_model_lane() {
         if constexpr (requires { Model::lane; }) {
