@@ -40,7 +40,7 @@ struct ForceIoConfig {
     TaskAxes task_axes{};
     float min_dz_in = 0.001F;
     OverloadConfig overload{};
-    // Nominal frame period: a 1000 samples/s scan of 7 frames.
+    // Nominal frame (value) period: a 1000 samples/s scan of 7 values.
     hal::Microseconds frame_period = 143;
     // Frames of silence before "sensor disconnected" (10 scans).
     std::uint32_t disconnect_frames = 70;

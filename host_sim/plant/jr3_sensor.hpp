@@ -35,7 +35,7 @@ struct Jr3Params {
     // The calibration sheet's matrix, in the firmware's convention: decoupled counts =
     // matrix × raw counts.
     firmware::force_io::DecouplingMatrix decoupling = default_decoupling();
-    // Excitation counts sent in the scan's auxiliary frame (the real value is not known).
+    // Excitation counts sent as the scan's auxiliary value (the real value is not known).
     std::int16_t excitation_counts = 12000;
     static firmware::force_io::DecouplingMatrix
     default_decoupling();  // identity + few % cross-talk
@@ -51,7 +51,7 @@ class Jr3Sensor {
     void step(double dt, const Wrench6& wrench);
     // The raw coupled counts of the latest scan, as sensed (even: the 15-bit step).
     const firmware::force_io::RawCounts& counts() const { return counts_; }
-    // The latest scan on the wire: channels 1-6, then the excitation frame.
+    // The latest scan on the wire: its header, channels 1-6, then the excitation value.
     const Jr3Words& words() const { return words_; }
     const Jr3Params& params() const { return p_; }
 
