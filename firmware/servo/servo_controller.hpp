@@ -110,6 +110,7 @@ class BasicServoController {
         DacScale scale{};
         float following_limit = 0.0f;  // counts
         float in_position = 0.0f;      // counts
+        float unit_per_count = 0.0f;   // 1 / counts_per_unit, once, not per status
         VelocityEstimator estimator;
         RateLimiter limiter;
         FrozenEncoderDetector frozen;

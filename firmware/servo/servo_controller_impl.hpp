@@ -50,6 +50,7 @@ hal::Status BasicServoController<E, D, I>::init() {
         }
         axis.following_limit = c.limits.following_error * c.counts_per_unit;
         axis.in_position = c.limits.in_position * c.counts_per_unit;
+        axis.unit_per_count = 1.0f / c.counts_per_unit;
         axis.estimator.configure(gains);
         axis.limiter.configure(c.limits.max_rate * c.counts_per_unit / tick_hz_);
         axis.frozen.configure(c.frozen);
@@ -229,7 +230,7 @@ ServoStatus BasicServoController<E, D, I>::status() const {
     for (const Axis& axis : axes_) {
         const AxisConfig& c = config_.axes[axis.index];
         AxisStatus& a = out.axes[axis.index];
-        const float per_count = 1.0f / c.counts_per_unit;
+        const float per_count = axis.unit_per_count;
         a.name = c.name;
         a.unit = c.unit;
         a.counts = axis.counts;

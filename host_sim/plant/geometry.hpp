@@ -12,6 +12,7 @@
 // force F at lever r is r.z F.x - r.x F.z.
 
 #include <array>
+#include <bit>
 #include <cstdint>
 
 namespace mitpar::plant {
@@ -44,6 +45,27 @@ struct Rot2 {
     static Rot2 of(double theta);
     Vec2 apply(Vec2 v) const { return {c * v.x + s * v.z, -s * v.x + c * v.z}; }
     Vec2 inverse(Vec2 v) const { return {c * v.x - s * v.z, s * v.x + c * v.z}; }
+};
+
+// The rotation of the last angle asked for, kept: from one step to the next the peg, the
+// gripper and the table mostly stand at the angle they had, and sincos is dear. Exact:
+// the same bits in (compared as bits, so -0 and 0 stay apart), the same rotation out.
+class RotationMemo {
+  public:
+    const Rot2& of(double theta) {
+        const auto bits = std::bit_cast<std::uint64_t>(theta);
+        if (!valid_ || bits != bits_) {
+            rotation_ = Rot2::of(theta);
+            bits_ = bits;
+            valid_ = true;
+        }
+        return rotation_;
+    }
+
+  private:
+    Rot2 rotation_{};
+    std::uint64_t bits_ = 0;
+    bool valid_ = false;
 };
 
 // Rigid planar pose: a body point b maps to origin + R(theta) b.

@@ -90,6 +90,7 @@ Jr3Sensor::Jr3Sensor(const Jr3Params& params, std::uint64_t seed) : p_(params), 
     for (int i = 0; i < kJr3Channels; ++i) {
         offset_[i] = rng_.uniform(-p_.offset_max, p_.offset_max);
         drift_[i] = rng_.uniform(-p_.drift_max_per_s, p_.drift_max_per_s);
+        noise_counts_[i] = p_.noise_sigma[i] / p_.full_scale[i] * fio::kFullScaleCounts;
     }
 }
 
@@ -111,8 +112,7 @@ void Jr3Sensor::step(double dt, const Wrench6& wrench) {
             raw += coupling_[i][j] * target[j];
         }
         filtered_[i] = primed_ ? filtered_[i] + alpha_ * (raw - filtered_[i]) : raw;
-        const double noisy =
-            filtered_[i] + p_.noise_sigma[i] / p_.full_scale[i] * kCounts * rng_.gaussian();
+        const double noisy = filtered_[i] + noise_counts_[i] * rng_.gaussian();
         // 15-bit conversion: a step of 2 counts, held at the converter's ends.
         const double even = 2.0 * std::nearbyint(0.5 * noisy);
         counts_[i] =

@@ -63,7 +63,8 @@ class Jr3Sensor {
     Matrix6 coupling_{};  // inverse of the decoupling matrix
     Wrench6 offset_{};
     Wrench6 drift_{};
-    Wrench6 filtered_{};  // counts
+    Wrench6 noise_counts_{};  // noise sigma in counts: (sigma / full scale) * counts
+    Wrench6 filtered_{};      // counts
     double alpha_dt_ = -1.0;
     double alpha_ = 1.0;
     bool primed_ = false;

@@ -50,7 +50,7 @@ PegEquilibrium::PegEquilibrium(const PegModel& model, std::uint64_t seed)
 
 void PegEquilibrium::reset(const Pose2& gripper) {
     gripper_ = gripper;
-    gripper_rot_ = Rot2::of(gripper.theta);
+    gripper_rot_ = gripper_rotations_.of(gripper.theta);
     peg_ = gripper;
     friction_.fill(FrictionState{});
     force_.fill(Vec2{});
@@ -60,7 +60,7 @@ void PegEquilibrium::reset(const Pose2& gripper) {
 void PegEquilibrium::evaluate(const Pose2& q, Residual& out,
                               std::array<FrictionForce, kMaxCandidates>& ff) {
     ++evaluations_;
-    const Rot2 rq = Rot2::of(q.theta);
+    const Rot2 rq = peg_rotations_.of(q.theta);
     evaluate_contacts(model_.peg, model_.hole, q, rq, contacts_);
     const Compliance& cm = model_.compliance;
     // Spring: the centre of compliance of the peg against its place on the gripper.
@@ -160,7 +160,7 @@ SolveStats PegEquilibrium::solve(const Pose2& gripper) {
     evaluations_ = 0;
     force_slip_.fill(false);
     gripper_ = gripper;
-    gripper_rot_ = Rot2::of(gripper.theta);
+    gripper_rot_ = gripper_rotations_.of(gripper.theta);
     std::array<FrictionForce, kMaxCandidates> ff{};
     Residual r{};
     // Fast path: free of the hole at the undeflected pose, and not held by friction from the

@@ -94,6 +94,8 @@ class PegEquilibrium {
     Rng rng_;
     Pose2 gripper_;
     Rot2 gripper_rot_;  // of gripper_.theta: every evaluation of a solve uses it
+    RotationMemo gripper_rotations_;
+    RotationMemo peg_rotations_;  // an evaluation's: the first of a step is mostly at rest
     Pose2 peg_;
     ContactSet contacts_;
     std::array<FrictionState, kMaxCandidates> friction_{};

@@ -45,7 +45,7 @@ PlantStepStats Plant::step(double dt) {
     }
     // One tilt for the whole step: the solve does not move the axes.
     const double beta = hole_tilt();
-    const Rot2 hole_rot = Rot2::of(beta);
+    const Rot2 hole_rot = hole_rotations_.of(beta);
     PlantStepStats st = step_with_gripper(dt, gripper_from_axes(beta, hole_rot));
     // Reactions for the next step: the peg pushes the gripper with the contact force; the
     // hole takes the opposite force, a moment about the tilt axis.

@@ -84,6 +84,7 @@ class Plant {
     double hole_theta_ = 0.0;
     double hole_x_ = 0.0;
     bool hole_present_ = true;
+    RotationMemo hole_rotations_;  // of the table's tilt, each step
     Wrench6 wrench_{};
     std::array<double, kAxisCount> loads_{};
     double time_ = 0.0;
