@@ -30,12 +30,6 @@ const Face* nearest_exit(const Face (&faces)[N], int used) {
     return best;
 }
 
-// The chamfer face's outward normal (left side), once per evaluation for both corners.
-Vec2 chamfer_normal(const HoleGeometry& hole) {
-    const double len = std::hypot(hole.chamfer_width, hole.chamfer_depth);
-    return {-hole.chamfer_depth / len, hole.chamfer_width / len};
-}
-
 // Peg tip corner p against the hole's solid (two side blocks and the bottom half-plane);
 // chamfer_n is chamfer_normal(hole) when the hole has a chamfer.
 void corner_in_hole(const HoleGeometry& hole, Vec2 chamfer_n, Vec2 p, ContactGeometry& out) {
@@ -123,14 +117,26 @@ void evaluate_contacts(const PegGeometry& peg, const HoleGeometry& hole, const P
     evaluate_contacts(peg, hole, pose, Rot2::of(pose.theta), out);
 }
 
+Vec2 chamfer_normal(const HoleGeometry& hole) {
+    if (!hole.has_chamfer()) {
+        return {};
+    }
+    const double len = std::hypot(hole.chamfer_width, hole.chamfer_depth);
+    return {-hole.chamfer_depth / len, hole.chamfer_width / len};
+}
+
 void evaluate_contacts(const PegGeometry& peg, const HoleGeometry& hole, const Pose2& pose,
                        const Rot2& rot, ContactSet& out) {
+    evaluate_contacts(peg, hole, chamfer_normal(hole), pose, rot, out);
+}
+
+void evaluate_contacts(const PegGeometry& peg, const HoleGeometry& hole, Vec2 chamfer_n,
+                       const Pose2& pose, const Rot2& rot, ContactSet& out) {
     const Vec2 origin{pose.x, pose.z};
     const double r = peg.radius();
     for (auto& c : out.c) {
         c.active = false;
     }
-    const Vec2 chamfer_n = hole.has_chamfer() ? chamfer_normal(hole) : Vec2{};
     corner_in_hole(hole, chamfer_n, origin + rot.apply({-r, 0.0}), out.c[0]);
     corner_in_hole(hole, chamfer_n, origin + rot.apply({r, 0.0}), out.c[1]);
     const double hw = hole.half_width();

@@ -134,6 +134,11 @@ void evaluate_contacts(const PegGeometry& peg, const HoleGeometry& hole, const P
 // The same with rot = Rot2::of(peg_pose.theta), for a caller that has it already.
 void evaluate_contacts(const PegGeometry& peg, const HoleGeometry& hole, const Pose2& peg_pose,
                        const Rot2& rot, ContactSet& out);
+// The outward normal of the hole's left chamfer face ({} without a chamfer): the same for
+// every pose, so a caller evaluating many may work it out once and pass it here.
+Vec2 chamfer_normal(const HoleGeometry& hole);
+void evaluate_contacts(const PegGeometry& peg, const HoleGeometry& hole, Vec2 chamfer_n,
+                       const Pose2& peg_pose, const Rot2& rot, ContactSet& out);
 
 ContactMode classify(const ContactSet& contacts);
 

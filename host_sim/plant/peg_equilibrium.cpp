@@ -44,7 +44,7 @@ void add_outer(double (&k)[3][3], double w, const double (&a)[3], const double (
 }  // namespace
 
 PegEquilibrium::PegEquilibrium(const PegModel& model, std::uint64_t seed)
-    : model_(model), rng_(seed) {
+    : model_(model), chamfer_n_(chamfer_normal(model.hole)), rng_(seed) {
     reset(Pose2{});
 }
 
@@ -61,7 +61,7 @@ void PegEquilibrium::evaluate(const Pose2& q, Residual& out,
                               std::array<FrictionForce, kMaxCandidates>& ff) {
     ++evaluations_;
     const Rot2 rq = peg_rotations_.of(q.theta);
-    evaluate_contacts(model_.peg, model_.hole, q, rq, contacts_);
+    evaluate_contacts(model_.peg, model_.hole, chamfer_n_, q, rq, contacts_);
     const Compliance& cm = model_.compliance;
     // Spring: the centre of compliance of the peg against its place on the gripper.
     const Rot2& rg = gripper_rot_;

@@ -91,6 +91,7 @@ class PegEquilibrium {
     void commit(const std::array<FrictionForce, kMaxCandidates>& ff);
 
     PegModel model_;
+    Vec2 chamfer_n_;  // chamfer_normal(model_.hole), for every evaluation
     Rng rng_;
     Pose2 gripper_;
     Rot2 gripper_rot_;  // of gripper_.theta: every evaluation of a solve uses it
