@@ -176,10 +176,19 @@ void ServoImage::on_tick() {
     }
     controller_.tick(now);
 
+    // The status is six axes in engineering units: built only on a tick that reads it (a
+    // move to follow, a trip to report, a publish), not on the settle's idle ticks.
+    const ServoState state = controller_.state();
+    const bool tracking = move_pending_ && state == ServoState::kRunning;
+    const bool reporting = state == ServoState::kTripped && !trip_reported_;
+    const bool publishing = ticks_ % config_.publish_every == 0;
+    if (!tracking && !reporting && !publishing) {
+        return;
+    }
     const ServoStatus status = controller_.status();
     track_move(status);
     report_trip(status);
-    if (ticks_ % config_.publish_every == 0) {
+    if (publishing) {
         publish(status);
     }
 }
