@@ -1,10 +1,10 @@
 // One driver's bus on the host: its own device's window decoded once, every other
-// address through the full bus. A driver touches its own registers hundreds of times a
-// simulated millisecond; through ModelBus each access is a window lookup and a virtual
-// call, here it is one compare and the model's register decode, inlined. Which device
-// answers, what it answers, bus errors and access time are exactly the full bus's: the
-// window must be the one the full bus maps for that device (maps_the_same() says).
-// Satisfies the board/common/bus.hpp Bus concept.
+// address through the full bus. The tick-path drivers touch their registers dozens of
+// times a simulated millisecond; through ModelBus each access is a window lookup and a
+// virtual call, here it is one compare and the model's register, inlined (by number for
+// byte registers: read_register8). Which device answers, what it answers, bus errors and
+// access time are exactly the full bus's: the window must be the one the full bus maps
+// for that device (maps_the_same() says). Satisfies the board/common/bus.hpp Bus concept.
 #pragma once
 
 #include <cstdint>
