@@ -1,8 +1,8 @@
 // The host back-end of the HAL: the VMEbus cage as register-level device models, one
 // ModelBus per processor board seeing the cage's address map, the real board drivers
 // running on those buses (the tick path's through a WindowBus onto their own board's
-// window, the same answers without the lookup), and the plant wired to the I/O boards. Each image
-// gets its hal/platform.hpp bundle from here, every driver in it initialised.
+// window, the same answers without the lookup), and the plant wired to the I/O boards.
+// Each image gets its hal/platform.hpp bundle from here, every driver in it initialised.
 //
 // Address map of every CPU (board tables + cage_table.hpp): its own DPRAM window and
 // DUART and mailbox registers locally; every board's DPRAM window and the memory board
