@@ -15,10 +15,7 @@ void Jr3PortCapture::on_word(void* context) {
 StepResult Jr3PortCapture::drain(ForceIoService& service, hal::Microseconds now,
                                  std::size_t max_words) {
     StepResult merged{};
-    std::uint16_t word = 0;
-    for (std::size_t i = 0; i < max_words && ring_.pop(word); ++i) {
-        service.push_word(word, now, merged);
-    }
+    ring_.pop_up_to(max_words, [&](std::uint16_t word) { service.push_word(word, now, merged); });
     merge(merged, service.poll(now));
     return merged;
 }

@@ -46,6 +46,22 @@ class WordRing {
         return true;
     }
 
+    // Up to max_words of the words waiting, oldest first, to take(word): one look at head
+    // and one store of tail for the lot. Returns how many were taken; words the producer
+    // adds meanwhile wait for the next call.
+    template <typename Take>
+    std::size_t pop_up_to(std::size_t max_words, Take&& take) {
+        const std::uint32_t tail = tail_.load(std::memory_order_relaxed);
+        const std::uint32_t waiting = head_.load(std::memory_order_acquire) - tail;
+        const std::uint32_t count =
+            waiting < max_words ? waiting : static_cast<std::uint32_t>(max_words);
+        for (std::uint32_t i = 0; i < count; ++i) {
+            take(words_[(tail + i) % Capacity]);
+        }
+        tail_.store(tail + count, std::memory_order_release);
+        return count;
+    }
+
     std::uint32_t overruns() const { return overruns_.load(std::memory_order_relaxed); }
 
   private:

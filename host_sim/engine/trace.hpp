@@ -37,8 +37,9 @@ class Trace {
     void keep_events(bool keep) { keep_ = keep; }
 
     void add(SimTime time, TraceKind kind, unsigned board, std::uint64_t value) {
-        mix(time);
-        mix(static_cast<std::uint64_t>(kind) << 8 | board);
+        // Kind and board above the time's bits (a run would need 78 hours of simulated time
+        // to reach bit 48): one word for all three, still one-to-one.
+        mix(time ^ (static_cast<std::uint64_t>(kind) << 56) ^ (std::uint64_t{board} << 48));
         mix(value);
         ++count_;
         if (keep_) {
@@ -51,7 +52,8 @@ class Trace {
     const std::vector<TraceEvent>& events() const { return events_; }
 
   private:
-    // Byte-wise FNV-1a cost 24 dependent multiplies an event, a tenth of a series' run.
+    // Byte-wise FNV-1a cost 24 dependent multiplies an event, a tenth of a series' run;
+    // this is two.
     void mix(std::uint64_t v) {
         hash_ = (hash_ ^ v) * 0x9E3779B97F4A7C15ULL;
         hash_ ^= hash_ >> 29;

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <deque>
+#include <vector>
 
 #include "tests/firmware/force_io/simulated_jr3.hpp"
 
@@ -51,6 +52,27 @@ TEST(WordRing, KeepsOrderAndCountsOverrunsWhenFull) {
         EXPECT_EQ(word, w);
     }
     EXPECT_FALSE(ring.pop(word));
+}
+
+TEST(WordRing, PopUpToTakesTheOldestWordsInOrderAcrossTheWrap) {
+    WordRing<4> ring;
+    std::vector<std::uint16_t> taken;
+    const auto take = [&](std::uint16_t w) { taken.push_back(w); };
+    EXPECT_EQ(ring.pop_up_to(3, take), 0U);  // empty
+    for (std::uint16_t w = 1; w <= 3; ++w) {
+        ASSERT_TRUE(ring.push(w));
+    }
+    EXPECT_EQ(ring.pop_up_to(2, take), 2U);  // the limit holds
+    for (std::uint16_t w = 4; w <= 6; ++w) {
+        ASSERT_TRUE(ring.push(w));  // 4 and 5 wrap past the end
+    }
+    EXPECT_EQ(ring.pop_up_to(10, take), 4U);  // all that wait, no more
+    EXPECT_EQ(taken, (std::vector<std::uint16_t>{1, 2, 3, 4, 5, 6}));
+    std::uint16_t word = 0;
+    EXPECT_FALSE(ring.pop(word));
+    ASSERT_TRUE(ring.push(7));  // the tail it left is where pop goes on
+    ASSERT_TRUE(ring.pop(word));
+    EXPECT_EQ(word, 7U);
 }
 
 TEST(Jr3PortCapture, InterruptFillsTheRingAndDrainFeedsTheService) {
