@@ -94,6 +94,19 @@ Jr3Sensor::Jr3Sensor(const Jr3Params& params, std::uint64_t seed) : p_(params), 
     }
 }
 
+namespace {
+
+// fmax(min, fmin(max, counts)) as two compares, not two library calls per channel: the same
+// value for every input, a NaN (a plant gone wrong) included, which reads the top end.
+double at_converter_ends(double counts) {
+    if (!(counts <= kJr3CountMax)) {
+        return kJr3CountMax;
+    }
+    return counts < kJr3CountMin ? kJr3CountMin : counts;
+}
+
+}  // namespace
+
 void Jr3Sensor::step(double dt, const Wrench6& wrench) {
     if (dt != alpha_dt_) {
         alpha_dt_ = dt;
@@ -115,8 +128,7 @@ void Jr3Sensor::step(double dt, const Wrench6& wrench) {
         const double noisy = filtered_[i] + noise_counts_[i] * rng_.gaussian();
         // 15-bit conversion: a step of 2 counts, held at the converter's ends.
         const double even = 2.0 * std::nearbyint(0.5 * noisy);
-        counts_[i] =
-            static_cast<std::int16_t>(std::fmax(kJr3CountMin, std::fmin(kJr3CountMax, even)));
+        counts_[i] = static_cast<std::int16_t>(at_converter_ends(even));
     }
     primed_ = true;
     encoder_.scan(counts_, fio::kChannelExcitation, p_.excitation_counts, words_);
