@@ -39,6 +39,7 @@ class ModelBus : public SizedAccess<ModelBus> {
     // Every access also advances every mapped model by this many ticks (0: only
     // advance() moves time), so a polling driver sees a conversion finish.
     void set_ticks_per_access(std::uint64_t ticks) { ticks_per_access_ = ticks; }
+    bool timed() const { return ticks_per_access_ != 0; }
     void advance(std::uint64_t ticks);
 
     bool take_bus_error() {
@@ -79,7 +80,7 @@ class ModelBus : public SizedAccess<ModelBus> {
         }
         after_access();
     }
-    // An access's share of model time (set_ticks_per_access), for a WindowBus's accesses.
+    // An access's share of model time (set_ticks_per_access).
     void after_access() {
         if (ticks_per_access_ != 0) {
             advance(ticks_per_access_);

@@ -2,9 +2,11 @@
 // address through the full bus. The tick-path drivers touch their registers dozens of
 // times a simulated millisecond; through ModelBus each access is a window lookup and a
 // virtual call, here it is one compare and the model's register, inlined (by number for
-// byte registers: read_register8). Which device answers, what it answers, bus errors and
-// access time are exactly the full bus's: the window must be the one the full bus maps
-// for that device (maps_the_same() says). Satisfies the board/common/bus.hpp Bus concept.
+// byte registers: read_register8). Which device answers, what it answers and bus errors
+// are exactly the full bus's: the window must be the one the full bus maps for that
+// device, and the bus untimed (its models timed by a scheduler, as the cage's are; an
+// access through the window takes no model time): maps_the_same() says. Satisfies the
+// board/common/bus.hpp Bus concept.
 #pragma once
 
 #include <cstdint>
@@ -22,9 +24,10 @@ class WindowBus : public SizedAccess<WindowBus<Model>> {
         : bus_(bus), base_(base), size_(size), model_(model) {}
 
     // True when the full bus maps exactly this window to this model (after the map is
-    // built): the fast path then changes nothing but the time an access takes.
+    // built) and times no access: the fast path then changes nothing but the time an
+    // access takes on the host.
     bool maps_the_same() const {
-        return bus_.window_at(base_) == ModelBus::Window{base_, size_, &model_};
+        return !bus_.timed() && bus_.window_at(base_) == ModelBus::Window{base_, size_, &model_};
     }
 
     bool take_bus_error() { return bus_.take_bus_error(); }
@@ -36,9 +39,7 @@ class WindowBus : public SizedAccess<WindowBus<Model>> {
     std::uint8_t read_register8(std::uint32_t base, unsigned reg) {
         if constexpr (on_model_lane<kLane>()) {
             if (base == base_ && kLane.offset_of(reg) < size_) {
-                const std::uint8_t value = model_.read_byte_register(reg);
-                bus_.after_access();
-                return value;
+                return model_.read_byte_register(reg);
             }
         }
         return this->read8(base + kLane.offset_of(reg));
@@ -48,7 +49,6 @@ class WindowBus : public SizedAccess<WindowBus<Model>> {
         if constexpr (on_model_lane<kLane>()) {
             if (base == base_ && kLane.offset_of(reg) < size_) {
                 model_.write_byte_register(reg, value);
-                bus_.after_access();
                 return;
             }
         }
@@ -74,9 +74,7 @@ class WindowBus : public SizedAccess<WindowBus<Model>> {
         if (!holds(address, size)) [[unlikely]] {
             return bus_.read(address, size);
         }
-        const std::uint32_t value = model_.Model::read(address - base_, size);
-        bus_.after_access();
-        return value;
+        return model_.Model::read(address - base_, size);
     }
     void write(std::uint32_t address, AccessSize size, std::uint32_t value) {
         if (!holds(address, size)) [[unlikely]] {
@@ -84,7 +82,6 @@ class WindowBus : public SizedAccess<WindowBus<Model>> {
             return;
         }
         model_.Model::write(address - base_, size, value);
-        bus_.after_access();
     }
 
     ModelBus& bus_;

@@ -71,15 +71,15 @@ TEST(WindowBus, SaysWhenItsWindowIsNotTheMappedOne) {
     EXPECT_FALSE(WindowBus<ProbeModel>(cage.bus, 0x3000, 0x40, cage.other).maps_the_same());
 }
 
-TEST(WindowBus, AnAccessTakesTheFullBussShareOfModelTime) {
+// A window takes no model time, so it is not the same as a bus that times its accesses.
+TEST(WindowBus, IsNotTheSameOnABusThatTimesItsAccesses) {
     TwoDevices cage;
     WindowBus<ProbeModel> bus(cage.bus, 0x1000, 0x40, cage.own);
+    ASSERT_TRUE(bus.maps_the_same());
     cage.bus.set_ticks_per_access(3);
-    bus.read8(0x1000);
-    bus.write8(0x2000, 1);
-    bus.read8(0x5000);  // a faulting access is still a bus cycle
-    EXPECT_EQ(cage.own.ticks_seen, 9u);
-    EXPECT_EQ(cage.other.ticks_seen, 9u);
+    EXPECT_FALSE(bus.maps_the_same());
+    bus.read8(0x2000);  // the other device, through the full bus: timed as ever
+    EXPECT_EQ(cage.other.ticks_seen, 3u);
 }
 
 constexpr board::ByteLane kOddLane{2, 1};
