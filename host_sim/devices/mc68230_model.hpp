@@ -122,7 +122,8 @@ class Mc68230Model final : public ByteRegisterModel<Mc68230Model, board::mvme340
 
   private:
     friend ByteRegisterModel;
-    // The JR3 port's three registers inline (four reads a word), the others out of line.
+    // The JR3 port's three registers inline (three reads a word, a last PSR a scan), the
+    // others out of line.
     // Only taking a word changes what happens next; the other reads leave the prediction.
     std::uint8_t read_register(unsigned reg) {
         namespace pit = board::mvme340;
