@@ -179,10 +179,8 @@ void ServoImage::on_tick() {
     // The status is six axes in engineering units: built only on a tick that reads it (a
     // move to follow, a trip to report, a publish), not on the settle's idle ticks.
     const ServoState state = controller_.state();
-    const bool tracking = move_pending_ && state == ServoState::kRunning;
-    const bool reporting = state == ServoState::kTripped && !trip_reported_;
     const bool publishing = ticks_ % config_.publish_every == 0;
-    if (!tracking && !reporting && !publishing) {
+    if (!following_move(state) && !trip_to_report(state) && !publishing) {
         return;
     }
     const ServoStatus status = controller_.status();
@@ -288,7 +286,7 @@ void ServoImage::apply(const msg::SetPoint& set_point) {
 }
 
 void ServoImage::track_move(const ServoStatus& status) {
-    if (!move_pending_ || status.state != ServoState::kRunning) {
+    if (!following_move(status.state)) {
         return;
     }
     const MoveDoneConfig& limits = config_.move_done;
@@ -338,7 +336,7 @@ void ServoImage::track_move(const ServoStatus& status) {
 }
 
 void ServoImage::report_trip(const ServoStatus& status) {
-    if (status.state != ServoState::kTripped || trip_reported_) {
+    if (!trip_to_report(status.state)) {
         return;
     }
     msg::Abort abort;

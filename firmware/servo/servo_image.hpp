@@ -133,6 +133,14 @@ class ServoImage {
     void apply(const hal::messaging::SetPoint& set_point);
     void try_attach();
     void read_heartbeat(hal::Microseconds now);
+    // What a tick's status is read for (on_tick builds one only then): a pending move to
+    // follow while running, a trip not yet reported.
+    bool following_move(ServoState state) const {
+        return move_pending_ && state == ServoState::kRunning;
+    }
+    bool trip_to_report(ServoState state) const {
+        return state == ServoState::kTripped && !trip_reported_;
+    }
     void track_move(const ServoStatus& status);
     void refuse(std::uint32_t move_id, const AxisPositions& target);
     void report_trip(const ServoStatus& status);
