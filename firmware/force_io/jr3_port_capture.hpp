@@ -37,13 +37,7 @@ class WordRing {
     }
 
     bool pop(std::uint16_t& word) {
-        const std::uint32_t tail = tail_.load(std::memory_order_relaxed);
-        if (tail == head_.load(std::memory_order_acquire)) {
-            return false;
-        }
-        word = words_[tail % Capacity];
-        tail_.store(tail + 1, std::memory_order_release);
-        return true;
+        return pop_up_to(1, [&word](std::uint16_t taken) { word = taken; }) == 1;
     }
 
     // Up to max_words of the words waiting, oldest first, to take(word): one look at head
