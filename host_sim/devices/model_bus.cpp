@@ -41,25 +41,29 @@ void ModelBus::advance(std::uint64_t ticks) {
     }
 }
 
-const ModelBus::Window* ModelBus::search(std::uint32_t address, AccessSize size) {
+const ModelBus::Window* ModelBus::mapped(std::uint32_t address, AccessSize size) const {
     for (const Window& w : windows_) {
         if (holds(w, address, size)) {
-            const std::uint32_t granule = address >> kGranuleShift;
-            CacheEntry& entry = cache_[granule % kCacheEntries];
-            entry = {granule + 1, w};
-            return &entry.window;
+            return &w;
         }
     }
     return nullptr;
 }
 
-ModelBus::Window ModelBus::window_at(std::uint32_t address) const {
-    for (const Window& w : windows_) {
-        if (holds(w, address, AccessSize::kByte)) {
-            return w;
-        }
+const ModelBus::Window* ModelBus::search(std::uint32_t address, AccessSize size) {
+    const Window* w = mapped(address, size);
+    if (w == nullptr) {
+        return nullptr;
     }
-    return {};
+    const std::uint32_t granule = address >> kGranuleShift;
+    CacheEntry& entry = cache_[granule % kCacheEntries];
+    entry = {granule + 1, *w};
+    return &entry.window;
+}
+
+ModelBus::Window ModelBus::window_at(std::uint32_t address) const {
+    const Window* w = mapped(address, AccessSize::kByte);
+    return w != nullptr ? *w : Window{};
 }
 
 void ModelBus::fault(std::uint32_t address, AccessSize size, bool write) {

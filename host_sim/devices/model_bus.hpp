@@ -80,14 +80,14 @@ class ModelBus : public SizedAccess<ModelBus> {
         }
         after_access();
     }
+
+  private:
     // An access's share of model time (set_ticks_per_access).
     void after_access() {
         if (ticks_per_access_ != 0) {
             advance(ticks_per_access_);
         }
     }
-
-  private:
     // The window each 16-byte granule was last found in, a copy (tag: granule + 1, 0
     // empty), direct mapped: the drivers keep touching the same few registers, so a
     // lookup is mostly one compare instead of a walk over the map. A granule two windows
@@ -112,6 +112,9 @@ class ModelBus : public SizedAccess<ModelBus> {
         }
         return search(address, size);
     }
+    // The mapped window holding the access, or null: the walk over the map.
+    const Window* mapped(std::uint32_t address, AccessSize size) const;
+    // mapped(), its answer kept in the cache.
     const Window* search(std::uint32_t address, AccessSize size);
     void fault(std::uint32_t address, AccessSize size, bool write);
 
