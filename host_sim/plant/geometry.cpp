@@ -114,7 +114,7 @@ const char* to_string(ContactMode mode) {
 
 void evaluate_contacts(const PegGeometry& peg, const HoleGeometry& hole, const Pose2& pose,
                        ContactSet& out) {
-    evaluate_contacts(peg, hole, pose, Rot2::of(pose.theta), out);
+    evaluate_contacts(peg, hole, chamfer_normal(hole), pose, Rot2::of(pose.theta), out);
 }
 
 Vec2 chamfer_normal(const HoleGeometry& hole) {
@@ -123,11 +123,6 @@ Vec2 chamfer_normal(const HoleGeometry& hole) {
     }
     const double len = std::hypot(hole.chamfer_width, hole.chamfer_depth);
     return {-hole.chamfer_depth / len, hole.chamfer_width / len};
-}
-
-void evaluate_contacts(const PegGeometry& peg, const HoleGeometry& hole, const Pose2& pose,
-                       const Rot2& rot, ContactSet& out) {
-    evaluate_contacts(peg, hole, chamfer_normal(hole), pose, rot, out);
 }
 
 void evaluate_contacts(const PegGeometry& peg, const HoleGeometry& hole, Vec2 chamfer_n,

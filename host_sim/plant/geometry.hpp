@@ -52,6 +52,8 @@ struct Rot2 {
 // the same bits in (compared as bits, so -0 and 0 stay apart), the same rotation out.
 class RotationMemo {
   public:
+    // The rotation of the angle last asked for (identity before the first).
+    const Rot2& last() const { return rotation_; }
     const Rot2& of(double theta) {
         const auto bits = std::bit_cast<std::uint64_t>(theta);
         if (!valid_ || bits != bits_) {
@@ -131,11 +133,9 @@ struct ContactSet {
 // Evaluates all candidate contacts for a peg at pose `peg` (tip centre in the hole frame).
 void evaluate_contacts(const PegGeometry& peg, const HoleGeometry& hole, const Pose2& peg_pose,
                        ContactSet& out);
-// The same with rot = Rot2::of(peg_pose.theta), for a caller that has it already.
-void evaluate_contacts(const PegGeometry& peg, const HoleGeometry& hole, const Pose2& peg_pose,
-                       const Rot2& rot, ContactSet& out);
 // The outward normal of the hole's left chamfer face ({} without a chamfer): the same for
-// every pose, so a caller evaluating many may work it out once and pass it here.
+// every pose, so a caller evaluating many may work it out once and pass it here, with
+// rot = Rot2::of(peg_pose.theta).
 Vec2 chamfer_normal(const HoleGeometry& hole);
 void evaluate_contacts(const PegGeometry& peg, const HoleGeometry& hole, Vec2 chamfer_n,
                        const Pose2& peg_pose, const Rot2& rot, ContactSet& out);

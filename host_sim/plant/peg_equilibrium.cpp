@@ -49,8 +49,7 @@ PegEquilibrium::PegEquilibrium(const PegModel& model, std::uint64_t seed)
 }
 
 void PegEquilibrium::reset(const Pose2& gripper) {
-    gripper_ = gripper;
-    gripper_rot_ = gripper_rotations_.of(gripper.theta);
+    set_gripper(gripper);
     peg_ = gripper;
     friction_.fill(FrictionState{});
     force_.fill(Vec2{});
@@ -64,7 +63,7 @@ void PegEquilibrium::evaluate(const Pose2& q, Residual& out,
     evaluate_contacts(model_.peg, model_.hole, chamfer_n_, q, rq, contacts_);
     const Compliance& cm = model_.compliance;
     // Spring: the centre of compliance of the peg against its place on the gripper.
-    const Rot2& rg = gripper_rot_;
+    const Rot2& rg = gripper_rotations_.last();
     const Vec2 vc = rq.apply({0.0, cm.centre});
     const Vec2 c = Vec2{q.x, q.z} + vc;
     const Vec2 c0 = Vec2{gripper_.x, gripper_.z} + rg.apply({0.0, cm.centre});
@@ -159,8 +158,7 @@ SolveStats PegEquilibrium::solve(const Pose2& gripper) {
     SolveStats stats;
     evaluations_ = 0;
     force_slip_.fill(false);
-    gripper_ = gripper;
-    gripper_rot_ = gripper_rotations_.of(gripper.theta);
+    set_gripper(gripper);
     std::array<FrictionForce, kMaxCandidates> ff{};
     Residual r{};
     // Fast path: free of the hole at the undeflected pose, and not held by friction from the

@@ -66,7 +66,7 @@ class PegEquilibrium {
 
     const Pose2& peg_pose() const { return peg_; }
     const Pose2& gripper_pose() const { return gripper_; }
-    const Rot2& gripper_rotation() const { return gripper_rot_; }  // Rot2::of(its theta)
+    const Rot2& gripper_rotation() const { return gripper_rotations_.last(); }  // of its theta
     const ContactSet& contacts() const { return contacts_; }
     ContactMode mode() const { return classify(contacts_); }
     // Total force of the hole on the peg, hole frame, moment about `point` (hole frame).
@@ -84,6 +84,11 @@ class PegEquilibrium {
         double k[3][3];  // -dQ/dq (positive definite in the stuck, linear case)
         double norm2;
     };
+    // The gripper's pose and, with it, gripper_rotation().
+    void set_gripper(const Pose2& gripper) {
+        gripper_ = gripper;
+        gripper_rotations_.of(gripper.theta);
+    }
     void evaluate(const Pose2& q, Residual& out, std::array<FrictionForce, kMaxCandidates>& ff);
     // Newton from q (r, ff evaluated there) towards r = 0; true when it got there.
     bool newton(Pose2& q, Residual& r, std::array<FrictionForce, kMaxCandidates>& ff,
@@ -94,9 +99,8 @@ class PegEquilibrium {
     Vec2 chamfer_n_;  // chamfer_normal(model_.hole), for every evaluation
     Rng rng_;
     Pose2 gripper_;
-    Rot2 gripper_rot_;  // of gripper_.theta: every evaluation of a solve uses it
-    RotationMemo gripper_rotations_;
-    RotationMemo peg_rotations_;  // an evaluation's: the first of a step is mostly at rest
+    RotationMemo gripper_rotations_;  // last() is gripper_.theta's: every evaluation uses it
+    RotationMemo peg_rotations_;      // an evaluation's: the first of a step is mostly at rest
     Pose2 peg_;
     ContactSet contacts_;
     std::array<FrictionState, kMaxCandidates> friction_{};
