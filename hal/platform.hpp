@@ -7,6 +7,7 @@
 #include <cstdint>
 
 #include "hal/analog.hpp"
+#include "hal/axis.hpp"
 #include "hal/board_id.hpp"
 #include "hal/console.hpp"
 #include "hal/digital_io.hpp"
@@ -31,26 +32,23 @@ struct ProcessorPlatform {
     SharedWindow memory_board;             // the 2 MB dual-ported memory board
 };
 
-inline constexpr unsigned kServoAxes = 6;  // X Y Z Spin Pan Tilt
-inline constexpr unsigned kServoEncoderBanks = 3;
-
-// Where one axis is wired: its encoder channel, its amplifier command DAC channel and its
-// amplifier-enable line.
-struct AxisWiring {
-    unsigned encoder_bank;  // index into ServoPlatform::encoders
+// Where one axis is wired, as the composition binds it: its encoder channel, its
+// amplifier-command DAC channel and its amplifier-enable lines (on
+// ServoPlatform::amplifier_io, active high).
+struct AxisIo {
+    EncoderBank* encoder;
     unsigned encoder_channel;
-    unsigned dac_channel;            // on ServoPlatform::axis_dacs
-    std::uint16_t amplifier_enable;  // line mask on ServoPlatform::amplifier_io
+    AnalogOutput* dac;
+    unsigned dac_channel;
+    std::uint16_t amplifier_enable;
 };
 
 struct ServoPlatform : ProcessorPlatform {
     PeriodicTick& tick;  // the servo loop's hardware timer
-    EncoderBank* encoders[kServoEncoderBanks];
-    AnalogOutput& axis_dacs;  // amplifier commands
-    AnalogOutput& aux_dacs;
+    AxisIo axes[kAxisCount];
+    AnalogOutput& aux_dacs;  // the converters' DACs no axis drives
     AnalogInput& adc;
     DigitalIo& amplifier_io;  // amplifier enables (outputs), limit switches (inputs)
-    AxisWiring axes[kServoAxes];
 };
 
 struct ForceIoPlatform : ProcessorPlatform {

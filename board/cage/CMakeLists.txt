@@ -1,5 +1,10 @@
-# board/cage/: how the cage is wired (cage_table.hpp, shared with the host's cage) and,
-# for the boards, each image's platform built from the real drivers on MmioBus.
+# board/cage/: the cage as it is put together (cage_table.hpp) and one driver set per
+# image (servo_drivers.hpp, force_io_drivers.hpp), templated on the bus: headers both the
+# board build and the host's cage compose from. For the boards, each image's platform
+# built from those driver sets on MmioBus.
+add_library(mitpar_cage_composition INTERFACE)
+target_link_libraries(mitpar_cage_composition INTERFACE mitpar_hal)
+
 if(NOT MITPAR_BOARD_BUILD)
   return()
 endif()
@@ -7,6 +12,6 @@ endif()
 # One object per board: an image links only its own board's builder.
 mitpar_firmware_library(mitpar_cage_platforms processor_board.cpp servo_board.cpp
                         force_io_board.cpp learner_board.cpp)
-target_link_libraries(mitpar_cage_platforms PUBLIC mitpar_iv3201a_drivers mitpar_mvme340_drivers
-                      mitpar_dt1401_drivers mitpar_dt1406_drivers mitpar_whedco_encoder_drivers
-                      mitpar_iv3273_drivers mitpar_hal)
+target_link_libraries(mitpar_cage_platforms PUBLIC mitpar_cage_composition mitpar_iv3201a_drivers
+                      mitpar_mvme340_drivers mitpar_dt1401_drivers mitpar_dt1406_drivers
+                      mitpar_whedco_encoder_drivers mitpar_iv3273_drivers mitpar_hal)

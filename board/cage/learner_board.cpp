@@ -16,7 +16,7 @@ namespace iv = iv3201a;
 
 struct LearnerBoard {
     ProcessorBoard cpu;
-    mvme340::Mc68230CounterClock<MmioBus> clock{cpu.bus, mvme340::pit_base(kLearnerClockPit)};
+    mvme340::Mc68230CounterClock<MmioBus> clock{cpu.bus, pit_base(kLearnerClockPit)};
     hal::LearnerPlatform platform{cpu.platform(clock)};
 };
 static_assert(std::is_trivially_destructible_v<LearnerBoard>);

@@ -22,10 +22,10 @@ hal::ProcessorPlatform ProcessorBoard::platform(hal::Clock& clock) {
             mailbox,
             iv::console(),
             iv::to_shared_window(iv::local_dpram_window()),
-            {iv::to_shared_window(iv::peer_dpram_window(BoardId::kServo)),
-             iv::to_shared_window(iv::peer_dpram_window(BoardId::kForceIo)),
-             iv::to_shared_window(iv::peer_dpram_window(BoardId::kLearner))},
-            iv::to_shared_window({iv::a24_local(kMemoryBoardA24Base), kMemoryBoardSize})};
+            {iv::to_shared_window(peer_dpram_window(BoardId::kServo)),
+             iv::to_shared_window(peer_dpram_window(BoardId::kForceIo)),
+             iv::to_shared_window(peer_dpram_window(BoardId::kLearner))},
+            iv::to_shared_window(kMemoryBoardWindow)};
 }
 
 bool initialised(const char* board, const char* what, hal::Status status) {
@@ -40,6 +40,10 @@ bool initialised(const char* board, const char* what, hal::Status status) {
     console.write(hal::to_string(status));
     console.write(")\n");
     return false;
+}
+
+bool initialised(const char* board, const InitResult& result) {
+    return result.ok() || initialised(board, result.failed, result.status);
 }
 
 }  // namespace mitpar::board::cage

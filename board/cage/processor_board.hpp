@@ -4,6 +4,8 @@
 // board. Board build only: the drivers run on MmioBus.
 #pragma once
 
+#include "board/cage/cage_table.hpp"
+#include "board/cage/init_result.hpp"
 #include "board/common/mmio_bus.hpp"
 #include "board/ironics_iv3201a/interrupts.hpp"
 #include "board/ironics_iv3201a/location_monitor_mailbox.hpp"
@@ -22,12 +24,14 @@ struct ProcessorBoard {
 
     MmioBus bus;
     iv3201a::CpuInterruptControl interrupts;
-    iv3201a::LocationMonitorMailbox<MmioBus> mailbox{bus};
+    iv3201a::LocationMonitorMailbox<MmioBus> mailbox{bus, mailbox_config()};
 };
 
 // kOk: true. Otherwise prints "<board> board: <what> failed (<status>)" on the console
 // and returns false.
 bool initialised(const char* board, const char* what, hal::Status status);
+// A composition's init sequence, likewise: the device that failed is named.
+bool initialised(const char* board, const InitResult& result);
 
 // What a hal::board_*_platform returns: the platform with the interrupts let in once its
 // board initialised, else null.

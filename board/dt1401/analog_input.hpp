@@ -13,8 +13,7 @@ namespace mitpar::board::dt1401 {
 template <Bus B>
 class Dt1401AnalogInput final : public hal::AnalogInput {
   public:
-    explicit Dt1401AnalogInput(B& bus, const Config& config = kConfig)
-        : bus_(bus), config_(config) {}
+    explicit Dt1401AnalogInput(B& bus, const Config& config) : bus_(bus), config_(config) {}
 
     // Software-start mode, no interrupt, any stale error cleared.
     hal::Status init() {

@@ -13,8 +13,7 @@ namespace mitpar::board::dt1401 {
 template <Bus B>
 class Dt1401AnalogOutput final : public hal::AnalogOutput {
   public:
-    explicit Dt1401AnalogOutput(B& bus, const Config& config = kConfig)
-        : bus_(bus), config_(config) {}
+    explicit Dt1401AnalogOutput(B& bus, const Config& config) : bus_(bus), config_(config) {}
 
     hal::Status write(unsigned channel, std::int16_t counts) override {
         return write_word_dac(bus_, config_.base, {reg::kDac0, kDacChannels, kCoding}, channel,

@@ -12,7 +12,6 @@
 
 #include "board/common/converter_coding.hpp"
 #include "board/common/vme.hpp"
-#include "board/ironics_iv3201a/board_table.hpp"
 
 namespace mitpar::board::dt1401 {
 
@@ -49,19 +48,14 @@ inline constexpr float kMinVolts = -10.0F;
 inline constexpr float kMaxVolts = 10.0F;
 inline constexpr unsigned kBits = 12;
 
-// Lines 0-7 drive (amplifier enables: bit n = axis n, X Y Z Spin Pan Tilt), 8-15
-// read (limit switches).
-inline constexpr std::uint16_t kOutputLines = 0x00FF;
-inline constexpr std::uint16_t kAmplifierEnableLines = 0x003F;
+// Status reads before a conversion counts as lost: a DT2811-class conversion is ~25 us
+// and one D16 status read over VME ~1 us, so this is a wide margin.
+inline constexpr std::uint32_t kConversionPollLimit = 100;
 
 struct Config {
-    std::uint32_t base;  // local address
-    // Status reads before a conversion counts as lost: a DT2811-class conversion is
-    // ~25 us and one D16 status read over VME ~1 us, so this is a wide margin.
+    std::uint32_t base;  // as the CPU addresses the board
     std::uint32_t conversion_poll_limit;
-    std::uint16_t output_lines;
+    std::uint16_t output_lines;  // the digital lines this driver drives (direction 1)
 };
-
-inline constexpr Config kConfig{iv3201a::a16_local(kA16Address), 100, kOutputLines};
 
 }  // namespace mitpar::board::dt1401

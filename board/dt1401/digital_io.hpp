@@ -13,7 +13,7 @@ namespace mitpar::board::dt1401 {
 template <Bus B>
 class Dt1401DigitalIo final : public hal::DigitalIo {
   public:
-    explicit Dt1401DigitalIo(B& bus, const Config& config = kConfig) : bus_(bus), config_(config) {}
+    explicit Dt1401DigitalIo(B& bus, const Config& config) : bus_(bus), config_(config) {}
 
     // Outputs low first (amplifiers disabled), then the tabled lines become outputs.
     hal::Status init() {

@@ -13,8 +13,7 @@ namespace mitpar::board::dt1406 {
 template <Bus B>
 class Dt1406AnalogOutput final : public hal::AnalogOutput {
   public:
-    explicit Dt1406AnalogOutput(B& bus, const Config& config = kConfig)
-        : bus_(bus), config_(config) {}
+    explicit Dt1406AnalogOutput(B& bus, const Config& config) : bus_(bus), config_(config) {}
 
     // Every channel to 0 V (the amplifiers' safe command).
     hal::Status init() {

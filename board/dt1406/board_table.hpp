@@ -12,7 +12,6 @@
 
 #include "board/common/converter_coding.hpp"
 #include "board/common/vme.hpp"
-#include "board/ironics_iv3201a/board_table.hpp"
 
 namespace mitpar::board::dt1406 {
 
@@ -31,9 +30,7 @@ inline constexpr float kMaxVolts = 10.0F;
 inline constexpr unsigned kBits = 12;
 
 struct Config {
-    std::uint32_t base;  // local address
+    std::uint32_t base;  // as the CPU addresses the board
 };
-
-inline constexpr Config kConfig{iv3201a::a16_local(kA16Address)};
 
 }  // namespace mitpar::board::dt1406

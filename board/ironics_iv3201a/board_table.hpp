@@ -26,7 +26,6 @@
 
 #include "board/common/byte_lane.hpp"
 #include "board/common/vme.hpp"
-#include "hal/board_id.hpp"
 
 namespace mitpar::board::iv3201a {
 
@@ -45,6 +44,7 @@ inline constexpr std::uint32_t kImageBudget =
 inline constexpr std::uint32_t kDuartBase = IV3201A_DUART_BASE;
 inline constexpr std::uint32_t kDuartRegisterStride = 2;
 inline constexpr std::uint32_t kDuartRegisterOffset = 1;
+inline constexpr std::uint32_t kDuartWindowSize = 0x20;  // 16 registers
 inline constexpr std::uint32_t kConsoleBaud = 9600;
 
 // MC68681 register numbers (channel A) and the bits the console uses.
@@ -106,17 +106,16 @@ inline constexpr std::uint8_t kStatusPending = 0x01;
 inline constexpr std::uint8_t kStatusRungAgain = 0x02;
 inline constexpr std::uint8_t kRingValue = 0x80;  // what MVME136 nodes write
 
-// Jumpered A16 mailbox address of each board (index: hal::BoardId), one byte each.
-inline constexpr std::uint32_t kA16Address[hal::kBoardCount] = {0xFC01, 0xFC11, 0xFC21};
+// The A16 window a board's mailbox answers in, at the address jumpered per board
+// (board/cage/cage_table.hpp).
 inline constexpr std::uint32_t kA16WindowSize = 0x10;
 inline constexpr std::uint8_t kVector = 0x40;  // user vector 64
 }  // namespace mailbox
 
 // The DPRAM window (the top of each board's DRAM, see kDpramWindowBase) answers over
 // VMEbus A24 for AM 0x39 and 0x3D alike (as the ENP-10 maps its RAM, boards-research
-// §2.2), at this jumpered base per board (index: hal::BoardId).
+// §2.2), at a base jumpered per board (board/cage/cage_table.hpp).
 namespace dpram {
-inline constexpr std::uint32_t kA24Base[hal::kBoardCount] = {0x800000, 0x810000, 0x820000};
 inline constexpr std::uint8_t kAddressModifiers[] = {vme::kAmA24UserData,
                                                      vme::kAmA24SupervisorData};
 }  // namespace dpram
@@ -145,12 +144,11 @@ inline constexpr unsigned kMonitorVectors[] = {vector::kBusError, vector::kTrace
 // Motorola-Bug style TRAP #15 function codes.
 inline constexpr std::uint16_t kMonitorReturn = 0x0063;  // .RETURN: back to the prompt
 
-// Interrupt levels (assumed jumpering; 7 is the non-maskable abort switch).
+// Levels of the board's own interrupts, as its control registers are set (7 is the
+// non-maskable abort switch).
 namespace irq_level {
-inline constexpr unsigned kServoTick = 6;  // MVME340 timer
-inline constexpr unsigned kMailbox = 5;    // IV-3201A location monitor
-inline constexpr unsigned kJr3Port = 4;    // MVME340 parallel port handshake
-inline constexpr unsigned kConsole = 2;    // DUART (polled for now)
+inline constexpr unsigned kMailbox = 5;  // IV-3201A location monitor
+inline constexpr unsigned kConsole = 2;  // DUART (polled for now)
 }  // namespace irq_level
 
 }  // namespace mitpar::board::iv3201a

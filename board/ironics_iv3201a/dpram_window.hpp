@@ -1,12 +1,12 @@
-// Where the dual-ported RAM windows are: this board's own (local DRAM) and each
-// board's as any board reaches it over VMEbus A24 (board_table.hpp holds the facts).
+// This board's dual-ported RAM window as its own CPU sees it (board_table.hpp), and a
+// window as a HAL shared window. Where each board's window answers on VMEbus is the
+// cage's (board/cage/cage_table.hpp).
 #pragma once
 
 #include <cstddef>
 #include <cstdint>
 
 #include "board/ironics_iv3201a/board_table.hpp"
-#include "hal/board_id.hpp"
 #include "hal/shared_window.hpp"
 
 namespace mitpar::board::iv3201a {
@@ -19,16 +19,6 @@ struct WindowAddress {
 // Our own window, as our CPU sees it.
 constexpr WindowAddress local_dpram_window() {
     return {kDpramWindowBase, kDpramWindowSize};
-}
-
-// A board's window on VMEbus (A24 address).
-constexpr WindowAddress vme_dpram_window(hal::BoardId board) {
-    return {dpram::kA24Base[hal::index_of(board)], kDpramWindowSize};
-}
-
-// A board's window as our CPU reaches it through the A24 window.
-constexpr WindowAddress peer_dpram_window(hal::BoardId board) {
-    return {a24_local(vme_dpram_window(board).base), kDpramWindowSize};
 }
 
 // Only meaningful on the boards, where the address is a real local address.

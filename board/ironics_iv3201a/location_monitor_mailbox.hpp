@@ -20,19 +20,10 @@ struct MailboxConfig {
     std::uint8_t level;
 };
 
-constexpr MailboxConfig default_mailbox_config() {
-    MailboxConfig config{
-        mailbox::kLocalBase, {}, mailbox::kVector, static_cast<std::uint8_t>(irq_level::kMailbox)};
-    for (unsigned board = 0; board < hal::kBoardCount; ++board) {
-        config.ring_address[board] = a16_local(mailbox::kA16Address[board]);
-    }
-    return config;
-}
-
 template <Bus B>
 class LocationMonitorMailbox final : public hal::Mailbox {
   public:
-    explicit LocationMonitorMailbox(B& bus, const MailboxConfig& config = default_mailbox_config())
+    LocationMonitorMailbox(B& bus, const MailboxConfig& config)
         : bus_(bus), config_(config), regs_(bus, config.local_base) {}
 
     // Vector, a clear of any stale doorbell, then the enable at the tabled level.

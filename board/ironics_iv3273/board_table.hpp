@@ -11,7 +11,6 @@
 
 #include "board/common/byte_lane.hpp"
 #include "board/common/vme.hpp"
-#include "board/ironics_iv3201a/board_table.hpp"
 
 namespace mitpar::board::iv3273 {
 
@@ -43,9 +42,7 @@ inline constexpr std::uint32_t kTimeoutPeriodUs[] = {16, 64, 256, 1024};
 inline constexpr std::uint32_t kDefaultTimeoutUs = 64;
 
 struct Config {
-    std::uint32_t base;  // local address of the register block
+    std::uint32_t base;  // as the CPU addresses the register block
 };
-
-inline constexpr Config kConfig{iv3201a::a16_local(kA16Address)};
 
 }  // namespace mitpar::board::iv3273

@@ -21,8 +21,7 @@ struct BusErrorReport {
 template <Bus B>
 class SystemController {
   public:
-    explicit SystemController(B& bus, const Config& config = kConfig)
-        : bus_(bus), regs_(bus, config.base) {}
+    explicit SystemController(B& bus, const Config& config) : bus_(bus), regs_(bus, config.base) {}
 
     // Enables the time-out with the shortest tabled period of at least min_period_us.
     hal::Status enable_bus_timeout(std::uint32_t min_period_us, std::uint32_t& chosen_us) {

@@ -13,7 +13,6 @@
 
 #include "board/common/byte_lane.hpp"
 #include "board/common/vme.hpp"
-#include "board/ironics_iv3201a/board_table.hpp"
 
 namespace mitpar::board::mvme340 {
 
@@ -95,29 +94,26 @@ inline constexpr std::uint32_t kClocksBeyondCpr = 1;
 // The PI/T clock: MAME's CPU-20 assumes 32 MHz / 4 ("crystal not verified").
 inline constexpr std::uint32_t kPitClockHz = 8'000'000;
 
-// The servo tick: PI/T 0's timer, vectored through TIVR.
-inline constexpr unsigned kTickPit = 0;
+// Interrupt levels each PI/T's requests are jumpered to on the backplane: its timer's
+// and its ports'.
+inline constexpr unsigned kTimerIrqLevel = 6;
+inline constexpr unsigned kPortIrqLevel = 4;
+
+// The servo tick timer's vector (TIVR), taken vectored.
 inline constexpr std::uint8_t kTickVector = 0x48;  // user vector 72
-inline constexpr unsigned kTickIrqLevel = iv3201a::irq_level::kServoTick;
 inline constexpr bool kTickVectored = true;
 
-// The JR3 port: PI/T 1's ports A (high byte) and B (low byte) as one 16-bit input.
+// The JR3 port: a PI/T's ports A (high byte) and B (low byte) as one 16-bit input.
 // The JR3 interface strobes H1 and waits on H2 (interlocked handshake); H1S in PSR
 // says a word is latched; reading PADR then PBDR takes it. If the data sheet gives
 // the 16-bit handshake to H3/H4 instead, change the three constants below.
-inline constexpr unsigned kJr3Pit = 1;
 inline constexpr std::uint8_t kJr3PortVector = 0x4C;  // user vector 76; PIVR low bits = source
-inline constexpr unsigned kJr3IrqLevel = iv3201a::irq_level::kJr3Port;
 inline constexpr unsigned kJr3HandshakeControl = reg::kPacr;
 inline constexpr std::uint8_t kJr3WordStatus = kPsrH1s;
 inline constexpr std::uint8_t kJr3HandshakeEnable = kPgcrH12Enable;
 
-constexpr std::uint32_t pit_base(unsigned pit) {
-    return iv3201a::a16_local(kA16Address[pit]);
-}
-
 struct TickConfig {
-    std::uint32_t base;  // local address of the PI/T
+    std::uint32_t base;  // as the CPU addresses the PI/T
     std::uint32_t clock_hz;
     std::uint8_t vector;
     bool vectored;
@@ -127,9 +123,5 @@ struct PortConfig {
     std::uint32_t base;
     std::uint8_t vector;
 };
-
-inline constexpr TickConfig kTickConfig{pit_base(kTickPit), kPitClockHz, kTickVector,
-                                        kTickVectored};
-inline constexpr PortConfig kJr3PortConfig{pit_base(kJr3Pit), kJr3PortVector};
 
 }  // namespace mitpar::board::mvme340

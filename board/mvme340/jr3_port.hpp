@@ -16,7 +16,7 @@ namespace mitpar::board::mvme340 {
 template <Bus B>
 class Mc68230Jr3Port final : public hal::ParallelInput {
   public:
-    explicit Mc68230Jr3Port(B& bus, const PortConfig& config = kJr3PortConfig)
+    explicit Mc68230Jr3Port(B& bus, const PortConfig& config)
         : bus_(bus), config_(config), regs_(bus, config.base) {}
 
     // Handshakes off while the ports are set up, then on.

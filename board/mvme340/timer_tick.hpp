@@ -20,7 +20,7 @@ namespace mitpar::board::mvme340 {
 template <Bus B>
 class Mc68230Tick final : public hal::PeriodicTick {
   public:
-    explicit Mc68230Tick(B& bus, const TickConfig& config = kTickConfig)
+    explicit Mc68230Tick(B& bus, const TickConfig& config)
         : bus_(bus), config_(config), regs_(bus, config.base) {}
 
     hal::Status start(hal::Microseconds period, hal::TickHandler handler, void* context) override {

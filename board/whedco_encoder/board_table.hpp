@@ -12,7 +12,6 @@
 
 #include "board/common/byte_lane.hpp"
 #include "board/common/vme.hpp"
-#include "board/ironics_iv3201a/board_table.hpp"
 
 namespace mitpar::board::whedco {
 
@@ -52,12 +51,8 @@ inline constexpr std::uint8_t kQrX2 = 0x02;
 inline constexpr std::uint8_t kQrX4 = 0x03;
 
 struct Config {
-    std::uint32_t base;  // local address of the card
+    std::uint32_t base;  // as the CPU addresses the card
     std::uint8_t quadrature_mode;
 };
-
-constexpr Config card_config(unsigned card) {
-    return {iv3201a::a16_local(kA16Address[card]), kQrX4};
-}
 
 }  // namespace mitpar::board::whedco

@@ -20,7 +20,7 @@ Wrench decouple(const Jr3Calibration& calibration, const RawCounts& raw) {
     constexpr float kPerCount = 1.0F / static_cast<float>(kFullScaleCounts);
     static_assert(kFullScaleCounts == 1 << 14);
     Wrench out{};
-    for (std::size_t i = 0; i < kAxisCount; ++i) {
+    for (std::size_t i = 0; i < kWrenchComponents; ++i) {
         float counts = 0.0F;
         for (std::size_t j = 0; j < kRawChannels; ++j) {
             counts += calibration.matrix[i][j] * counts_in[j];

@@ -12,11 +12,11 @@
 
 namespace mitpar::firmware::force_io {
 
-using DecouplingMatrix = std::array<std::array<float, kRawChannels>, kAxisCount>;
+using DecouplingMatrix = std::array<std::array<float, kRawChannels>, kWrenchComponents>;
 
 constexpr DecouplingMatrix identity_matrix() {
     DecouplingMatrix m{};
-    for (std::size_t i = 0; i < kAxisCount; ++i) {
+    for (std::size_t i = 0; i < kWrenchComponents; ++i) {
         m[i][i] = 1.0F;
     }
     return m;

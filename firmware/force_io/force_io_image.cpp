@@ -11,9 +11,9 @@ using hal::Status;
 
 namespace {
 
-msg::Component component_of(Axis axis) {
+msg::Component component_of(WrenchComponent component) {
     return static_cast<msg::Component>(static_cast<std::uint32_t>(msg::Component::kFx) +
-                                       static_cast<std::uint32_t>(axis));
+                                       static_cast<std::uint32_t>(component));
 }
 
 }  // namespace
@@ -157,9 +157,9 @@ void ForceIoImage::handle(const StepResult& result) {
                 const SettledForces& s = result.settled;
                 msg::Settled out;
                 out.move_id = move_.move_id;
-                out.mean = {s.task.fx,     s.wrench[index(Axis::kFy)],
-                            s.task.fz,     s.wrench[index(Axis::kMx)],
-                            s.task.ftheta, s.wrench[index(Axis::kMz)]};
+                out.mean = {s.task.fx,     s.wrench[index(WrenchComponent::kFy)],
+                            s.task.fz,     s.wrench[index(WrenchComponent::kMx)],
+                            s.task.ftheta, s.wrench[index(WrenchComponent::kMz)]};
                 if (s.derivatives.valid) {
                     out.d_dz.fx = s.derivatives.dfx_dz;
                     out.d_dz.fz = s.derivatives.dfz_dz;
@@ -184,14 +184,14 @@ void ForceIoImage::send_abort(const AbortEvent& event) {
     switch (event.reason) {
         case AbortReason::kOverload:
             abort.reason = msg::AbortReason::kForceOverload;
-            abort.component = component_of(event.axis);
-            abort.limit = config_.service.overload.limits[index(event.axis)];
+            abort.component = component_of(event.component);
+            abort.limit = config_.service.overload.limits[index(event.component)];
             break;
         case AbortReason::kSaturation:
             // A channel at the converter's end reads at least full scale: an overload whose
             // size is unknown, not a broken sensor (a disconnect is that).
             abort.reason = msg::AbortReason::kForceOverload;
-            abort.component = component_of(event.axis);
+            abort.component = component_of(event.component);
             abort.limit = config_.service.overload.saturation_counts;
             break;
         case AbortReason::kDisconnected:

@@ -95,7 +95,7 @@ void ForceIoService::push_word(std::uint16_t word, hal::Microseconds now, StepRe
 StepResult ForceIoService::poll(hal::Microseconds now) {
     StepResult result{};
     if (liveness_.expired(now)) {
-        raise(AbortEvent{AbortReason::kDisconnected, Axis::kFx, 0.0F}, result);
+        raise(AbortEvent{AbortReason::kDisconnected, WrenchComponent::kFx, 0.0F}, result);
     }
     return result;
 }
@@ -129,7 +129,7 @@ void ForceIoService::process_sample(StepResult& result) {
     const RawCounts& raw = decoder_.sample();
     const Wrench uncorrected = decouple(config_.calibration, raw);
     Wrench corrected{};
-    for (std::size_t i = 0; i < kAxisCount; ++i) {
+    for (std::size_t i = 0; i < kWrenchComponents; ++i) {
         corrected[i] = uncorrected[i] - offsets_[i];
     }
     const Wrench& filtered = filter_.update(corrected);

@@ -18,7 +18,7 @@ class LowPass {
             primed_ = true;
             return output_;
         }
-        for (std::size_t i = 0; i < kAxisCount; ++i) {
+        for (std::size_t i = 0; i < kWrenchComponents; ++i) {
             output_[i] += alpha_ * (input[i] - output_[i]);
         }
         return output_;

@@ -13,7 +13,7 @@ OffsetOutcome OffsetAverager::add(const Wrench& uncorrected) {
     if (!active_) {
         return OffsetOutcome::kIdle;
     }
-    for (std::size_t i = 0; i < kAxisCount; ++i) {
+    for (std::size_t i = 0; i < kWrenchComponents; ++i) {
         const float value = uncorrected[i];
         sum_[i] += value;
         if (count_ == 0 || value < min_[i]) {
@@ -27,12 +27,12 @@ OffsetOutcome OffsetAverager::add(const Wrench& uncorrected) {
         return OffsetOutcome::kAveraging;
     }
     active_ = false;
-    for (std::size_t i = 0; i < kAxisCount; ++i) {
+    for (std::size_t i = 0; i < kWrenchComponents; ++i) {
         if (max_[i] - min_[i] > config_.max_spread[i]) {
             return OffsetOutcome::kFailed;
         }
     }
-    for (std::size_t i = 0; i < kAxisCount; ++i) {
+    for (std::size_t i = 0; i < kWrenchComponents; ++i) {
         offsets_[i] = sum_[i] / static_cast<float>(count_);
     }
     return OffsetOutcome::kDone;

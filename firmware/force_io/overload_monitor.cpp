@@ -23,13 +23,13 @@ AbortEvent check_overload(const OverloadConfig& config, const RawCounts& raw,
                           const Wrench& forces) {
     for (std::size_t j = 0; j < kRawChannels; ++j) {
         if (std::abs(static_cast<int>(raw[j])) >= config.saturation_counts) {
-            return AbortEvent{AbortReason::kSaturation, static_cast<Axis>(j),
+            return AbortEvent{AbortReason::kSaturation, static_cast<WrenchComponent>(j),
                               static_cast<float>(raw[j])};
         }
     }
-    for (std::size_t i = 0; i < kAxisCount; ++i) {
+    for (std::size_t i = 0; i < kWrenchComponents; ++i) {
         if (!(std::fabs(forces[i]) <= config.limits[i])) {  // NaN counts as over
-            return AbortEvent{AbortReason::kOverload, static_cast<Axis>(i), forces[i]};
+            return AbortEvent{AbortReason::kOverload, static_cast<WrenchComponent>(i), forces[i]};
         }
     }
     return AbortEvent{};

@@ -18,8 +18,9 @@ const char* to_string(AbortReason reason);
 
 struct AbortEvent {
     AbortReason reason = AbortReason::kNone;
-    Axis axis = Axis::kFx;  // kOverload: the axis; kSaturation: the raw channel (1-6 -> Fx-Mz)
-    float value = 0.0F;     // kOverload: lb or in·lb; kSaturation: raw counts
+    WrenchComponent component = WrenchComponent::kFx;  // kOverload: the component; kSaturation: the
+                                                       // raw channel (1-6 -> Fx-Mz)
+    float value = 0.0F;  // kOverload: lb or in·lb; kSaturation: raw counts
 
     explicit operator bool() const { return reason != AbortReason::kNone; }
 };

@@ -43,7 +43,7 @@ SettleState SettleDetector::add(const Wrench& forces) {
     } else {
         ++run_;
         const float weight = 1.0F / static_cast<float>(run_);
-        for (std::size_t i = 0; i < kAxisCount; ++i) {
+        for (std::size_t i = 0; i < kWrenchComponents; ++i) {
             mean_[i] += (forces[i] - mean_[i]) * weight;
         }
     }
@@ -56,7 +56,7 @@ SettleState SettleDetector::add(const Wrench& forces) {
 }
 
 bool SettleDetector::within_band(const Wrench& forces) const {
-    for (std::size_t i = 0; i < kAxisCount; ++i) {
+    for (std::size_t i = 0; i < kWrenchComponents; ++i) {
         if (config_.monitored[i] && std::fabs(forces[i] - mean_[i]) > config_.band[i]) {
             return false;
         }

@@ -16,7 +16,7 @@ namespace mitpar::firmware::force_io {
 
 struct SettleConfig {
     Wrench band{0.05F, 0.05F, 0.05F, 0.05F, 0.05F, 0.05F};  // ± lb, ± in·lb
-    std::array<bool, kAxisCount> monitored{true, true, true, true, true, true};
+    std::array<bool, kWrenchComponents> monitored{true, true, true, true, true, true};
     // Samples covering more than one period of the lowest mode: 12 Hz bolted down
     // (83.3 ms) at 1000 samples/s -> 84 (settle_run_samples(12, 1000)).
     std::uint32_t run_samples = 84;

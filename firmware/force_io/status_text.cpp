@@ -30,8 +30,9 @@ class TextBuffer {
 
     void wrench(const char* label, const Wrench& values) {
         append("%-8s", label);
-        for (std::size_t i = 0; i < kAxisCount; ++i) {
-            append(" %s %+8.3f", axis_name(static_cast<Axis>(i)), static_cast<double>(values[i]));
+        for (std::size_t i = 0; i < kWrenchComponents; ++i) {
+            append(" %s %+8.3f", component_name(static_cast<WrenchComponent>(i)),
+                   static_cast<double>(values[i]));
         }
         append("\n");
     }
@@ -46,7 +47,7 @@ class TextBuffer {
 };
 
 void append_abort(TextBuffer& text, const AbortEvent& abort) {
-    const char* axis = axis_name(abort.axis);
+    const char* axis = component_name(abort.component);
     const auto value = static_cast<double>(abort.value);
     switch (abort.reason) {
         case AbortReason::kNone:

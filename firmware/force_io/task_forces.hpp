@@ -14,9 +14,9 @@
 namespace mitpar::firmware::force_io {
 
 struct TaskAxes {
-    Axis x = Axis::kFx;
-    Axis z = Axis::kFz;
-    Axis theta = Axis::kMy;
+    WrenchComponent x = WrenchComponent::kFx;
+    WrenchComponent z = WrenchComponent::kFz;
+    WrenchComponent theta = WrenchComponent::kMy;
     float x_sign = 1.0F;
     float z_sign = 1.0F;
     float theta_sign = 1.0F;

@@ -2,19 +2,19 @@
 
 namespace mitpar::firmware::force_io {
 
-const char* axis_name(Axis axis) {
-    switch (axis) {
-        case Axis::kFx:
+const char* component_name(WrenchComponent component) {
+    switch (component) {
+        case WrenchComponent::kFx:
             return "Fx";
-        case Axis::kFy:
+        case WrenchComponent::kFy:
             return "Fy";
-        case Axis::kFz:
+        case WrenchComponent::kFz:
             return "Fz";
-        case Axis::kMx:
+        case WrenchComponent::kMx:
             return "Mx";
-        case Axis::kMy:
+        case WrenchComponent::kMy:
             return "My";
-        case Axis::kMz:
+        case WrenchComponent::kMz:
             return "Mz";
     }
     return "?";

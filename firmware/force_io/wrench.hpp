@@ -6,16 +6,16 @@
 
 namespace mitpar::firmware::force_io {
 
-enum class Axis : std::size_t { kFx, kFy, kFz, kMx, kMy, kMz };
+enum class WrenchComponent : std::size_t { kFx, kFy, kFz, kMx, kMy, kMz };
 
-inline constexpr std::size_t kAxisCount = 6;
+inline constexpr std::size_t kWrenchComponents = 6;
 
-using Wrench = std::array<float, kAxisCount>;
+using Wrench = std::array<float, kWrenchComponents>;
 
-constexpr std::size_t index(Axis axis) {
-    return static_cast<std::size_t>(axis);
+constexpr std::size_t index(WrenchComponent component) {
+    return static_cast<std::size_t>(component);
 }
 
-const char* axis_name(Axis axis);
+const char* component_name(WrenchComponent component);
 
 }  // namespace mitpar::firmware::force_io

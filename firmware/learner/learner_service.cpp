@@ -206,9 +206,9 @@ void LearnerService::on_servo_status(const msg::ServoStatus& status) {
     if (move_id_ == 0 || status.move_id != move_id_) {
         return;
     }
-    reported_ = {status.position[static_cast<std::size_t>(msg::Axis::kX)],
-                 status.position[static_cast<std::size_t>(msg::Axis::kZ)],
-                 status.position[static_cast<std::size_t>(msg::Axis::kTilt)]};
+    reported_ = {status.position[hal::index_of(hal::Axis::kX)],
+                 status.position[hal::index_of(hal::Axis::kZ)],
+                 status.position[hal::index_of(hal::Axis::kTilt)]};
     reported_fresh_ = true;
 }
 

@@ -49,63 +49,30 @@ ServoConfig default_servo_config() {
     // plant's stiction estimate: X 12 lb at 18.9 lb/V needs >= 318 V/in, 400 gives ~30 Hz;
     // Z 9 lb at 6 lb/V needs >= 750 V/in, 900 gives ~40 Hz; both with damping ~0.8. Y, Spin and
     // Pan, idle in the assembly plane, keep ~9 Hz starting values. Tilt keeps the thesis's 0.5
-    // in-lb/count at an assumed 108 in-lb/V at the table: 48 V/rad. All six drives on the DT1406,
-    // which the thesis says sends the amplifier signals.
+    // in-lb/count at an assumed 108 in-lb/V at the table: 48 V/rad.
     return ServoConfig{
         .axes = {{
-            {"X",
-             "in",
-             kMotorCountsPerRev / 1.0f,
-             {400.0f, 3.4f},
-             {DacDevice::kDt1406, 0},
-             0,
-             0,
-             linear_limits(12.0f),
-             kFrozen},
-            {"Y",
-             "in",
-             kMotorCountsPerRev / 1.0f,
-             {40.0f, 1.2f},
-             {DacDevice::kDt1406, 1},
-             1,
-             1,
-             linear_limits(22.0f),
-             kFrozen},
+            {"in", kMotorCountsPerRev / 1.0f, {400.0f, 3.4f}, linear_limits(12.0f), kFrozen},
+            {"in", kMotorCountsPerRev / 1.0f, {40.0f, 1.2f}, linear_limits(22.0f), kFrozen},
             // Rack and pinion, 1 in pitch diameter: pi inches per motor revolution.
-            {"Z",
-             "in",
+            {"in",
              kMotorCountsPerRev / (kPi * 1.0f),
              {900.0f, 5.7f},
-             {DacDevice::kDt1406, 2},
-             2,
-             2,
              linear_limits(16.0f),
              kFrozenZ},
-            {"Spin",
-             "rad",
+            {"rad",
              kCountsPerRadPerRatio * 1.0f,
              {20.0f, 0.6f},
-             {DacDevice::kDt1406, 3},
-             3,
-             3,
              rotary_limits(20.0f * 2.0f * kPi),
              kFrozen},
-            {"Pan",
-             "rad",
+            {"rad",
              kCountsPerRadPerRatio * 10.0f,
              {40.0f, 1.2f},
-             {DacDevice::kDt1406, 4},
-             4,
-             4,
              rotary_limits(2.0f * kPi),
              kFrozen},
-            {"Tilt",
-             "rad",
+            {"rad",
              kCountsPerRadPerRatio * 15.0f,
              {48.0f, 1.2f},
-             {DacDevice::kDt1406, 5},
-             5,
-             5,
              rotary_limits(kPi / 2.0f),
              kFrozen},
         }},
@@ -131,15 +98,12 @@ bool axis_valid(const AxisConfig& axis, float tick_hz) {
     const float max_counts = kMaxSetPointCounts / axis.counts_per_unit;
     const bool travel =
         l.travel_min < l.travel_max && l.travel_min >= -max_counts && l.travel_max <= max_counts;
-    const bool wiring =
-        axis.amp_enable_bit < 16 && static_cast<unsigned>(axis.dac.device) < kDacDeviceCount;
     // A frozen-encoder threshold above the saturation could never be reached, and a
     // set-point step per tick beyond the following-error limit would trip every move.
     const bool consistent = axis.frozen.drive_volts < l.dac_volts &&
                             l.in_position < l.following_error &&
                             l.max_rate / tick_hz < l.following_error;
-    return positive && travel && wiring && consistent && axis.name != nullptr &&
-           axis.unit != nullptr;
+    return positive && travel && consistent && axis.unit != nullptr;
 }
 
 }  // namespace
@@ -154,23 +118,10 @@ hal::Status validate(const ServoConfig& config) {
     if (config.estimator_bandwidth_hz >= tick_hz / 2.0f) {
         return hal::Status::kInvalidArgument;
     }
-    std::uint32_t encoders = 0;
-    std::uint32_t enables = 0;
-    std::uint32_t dacs[kDacDeviceCount] = {};
     for (const AxisConfig& axis : config.axes) {
-        if (!axis_valid(axis, tick_hz) || axis.encoder_channel >= 32 || axis.dac.channel >= 32) {
+        if (!axis_valid(axis, tick_hz)) {
             return hal::Status::kInvalidArgument;
         }
-        const std::uint32_t encoder = 1u << axis.encoder_channel;
-        const std::uint32_t enable = 1u << axis.amp_enable_bit;
-        const std::uint32_t dac = 1u << axis.dac.channel;
-        std::uint32_t& used_dacs = dacs[static_cast<unsigned>(axis.dac.device)];
-        if ((encoders & encoder) || (enables & enable) || (used_dacs & dac)) {
-            return hal::Status::kInvalidArgument;
-        }
-        encoders |= encoder;
-        enables |= enable;
-        used_dacs |= dac;
     }
     return hal::Status::kOk;
 }

@@ -1,30 +1,22 @@
-// The six axes of MITPAR and everything the servo needs to know about each: scaling,
-// gains, wiring (DAC, encoder, amplifier-enable bit) and limits. Data only; the
-// controller turns it into per-tick coefficients once, at init.
+// The control law's numbers for each axis of MITPAR (hal/axis.hpp): scaling, gains and
+// limits. Where an axis is wired is the composition's (hal::ServoPlatform::axes). Data
+// only; the controller turns it into per-tick coefficients once, at init.
 #pragma once
 
 #include <array>
 #include <cstdint>
 
+#include "hal/axis.hpp"
 #include "hal/status.hpp"
 #include "hal/time.hpp"
 
 namespace mitpar::firmware::servo {
 
-enum class AxisId : std::uint8_t { kX, kY, kZ, kSpin, kPan, kTilt };
-inline constexpr unsigned kAxisCount = 6;
+using hal::Axis;
+using hal::kAxisCount;
 
 // Positions of all axes in engineering units (in for X, Y, Z; rad for Spin, Pan, Tilt).
 using AxisPositions = std::array<float, kAxisCount>;
-
-// The two converter boards with DACs: the DT1401 (2 channels) and the DT1406 (8).
-enum class DacDevice : std::uint8_t { kDt1401 = 0, kDt1406 = 1 };
-inline constexpr unsigned kDacDeviceCount = 2;
-
-struct DacChannel {
-    DacDevice device;
-    unsigned channel;
-};
 
 // Drive = kp (set point - position) + kd (rate_weight * set-point rate - velocity).
 // A rate weight of 1 is PD on the error, whose zero at -kp/kd overshoots short moves
@@ -53,13 +45,9 @@ struct FrozenEncoderLimit {
 };
 
 struct AxisConfig {
-    const char* name;
     const char* unit;
     float counts_per_unit;
     PdGains gains;
-    DacChannel dac;
-    unsigned encoder_channel;
-    unsigned amp_enable_bit;  // output line on the digital I/O, active high
     AxisLimits limits;
     FrozenEncoderLimit frozen;
 };
@@ -76,8 +64,8 @@ struct ServoConfig {
 ServoConfig default_servo_config();
 
 // kInvalidArgument when a value cannot work: non-positive scale, gains or limits, a
-// tick slower than 1 kHz, shared encoder channels or enable bits, travel beyond what a
-// float set point resolves to a fraction of a count.
+// tick slower than 1 kHz, travel beyond what a float set point resolves to a fraction of
+// a count.
 hal::Status validate(const ServoConfig& config);
 
 // The first axis whose target is outside its travel (a NaN is), or kAxisCount if none.

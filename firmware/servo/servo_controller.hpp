@@ -38,32 +38,25 @@
 
 namespace mitpar::firmware::servo {
 
-// One axis's drive: a channel of one of the DAC boards.
+// Where one axis is wired, as the composition binds it (board/cage/cage_table.hpp on the
+// boards): its channel on ServoDevices::encoders, its amplifier-command DAC channel and
+// its amplifier-enable lines on ServoDevices::dio (active high).
 template <class Dac>
-struct DacOutput {
-    Dac* device = nullptr;
-    unsigned channel = 0;
+struct AxisDrive {
+    Dac* dac = nullptr;
+    unsigned dac_channel = 0;
+    unsigned encoder_channel = 0;
+    std::uint16_t amplifier_enable = 0;
 };
 
 template <class Dac>
-using DacOutputs = std::array<DacOutput<Dac>, kAxisCount>;
-
-// The per-axis DAC outputs the configuration names, on the two DAC boards.
-template <class Dac>
-DacOutputs<Dac> bind_dacs(const ServoConfig& config, Dac& dt1401, Dac& dt1406) {
-    DacOutputs<Dac> outputs{};
-    for (unsigned i = 0; i < kAxisCount; ++i) {
-        const DacChannel& dac = config.axes[i].dac;
-        outputs[i] = {dac.device == DacDevice::kDt1401 ? &dt1401 : &dt1406, dac.channel};
-    }
-    return outputs;
-}
+using AxisDrives = std::array<AxisDrive<Dac>, kAxisCount>;
 
 template <class Encoders, class Dac, class Dio>
 struct ServoDevices {
     Encoders& encoders;
     Dio& dio;  // amplifier enables
-    DacOutputs<Dac> dacs;
+    AxisDrives<Dac> axes;
 };
 
 template <class Encoders, class Dac, class Dio>
@@ -73,8 +66,9 @@ class BasicServoController {
 
     BasicServoController(const ServoConfig& config, const Devices& devices);
 
-    // Checks the configuration and the wiring against the devices (channels exist,
-    // DACs bipolar), then writes the safe state. kInvalidArgument leaves the
+    // Checks the configuration and the wiring against the devices (channels exist, DACs
+    // bipolar, no encoder channel, DAC channel or enable line shared by two axes, every
+    // axis with an enable line), then writes the safe state. kInvalidArgument leaves the
     // controller uninitialised and writes nothing.
     hal::Status init();
 
@@ -103,8 +97,7 @@ class BasicServoController {
 
   private:
     struct Axis {
-        DacOutput<Dac> dac;
-        unsigned encoder_channel = 0;
+        AxisDrive<Dac> io;
         std::uint8_t index = 0;
         PdCoefficients pd{};
         DacScale scale{};

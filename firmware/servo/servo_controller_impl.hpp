@@ -14,18 +14,28 @@ BasicServoController<E, D, I>::BasicServoController(const ServoConfig& config,
       dio_(devices.dio),
       supervisor_(config.heartbeat_timeout_us) {
     for (unsigned i = 0; i < kAxisCount; ++i) {
-        axes_[i].dac = devices.dacs[i];
-        axes_[i].encoder_channel = config.axes[i].encoder_channel;
+        axes_[i].io = devices.axes[i];
         axes_[i].index = static_cast<std::uint8_t>(i);
     }
 }
 
 template <class E, class D, class I>
 hal::Status BasicServoController<E, D, I>::check_wiring() {
+    std::uint16_t enables = 0;
     for (const Axis& axis : axes_) {
-        if (axis.dac.device == nullptr || axis.dac.channel >= axis.dac.device->channel_count() ||
-            axis.encoder_channel >= encoders_.channel_count()) {
+        const AxisDrive<D>& io = axis.io;
+        if (io.dac == nullptr || io.dac_channel >= io.dac->channel_count() ||
+            io.encoder_channel >= encoders_.channel_count() || io.amplifier_enable == 0 ||
+            (enables & io.amplifier_enable) != 0) {
             return hal::Status::kInvalidArgument;
+        }
+        enables = static_cast<std::uint16_t>(enables | io.amplifier_enable);
+        for (const Axis& other : axes_) {
+            const bool same_dac = other.io.dac == io.dac && other.io.dac_channel == io.dac_channel;
+            const bool same_encoder = other.io.encoder_channel == io.encoder_channel;
+            if (other.index != axis.index && (same_dac || same_encoder)) {
+                return hal::Status::kInvalidArgument;
+            }
         }
     }
     return hal::Status::kOk;
@@ -41,7 +51,7 @@ hal::Status BasicServoController<E, D, I>::init() {
     enable_mask_ = 0;
     for (Axis& axis : axes_) {
         const AxisConfig& c = config_.axes[axis.index];
-        if (dac_scale_for(axis.dac.device->range(), axis.scale) != hal::Status::kOk) {
+        if (dac_scale_for(axis.io.dac->range(), axis.scale) != hal::Status::kOk) {
             return hal::Status::kInvalidArgument;
         }
         axis.pd = pd_coefficients(c, tick_hz_);
@@ -54,7 +64,7 @@ hal::Status BasicServoController<E, D, I>::init() {
         axis.estimator.configure(gains);
         axis.limiter.configure(c.limits.max_rate * c.counts_per_unit / tick_hz_);
         axis.frozen.configure(c.frozen);
-        enable_mask_ = static_cast<std::uint16_t>(enable_mask_ | (1u << c.amp_enable_bit));
+        enable_mask_ = static_cast<std::uint16_t>(enable_mask_ | axis.io.amplifier_enable);
     }
     state_ = ServoState::kDisabled;
     go_safe();
@@ -68,7 +78,7 @@ hal::Status BasicServoController<E, D, I>::enable(hal::Microseconds now) {
     }
     for (Axis& axis : axes_) {
         std::int32_t counts = 0;
-        const hal::Status s = encoders_.read(axis.encoder_channel, counts);
+        const hal::Status s = encoders_.read(axis.io.encoder_channel, counts);
         if (s != hal::Status::kOk) {
             trip_on_error(s, axis);
             go_safe();
@@ -158,7 +168,7 @@ template <class E, class D, class I>
 void BasicServoController<E, D, I>::read_encoders() {
     for (Axis& axis : axes_) {
         std::int32_t counts = 0;
-        const hal::Status s = encoders_.read(axis.encoder_channel, counts);
+        const hal::Status s = encoders_.read(axis.io.encoder_channel, counts);
         if (s != hal::Status::kOk) {
             trip_on_error(s, axis);
             continue;
@@ -193,7 +203,7 @@ void BasicServoController<E, D, I>::write_drives() {
         axis.drive =
             pd_volts(axis.pd, axis.following_error, axis.limiter.rate(), axis.estimator.velocity());
         axis.dac_counts = axis.scale.to_counts(axis.drive);
-        const hal::Status s = axis.dac.device->write(axis.dac.channel, axis.dac_counts);
+        const hal::Status s = axis.io.dac->write(axis.io.dac_channel, axis.dac_counts);
         if (s != hal::Status::kOk) {
             trip_on_error(s, axis);
             return;
@@ -212,7 +222,7 @@ void BasicServoController<E, D, I>::go_safe() {
         axis.drive = 0.0f;
         axis.dac_counts = 0;
         axis.frozen.note_drive(0.0f);
-        all_ok = axis.dac.device->write(axis.dac.channel, 0) == hal::Status::kOk && all_ok;
+        all_ok = axis.io.dac->write(axis.io.dac_channel, 0) == hal::Status::kOk && all_ok;
     }
     safe_confirmed_ = all_ok;
 }
@@ -231,7 +241,7 @@ ServoStatus BasicServoController<E, D, I>::status() const {
         const AxisConfig& c = config_.axes[axis.index];
         AxisStatus& a = out.axes[axis.index];
         const float per_count = axis.unit_per_count;
-        a.name = c.name;
+        a.name = hal::name_of(hal::axis_at(axis.index));
         a.unit = c.unit;
         a.counts = axis.counts;
         a.position = static_cast<float>(axis.counts) * per_count;

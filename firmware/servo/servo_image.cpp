@@ -17,18 +17,10 @@ using hal::Status;
 
 namespace {
 
-constexpr unsigned kX = static_cast<unsigned>(AxisId::kX);
-constexpr unsigned kZ = static_cast<unsigned>(AxisId::kZ);
-constexpr unsigned kTilt = static_cast<unsigned>(AxisId::kTilt);
+constexpr unsigned kX = hal::index_of(Axis::kX);
+constexpr unsigned kZ = hal::index_of(Axis::kZ);
+constexpr unsigned kTilt = hal::index_of(Axis::kTilt);
 constexpr unsigned kPoseAxes[] = {kX, kZ, kTilt};  // the grip pose's axes, still_ order
-
-unsigned lowest_bit(std::uint16_t mask) {
-    unsigned bit = 0;
-    while (bit < 16 && (mask & (1u << bit)) == 0) {
-        ++bit;
-    }
-    return bit;
-}
 
 bool near(float value, float tolerance) {
     return fabsf(value) <= tolerance;
@@ -60,46 +52,43 @@ msg::Component axis_component(std::uint8_t axis) {
 
 }  // namespace
 
-ServoConfig wired_servo_config(const ServoConfig& base, const hal::ServoPlatform& platform) {
-    ServoConfig config = base;
-    for (unsigned i = 0; i < kAxisCount; ++i) {
-        const hal::AxisWiring& wiring = platform.axes[i];
-        config.axes[i].encoder_channel = i;
-        config.axes[i].dac = {DacDevice::kDt1406, wiring.dac_channel};
-        config.axes[i].amp_enable_bit = lowest_bit(wiring.amplifier_enable);
-    }
-    return config;
-}
-
-hal::EncoderBank* WiredEncoders::bank(unsigned channel) const {
-    if (channel >= hal::kServoAxes) {
-        return nullptr;
-    }
-    const unsigned index = platform_.axes[channel].encoder_bank;
-    return index < hal::kServoEncoderBanks ? platform_.encoders[index] : nullptr;
-}
-
 Status WiredEncoders::read(unsigned channel, std::int32_t& counts) {
-    hal::EncoderBank* encoders = bank(channel);
-    return encoders == nullptr ? Status::kInvalidArgument
-                               : encoders->read(platform_.axes[channel].encoder_channel, counts);
+    if (channel >= kAxisCount) {
+        return Status::kInvalidArgument;
+    }
+    const hal::AxisIo& axis = platform_.axes[channel];
+    return axis.encoder->read(axis.encoder_channel, counts);
 }
 
 Status WiredEncoders::preset(unsigned channel, std::int32_t counts) {
-    hal::EncoderBank* encoders = bank(channel);
-    return encoders == nullptr ? Status::kInvalidArgument
-                               : encoders->preset(platform_.axes[channel].encoder_channel, counts);
+    if (channel >= kAxisCount) {
+        return Status::kInvalidArgument;
+    }
+    const hal::AxisIo& axis = platform_.axes[channel];
+    return axis.encoder->preset(axis.encoder_channel, counts);
 }
+
+namespace {
+
+// The controller's view of the platform's wiring: encoder channel i of WiredEncoders is
+// axis i.
+AxisDrives<hal::AnalogOutput> axis_drives(const hal::ServoPlatform& platform) {
+    AxisDrives<hal::AnalogOutput> drives{};
+    for (unsigned i = 0; i < kAxisCount; ++i) {
+        const hal::AxisIo& axis = platform.axes[i];
+        drives[i] = {axis.dac, axis.dac_channel, i, axis.amplifier_enable};
+    }
+    return drives;
+}
+
+}  // namespace
 
 ServoImage::ServoImage(hal::ServoPlatform& platform, const ServoImageConfig& config)
     : platform_(platform),
-      config_{wired_servo_config(config.servo, platform), config.move_done, config.publish_every,
-              config.attach_every, config.drain_budget},
+      config_(config),
       encoders_(platform),
       controller_(config_.servo,
-                  HalServoDevices{encoders_, platform.amplifier_io,
-                                  bind_dacs<hal::AnalogOutput>(config_.servo, platform.aux_dacs,
-                                                               platform.axis_dacs)}),
+                  HalServoDevices{encoders_, platform.amplifier_io, axis_drives(platform)}),
       console_(platform.console, "servo> ", &ServoImage::on_command, this) {
     for (unsigned i = 0; i < 3; ++i) {
         still_[i].configure(config_.move_done.still_band_counts /

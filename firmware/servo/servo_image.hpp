@@ -67,28 +67,23 @@ struct MoveDoneConfig {
 };
 
 struct ServoImageConfig {
-    ServoConfig servo = default_servo_config();  // wiring fields are replaced by the platform's
+    ServoConfig servo = default_servo_config();
     MoveDoneConfig move_done{};
     std::uint32_t publish_every = 10;  // ticks between ServoStatus / heartbeat publishes
     std::uint32_t attach_every = 10;   // ticks between attach tries of unattached links
     unsigned drain_budget = 8;         // messages per ring per tick
 };
 
-// The default configuration with each axis's encoder, DAC and enable line taken from the
-// platform's wiring (encoder channel i of WiredEncoders is axis i).
-ServoConfig wired_servo_config(const ServoConfig& base, const hal::ServoPlatform& platform);
-
-// The three encoder cards as one bank: channel i is axis i, wherever the platform says
-// it is wired.
+// The axes' encoders as one bank: channel i is axis i, wherever the platform says it is
+// wired.
 class WiredEncoders final : public hal::EncoderBank {
   public:
     explicit WiredEncoders(hal::ServoPlatform& platform) : platform_(platform) {}
     hal::Status read(unsigned channel, std::int32_t& counts) override;
     hal::Status preset(unsigned channel, std::int32_t counts) override;
-    unsigned channel_count() const override { return hal::kServoAxes; }
+    unsigned channel_count() const override { return kAxisCount; }
 
   private:
-    hal::EncoderBank* bank(unsigned channel) const;
     hal::ServoPlatform& platform_;
 };
 

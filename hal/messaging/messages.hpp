@@ -8,6 +8,7 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "hal/axis.hpp"
 #include "hal/board_id.hpp"
 #include "hal/messaging/envelope.hpp"
 #include "hal/status.hpp"
@@ -32,9 +33,6 @@ enum class MessageType : std::uint16_t {
 // kProbeRecord left kLayoutVersion (shared_block.hpp) alone: no layout changed, and only the
 // host reads the assembly log, where an older reader counts it undecodable and goes on.
 
-inline constexpr std::size_t kAxisCount = 6;
-enum class Axis : std::uint8_t { kX, kY, kZ, kSpin, kPan, kTilt };
-
 struct Wrench {
     float fx = 0, fy = 0, fz = 0;  // lb
     float mx = 0, my = 0, mz = 0;  // in·lb
@@ -45,13 +43,13 @@ enum class SetPointFrame : std::uint32_t { kGrip = 0, kAxes = 1 };
 
 struct SetPoint {
     static constexpr MessageType kType = MessageType::kSetPoint;
-    static constexpr std::uint16_t kWords = 11;
+    static constexpr std::uint16_t kWords = 5 + hal::kAxisCount;
     std::uint32_t move_id = 0;
     SetPointFrame frame = SetPointFrame::kGrip;
     // kGrip: the peg's grip point in the plane of the assembly.
     float grip_x_in = 0, grip_z_in = 0, grip_theta_rad = 0;
     // kAxes: X, Y, Z (in), Spin, Pan, Tilt (rad), indexed by Axis.
-    float axis[kAxisCount] = {};
+    float axis[hal::kAxisCount] = {};
     bool operator==(const SetPoint&) const = default;
 };
 
@@ -64,11 +62,11 @@ inline constexpr std::uint32_t kFaultSetPointRejected = 1u << 4;
 
 struct ServoStatus {
     static constexpr MessageType kType = MessageType::kServoStatus;
-    static constexpr std::uint16_t kWords = 17;
+    static constexpr std::uint16_t kWords = 5 + 2 * hal::kAxisCount;
     std::uint32_t tick = 0;
     std::uint32_t move_id = 0;  // last set point accepted
-    float position[kAxisCount] = {};
-    float following_error[kAxisCount] = {};
+    float position[hal::kAxisCount] = {};
+    float following_error[hal::kAxisCount] = {};
     std::uint32_t amplifiers_enabled = 0;  // bit i: Axis i
     std::uint32_t faults = 0;
     // Trips cleared by `reset` since start: a reader that missed the tripped statuses in
@@ -164,6 +162,11 @@ enum class Component : std::uint32_t {
     kAxisTilt,
     kLink,  // a channel or heartbeat between boards
 };
+// The servo names axis i (hal/axis.hpp) as kAxisX + i.
+static_assert(static_cast<std::uint32_t>(Component::kAxisTilt) -
+                      static_cast<std::uint32_t>(Component::kAxisX) + 1 ==
+                  hal::kAxisCount,
+              "one Component per axis");
 
 struct Abort {
     static constexpr MessageType kType = MessageType::kAbort;

@@ -14,7 +14,7 @@ namespace {
 constexpr hal::BoardId kBoards[] = {hal::BoardId::kServo, hal::BoardId::kForceIo,
                                     hal::BoardId::kLearner};
 
-std::unique_ptr<CellImages> build_images(const CellConfig& config, engine::Cage& cage) {
+std::unique_ptr<CellImages> build_images(const CellConfig& config, engine::CageModel& cage) {
     if (!config.images) {
         throw std::invalid_argument("cell: no images to run (CellConfig::images is empty)");
     }
@@ -46,7 +46,7 @@ bool ends_with(const std::string& text, std::size_t from, const std::string& suf
 
 Cell::Cell(CellConfig config)
     : config_(std::move(config)),
-      cage_(std::make_unique<engine::Cage>(config_.plant, config_.seed)),
+      cage_(std::make_unique<engine::CageModel>(config_.plant, config_.seed)),
       scheduler_(std::make_unique<engine::Scheduler>(*cage_, config_.scheduler)),
       images_(build_images(config_, *cage_)),
       log_(cage_->memory_board().window()),

@@ -20,7 +20,7 @@
 #include "host_sim/cell/assembly_log_reader.hpp"
 #include "host_sim/cell/cell_images.hpp"
 #include "host_sim/cell/part_changer.hpp"
-#include "host_sim/engine/cage.hpp"
+#include "host_sim/engine/cage_model.hpp"
 #include "host_sim/engine/scheduler.hpp"
 #include "host_sim/plant/plant_config.hpp"
 
@@ -75,7 +75,7 @@ class Cell final : private AssemblyLogListener {
     // The hole each probe approach's kStarted presents (PartChanger::begin_probe).
     void set_probe_hole(const plant::InitialErrors& errors) { probe_hole_ = errors; }
 
-    engine::Cage& cage() { return *cage_; }
+    engine::CageModel& cage() { return *cage_; }
     engine::Scheduler& scheduler() { return *scheduler_; }
     CellImages& images() { return *images_; }
     engine::SimTime now() const { return cage_->now(); }
@@ -95,7 +95,7 @@ class Cell final : private AssemblyLogListener {
     void on_probe(const hal::messaging::ProbeRecord& record) override;
 
     CellConfig config_;
-    std::unique_ptr<engine::Cage> cage_;
+    std::unique_ptr<engine::CageModel> cage_;
     std::unique_ptr<engine::Scheduler> scheduler_;
     std::unique_ptr<CellImages> images_;
     AssemblyLogReader log_;

@@ -6,7 +6,7 @@
 #include <memory>
 
 #include "hal/board_id.hpp"
-#include "host_sim/engine/cage.hpp"
+#include "host_sim/engine/cage_model.hpp"
 #include "host_sim/engine/image_runner.hpp"
 
 namespace mitpar::cell {
@@ -21,6 +21,6 @@ class CellImages {
     virtual bool ready(hal::BoardId /*board*/) const { return true; }
 };
 
-using ImageFactory = std::function<std::unique_ptr<CellImages>(engine::Cage&)>;
+using ImageFactory = std::function<std::unique_ptr<CellImages>(engine::CageModel&)>;
 
 }  // namespace mitpar::cell

@@ -10,7 +10,7 @@ namespace {
 
 class FirmwareImages final : public CellImages {
   public:
-    explicit FirmwareImages(engine::Cage& cage)
+    explicit FirmwareImages(engine::CageModel& cage)
         : servo_(cage.servo()),
           force_io_(cage.force_io()),
           learner_(cage.learner()),
@@ -53,7 +53,7 @@ class FirmwareImages final : public CellImages {
 
 }  // namespace
 
-std::unique_ptr<CellImages> firmware_images(engine::Cage& cage) {
+std::unique_ptr<CellImages> firmware_images(engine::CageModel& cage) {
     return std::make_unique<FirmwareImages>(cage);
 }
 

@@ -8,6 +8,6 @@
 
 namespace mitpar::cell {
 
-std::unique_ptr<CellImages> firmware_images(engine::Cage& cage);
+std::unique_ptr<CellImages> firmware_images(engine::CageModel& cage);
 
 }  // namespace mitpar::cell

@@ -40,7 +40,7 @@ bool PartChanger::present_if_clear() {
     // tilted by Θ about its mouth centre, raises one edge by half its width × sin Θ, and
     // the peg's lower corner sits half the peg's width × sin Θ under its tip.
     const plant::PlantConfig& config = plant_.config();
-    const double tip = plant_.axis(plant::AxisId::kZ).position() + config.start_height;
+    const double tip = plant_.axis(hal::Axis::kZ).position() + config.start_height;
     const double edge = (config.model.hole.half_width() + config.model.peg.radius()) *
                         std::fabs(std::sin(current_.errors.theta));
     if (tip < edge + kClearMargin) {

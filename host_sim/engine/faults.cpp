@@ -4,7 +4,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "host_sim/engine/cage.hpp"
+#include "host_sim/engine/cage_model.hpp"
 #include "host_sim/engine/trace.hpp"
 
 namespace mitpar::engine {
@@ -93,13 +93,13 @@ void FaultInjector::resume_image(SimTime at, hal::BoardId board) {
     schedule({.at = at, .kind = FaultKind::kResumeImage, .target = hal::index_of(board)});
 }
 void FaultInjector::freeze_encoder(SimTime at, unsigned axis) {
-    if (axis >= hal::kServoAxes) {
+    if (axis >= hal::kAxisCount) {
         throw std::out_of_range("faults: no axis " + std::to_string(axis));
     }
     schedule({.at = at, .kind = FaultKind::kFreezeEncoder, .target = axis});
 }
 void FaultInjector::thaw_encoder(SimTime at, unsigned axis) {
-    if (axis >= hal::kServoAxes) {
+    if (axis >= hal::kAxisCount) {
         throw std::out_of_range("faults: no axis " + std::to_string(axis));
     }
     schedule({.at = at, .kind = FaultKind::kThawEncoder, .target = axis});
@@ -120,7 +120,7 @@ void FaultInjector::reconnect_jr3(SimTime at) {
     schedule({.at = at, .kind = FaultKind::kReconnectJr3});
 }
 
-void FaultInjector::apply_due(SimTime now, Cage& cage, bool (&stalled)[hal::kBoardCount],
+void FaultInjector::apply_due(SimTime now, CageModel& cage, bool (&stalled)[hal::kBoardCount],
                               Trace& trace) {
     while (next_ < faults_.size() && faults_[next_].at <= now) {
         const Fault f = faults_[next_++];

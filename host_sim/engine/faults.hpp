@@ -22,7 +22,7 @@
 
 namespace mitpar::engine {
 
-class Cage;
+class CageModel;
 class Trace;
 
 enum class FaultKind : std::uint8_t {
@@ -82,7 +82,7 @@ class FaultInjector {
     // For the scheduler.
     SimTime next_time() const { return next_at_; }  // asked at every instant: kept, not found
     // Applies the faults due at `now` to the cage; stalls are returned through the flags.
-    void apply_due(SimTime now, Cage& cage, bool (&stalled)[hal::kBoardCount], Trace& trace);
+    void apply_due(SimTime now, CageModel& cage, bool (&stalled)[hal::kBoardCount], Trace& trace);
     // After any image code ran: fires an armed corruption whose range was written.
     void after_image_code(SimTime now, Trace& trace) {
         if (!watchers_.empty()) {

@@ -11,7 +11,8 @@ using hal::BoardId;
 
 namespace {
 
-constexpr std::size_t kRouteCount = sizeof cage::kIrqRoutes / sizeof cage::kIrqRoutes[0];
+constexpr std::size_t kRouteCount =
+    sizeof board::cage::kIrqRoutes / sizeof board::cage::kIrqRoutes[0];
 
 std::string milliseconds(SimTime t) {
     char text[32];
@@ -37,7 +38,7 @@ const char* to_string(StopReason reason) {
     return "?";
 }
 
-Scheduler::Scheduler(Cage& cage, const SchedulerConfig& config)
+Scheduler::Scheduler(CageModel& cage, const SchedulerConfig& config)
     : cage_(cage), config_(config), faults_(plant::derive_seed(cage.seed(), 0xFA017)) {
     if (config_.plant_dt == 0 || config_.watchdog_check == 0 || config_.background_passes == 0) {
         throw std::invalid_argument(
@@ -184,7 +185,7 @@ void Scheduler::run_own_instant(SimTime t) {
 void Scheduler::update_stalled_routes() {
     stalled_routes_ = 0;
     for (std::size_t r = 0; r < kRouteCount; ++r) {
-        if (stalled_[hal::index_of(cage::kIrqRoutes[r].board)]) {
+        if (stalled_[hal::index_of(board::cage::kIrqRoutes[r].board)]) {
             stalled_routes_ |= std::uint32_t{1} << r;
         }
     }
@@ -200,7 +201,7 @@ bool Scheduler::deliver_interrupts() {
             return true;
         }
         const auto r = static_cast<std::size_t>(std::countr_zero(routes));
-        const cage::IrqRoute& route = cage::kIrqRoutes[r];
+        const board::cage::IrqRoute& route = board::cage::kIrqRoutes[r];
         const unsigned b = hal::index_of(route.board);
         if (++delivered > config_.max_interrupts_per_instant) {
             stop_ = true;

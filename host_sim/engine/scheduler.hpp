@@ -24,7 +24,7 @@
 #include <string>
 
 #include "hal/board_id.hpp"
-#include "host_sim/engine/cage.hpp"
+#include "host_sim/engine/cage_model.hpp"
 #include "host_sim/engine/faults.hpp"
 #include "host_sim/engine/image_runner.hpp"
 #include "host_sim/engine/sim_time.hpp"
@@ -58,7 +58,7 @@ class Scheduler {
   public:
     // Throws std::invalid_argument for a zero plant step, background period or watchdog
     // check.
-    Scheduler(Cage& cage, const SchedulerConfig& config = {});
+    Scheduler(CageModel& cage, const SchedulerConfig& config = {});
 
     // At most one image per board; images start (start()) when the first run begins.
     void attach(hal::BoardId board, ImageRunner& image);
@@ -93,7 +93,7 @@ class Scheduler {
     void update_stalled_routes();  // after stalled_ changes
     void check_watchdog(SimTime t);
 
-    Cage& cage_;
+    CageModel& cage_;
     SchedulerConfig config_;
     FaultInjector faults_;
     Trace trace_;

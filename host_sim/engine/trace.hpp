@@ -14,7 +14,7 @@ namespace mitpar::engine {
 enum class TraceKind : std::uint8_t {
     kStart,       // board: image started; value: its status
     kPlantStep,   // value: digest of encoder positions and JR3 words
-    kInterrupt,   // board; value: route index in cage::kIrqRoutes
+    kInterrupt,   // board; value: route index in board::cage::kIrqRoutes
     kBackground,  // board; value: the image's progress after the pass
     kFault,       // board (or target); value: fault kind
     kCorruption,  // board of the window; value: word index << 8 | bit

@@ -87,7 +87,7 @@ std::vector<Key> schema() {
     num("start_height", 0.0, 20.0, "in", [](PlantConfig& c) -> double& { return c.start_height; });
     num("tilt_axis_depth", 0.0, 50.0, "in under the mouth",
         [](PlantConfig& c) -> double& { return c.tilt_axis_depth; });
-    for (int a = 0; a < kAxisCount; ++a) {
+    for (unsigned a = 0; a < hal::kAxisCount; ++a) {
         const std::string p = "axes." + lower(mitpar_axes()[a].name) + ".";
         num(p + "inertia", 1e-6, 10.0, "lb·in·s² at the motor",
             [a](PlantConfig& c) -> double& { return c.axes[a].inertia; });

@@ -19,7 +19,7 @@ void Plant::set_hole_error(double theta, double x) {
 }
 
 double Plant::hole_tilt() const {
-    return axes_[static_cast<int>(AxisId::kTilt)].position() + hole_theta_;
+    return axes_[static_cast<int>(hal::Axis::kTilt)].position() + hole_theta_;
 }
 
 Pose2 Plant::gripper_from_axes() const {
@@ -33,14 +33,14 @@ Pose2 Plant::gripper_from_axes(double beta, const Rot2& hole_rot) const {
     // under the mouth centre (at hole_x_).
     const double depth = config_.tilt_axis_depth;
     const Vec2 from_axis{
-        axes_[static_cast<int>(AxisId::kX)].position() - hole_x_,
-        axes_[static_cast<int>(AxisId::kZ)].position() + config_.start_height + depth};
+        axes_[static_cast<int>(hal::Axis::kX)].position() - hole_x_,
+        axes_[static_cast<int>(hal::Axis::kZ)].position() + config_.start_height + depth};
     const Vec2 h = hole_rot.inverse(from_axis);
     return {h.x, h.z - depth, -beta};
 }
 
 PlantStepStats Plant::step(double dt) {
-    for (int i = 0; i < kAxisCount; ++i) {
+    for (unsigned i = 0; i < hal::kAxisCount; ++i) {
         axes_[i].step(dt, volts_[i], loads_[i]);
     }
     // One tilt for the whole step: the solve does not move the axes.
@@ -51,9 +51,9 @@ PlantStepStats Plant::step(double dt) {
     // hole takes the opposite force, a moment about the tilt axis.
     const Wrench2 w = peg_.contact_wrench({0.0, -config_.tilt_axis_depth});
     const Vec2 fw = hole_rot.apply({w.fx, w.fz});
-    loads_[static_cast<int>(AxisId::kX)] = fw.x;
-    loads_[static_cast<int>(AxisId::kZ)] = fw.z;
-    loads_[static_cast<int>(AxisId::kTilt)] = -w.my;
+    loads_[static_cast<int>(hal::Axis::kX)] = fw.x;
+    loads_[static_cast<int>(hal::Axis::kZ)] = fw.z;
+    loads_[static_cast<int>(hal::Axis::kTilt)] = -w.my;
     return st;
 }
 

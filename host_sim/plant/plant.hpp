@@ -47,12 +47,12 @@ class Plant {
     }
 
     // Closed-loop use: DAC volts in, one step, encoder counts out.
-    void set_dac_volts(AxisId axis, double volts) { volts_[static_cast<int>(axis)] = volts; }
+    void set_dac_volts(hal::Axis axis, double volts) { volts_[static_cast<int>(axis)] = volts; }
     PlantStepStats step(double dt);
-    std::int32_t encoder_counts(AxisId axis) const {
+    std::int32_t encoder_counts(hal::Axis axis) const {
         return axes_[static_cast<int>(axis)].encoder_counts();
     }
-    Axis& axis(AxisId a) { return axes_[static_cast<int>(a)]; }
+    Axis& axis(hal::Axis a) { return axes_[static_cast<int>(a)]; }
 
     // Open-loop use (the probe before the servo image exists): the gripper pose in the hole
     // frame is commanded directly; the axes are not stepped.
@@ -78,7 +78,7 @@ class Plant {
 
     PlantConfig config_;
     std::vector<Axis> axes_;
-    std::array<double, kAxisCount> volts_{};
+    std::array<double, hal::kAxisCount> volts_{};
     PegEquilibrium peg_;
     Jr3Sensor sensor_;
     double hole_theta_ = 0.0;
@@ -86,7 +86,7 @@ class Plant {
     bool hole_present_ = true;
     RotationMemo hole_rotations_;  // of the table's tilt, each step
     Wrench6 wrench_{};
-    std::array<double, kAxisCount> loads_{};
+    std::array<double, hal::kAxisCount> loads_{};
     double time_ = 0.0;
 };
 

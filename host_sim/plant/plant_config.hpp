@@ -15,7 +15,7 @@ namespace mitpar::plant {
 struct PlantConfig {
     std::string name = "coke_can";
     PegModel model;
-    std::array<AxisParams, kAxisCount> axes = mitpar_axes();
+    std::array<AxisParams, hal::kAxisCount> axes = mitpar_axes();
     Jr3Params sensor;
     double sensor_offset = 3.45;  // in, sensor origin above the peg tip, on the peg axis
     InitialErrorParams initial_errors;

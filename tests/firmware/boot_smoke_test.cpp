@@ -19,6 +19,7 @@
 #include <utility>
 #include <vector>
 
+#include "board/cage/cage_table.hpp"
 #include "board/dt1401/board_table.hpp"
 #include "board/dt1406/board_table.hpp"
 #include "board/mvme340/board_table.hpp"
@@ -26,7 +27,7 @@
 #include "hal/messaging/messages.hpp"
 #include "hal/messaging/shared_block.hpp"
 #include "hal/messaging/topic.hpp"
-#include "host_sim/engine/cage.hpp"
+#include "host_sim/engine/cage_model.hpp"
 #include "host_sim/plant/presets.hpp"
 #include "tests/firmware/cage_devices.hpp"
 #include "toolchain/boot_harness/boot_harness.hpp"
@@ -104,12 +105,12 @@ class BoardRun {
         return harness_.run(entry, kInstructionLimit);
     }
 
-    engine::Cage& cage() { return cage_; }
+    engine::CageModel& cage() { return cage_; }
     test::CageDevices& devices() { return devices_; }
     toolchain::BootHarness& harness() { return harness_; }
 
   private:
-    engine::Cage cage_;
+    engine::CageModel cage_;
     test::CageDevices devices_;
     toolchain::BootHarness harness_;
 };
@@ -182,7 +183,7 @@ TEST(ServoImage, TickInterruptRunsThePdLawWithThe68881SavedAroundIt) {
     ASSERT_EQ(ticks.size(), 2u) << result.console;
     EXPECT_GT(ticks[0], 0u);
     EXPECT_GT(ticks[1], ticks[0]);
-    const devices::Mc68230Model& timer = run.cage().pit(board::mvme340::kTickPit);
+    const devices::Mc68230Model& timer = run.cage().pit(board::cage::kServoTickPit);
     namespace pit = board::mvme340;
     EXPECT_EQ((timer.preload() + pit::kClocksBeyondCpr) * pit::kPrescaler * 1'000'000ULL /
                   pit::kPitClockHz,
@@ -230,7 +231,12 @@ class LearnerStandIn final : public toolchain::HarnessDevices {
     }
 
     bool amplifiers_on() {
-        return (run_.cage().dt1401().driven_lines() & board::dt1401::kAmplifierEnableLines) != 0;
+        std::uint16_t enables = 0;
+        for (const board::cage::AxisWiring& wiring : board::cage::kAxisWiring) {
+            enables =
+                static_cast<std::uint16_t>(enables | board::cage::amplifier_enable_mask(wiring));
+        }
+        return (run_.cage().dt1401().driven_lines() & enables) != 0;
     }
     const std::optional<std::string>& console_when_off() const { return console_when_off_; }
 
@@ -264,7 +270,7 @@ class LearnerStandIn final : public toolchain::HarnessDevices {
     std::optional<std::string> console_when_off_;
 };
 
-double largest_dac_volts(engine::Cage& cage) {
+double largest_dac_volts(engine::CageModel& cage) {
     double largest = 0.0;
     for (unsigned channel = 0; channel < board::dt1406::kChannels; ++channel) {
         largest = std::max(largest, std::abs(cage.dt1406().volts(channel)));

@@ -23,8 +23,8 @@ constexpr toolchain::DeviceWindow kWindows[] = {
 
 }  // namespace
 
-CageDevices::CageDevices(engine::Cage& cage, hal::BoardId board, std::uint64_t ns_per_instruction,
-                         engine::SimTime plant_dt)
+CageDevices::CageDevices(engine::CageModel& cage, hal::BoardId board,
+                         std::uint64_t ns_per_instruction, engine::SimTime plant_dt)
     : cage_(cage), board_(board), ns_per_instruction_(ns_per_instruction), plant_dt_(plant_dt) {
     if (plant_dt_ != 0) {
         cage_.set_jr3_word_interval(plant_dt_ / engine::kJr3WordsPerSample);
@@ -74,8 +74,8 @@ void CageDevices::write(std::uint32_t address, unsigned size, std::uint32_t valu
     }
 }
 
-std::uint8_t CageDevices::vector_of(const engine::cage::IrqRoute& route) {
-    using engine::cage::IrqSource;
+std::uint8_t CageDevices::vector_of(const board::cage::IrqRoute& route) {
+    using board::cage::IrqSource;
     const auto timer = [&](unsigned pit) {
         const devices::Mc68230Model& model = cage_.pit(pit);
         return model.timer_vectored()
@@ -84,11 +84,11 @@ std::uint8_t CageDevices::vector_of(const engine::cage::IrqRoute& route) {
     };
     switch (route.source) {
         case IrqSource::kServoTick:
-            return timer(engine::cage::kServoTickPit);
+            return timer(board::cage::kServoTickPit);
         case IrqSource::kForceIoTick:
-            return timer(engine::cage::kForceIoTickPit);
+            return timer(board::cage::kForceIoTickPit);
         case IrqSource::kJr3Port:
-            return cage_.pit(engine::cage::kJr3PortPit).port_vector();  // source H1: low bits 0
+            return cage_.pit(board::cage::kJr3PortPit).port_vector();  // source H1: low bits 0
         case IrqSource::kMailbox:
             break;
     }
@@ -105,8 +105,8 @@ toolchain::InterruptRequest CageDevices::poll(std::uint64_t instructions) {
         cage_.step_plant(plant_dt_);
     }
     const std::uint32_t raised = cage_.raised_routes();
-    for (std::size_t r = 0; r < std::size(engine::cage::kIrqRoutes); ++r) {
-        const engine::cage::IrqRoute& route = engine::cage::kIrqRoutes[r];
+    for (std::size_t r = 0; r < std::size(board::cage::kIrqRoutes); ++r) {
+        const board::cage::IrqRoute& route = board::cage::kIrqRoutes[r];
         if (route.board == board_ && (raised >> r & 1U) != 0) {
             return {route.level, vector_of(route)};  // the table lists levels highest first
         }

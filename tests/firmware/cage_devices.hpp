@@ -16,14 +16,14 @@
 #include <span>
 
 #include "hal/board_id.hpp"
-#include "host_sim/engine/cage.hpp"
+#include "host_sim/engine/cage_model.hpp"
 #include "toolchain/boot_harness/boot_harness.hpp"
 
 namespace mitpar::test {
 
 class CageDevices final : public toolchain::HarnessDevices {
   public:
-    CageDevices(engine::Cage& cage, hal::BoardId board, std::uint64_t ns_per_instruction,
+    CageDevices(engine::CageModel& cage, hal::BoardId board, std::uint64_t ns_per_instruction,
                 engine::SimTime plant_dt = 0);
 
     static toolchain::BootHarnessLayout layout();
@@ -37,9 +37,9 @@ class CageDevices final : public toolchain::HarnessDevices {
     std::uint64_t bus_errors() { return cage_.bus(board_).bus_error_count(); }
 
   private:
-    std::uint8_t vector_of(const engine::cage::IrqRoute& route);
+    std::uint8_t vector_of(const board::cage::IrqRoute& route);
 
-    engine::Cage& cage_;
+    engine::CageModel& cage_;
     hal::BoardId board_;
     std::uint64_t ns_per_instruction_;
     engine::SimTime plant_dt_;

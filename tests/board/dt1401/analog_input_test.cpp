@@ -4,6 +4,7 @@
 
 #include <vector>
 
+#include "board/cage/cage_table.hpp"
 #include "host_sim/devices/dt1401_model.hpp"
 #include "host_sim/devices/model_bus.hpp"
 #include "host_sim/devices/recording_bus.hpp"
@@ -16,7 +17,7 @@ using devices::read_access;
 using devices::write_access;
 using hal::Status;
 
-constexpr std::uint32_t kBase = kConfig.base;
+constexpr std::uint32_t kBase = cage::kDt1401Config.base;
 constexpr double kVoltsPerCount = (kMaxVolts - kMinVolts) / 4096.0;
 
 class AnalogInputTest : public ::testing::Test {
@@ -33,7 +34,7 @@ class AnalogInputTest : public ::testing::Test {
 TEST_F(AnalogInputTest, ReadSelectsChannelAndGainPollsUntilDoneThenReadsData) {
     adc_.set_input_volts(3, 1.25);
     devices::RecordingBus<devices::ModelBus> recorder(bus_);
-    Dt1401AnalogInput adc(recorder);
+    Dt1401AnalogInput adc(recorder, cage::kDt1401Config);
     std::int16_t counts = 0;
     ASSERT_EQ(adc.read(3, 4, counts), Status::kOk);
 
@@ -53,7 +54,7 @@ TEST_F(AnalogInputTest, ReadSelectsChannelAndGainPollsUntilDoneThenReadsData) {
 }
 
 TEST_F(AnalogInputTest, ConvertsEachChannelWithItsGainAndClipsAtFullScale) {
-    Dt1401AnalogInput adc(bus_);
+    Dt1401AnalogInput adc(bus_, cage::kDt1401Config);
     ASSERT_EQ(adc.init(), Status::kOk);
     for (unsigned channel = 0; channel < kAdcChannels; ++channel) {
         adc_.set_input_volts(channel, -0.5 + 0.1 * channel);
@@ -79,11 +80,11 @@ TEST_F(AnalogInputTest, ConvertsEachChannelWithItsGainAndClipsAtFullScale) {
 TEST_F(AnalogInputTest, ConverterThatNeverFinishesTimesOutAfterThePollLimit) {
     adc_.set_stuck(true);
     devices::RecordingBus<devices::ModelBus> recorder(bus_);
-    Dt1401AnalogInput adc(recorder);
+    Dt1401AnalogInput adc(recorder, cage::kDt1401Config);
     std::int16_t counts = 77;
     EXPECT_EQ(adc.read(1, 1, counts), Status::kTimeout);
     EXPECT_EQ(counts, 77);
-    ASSERT_EQ(recorder.log().size(), 1 + kConfig.conversion_poll_limit);
+    ASSERT_EQ(recorder.log().size(), 1 + cage::kDt1401Config.conversion_poll_limit);
     for (std::size_t i = 1; i < recorder.log().size(); ++i) {
         EXPECT_EQ(recorder.log()[i].address, kBase + reg::kAdcStatus);
     }
@@ -92,7 +93,7 @@ TEST_F(AnalogInputTest, ConverterThatNeverFinishesTimesOutAfterThePollLimit) {
 TEST_F(AnalogInputTest, ConverterErrorIsClearedAndReportedWithoutUsingTheData) {
     adc_.inject_error();
     devices::RecordingBus<devices::ModelBus> recorder(bus_);
-    Dt1401AnalogInput adc(recorder);
+    Dt1401AnalogInput adc(recorder, cage::kDt1401Config);
     std::int16_t counts = 77;
     EXPECT_EQ(adc.read(1, 1, counts), Status::kCorrupt);
     EXPECT_EQ(counts, 77);
@@ -102,7 +103,7 @@ TEST_F(AnalogInputTest, ConverterErrorIsClearedAndReportedWithoutUsingTheData) {
 }
 
 TEST_F(AnalogInputTest, AbsentBoardIsABusErrorWithoutPolling) {
-    Config elsewhere = kConfig;
+    Config elsewhere = cage::kDt1401Config;
     elsewhere.base = kBase + 0x1000;
     devices::RecordingBus<devices::ModelBus> recorder(bus_);
     Dt1401AnalogInput adc(recorder, elsewhere);
@@ -113,7 +114,7 @@ TEST_F(AnalogInputTest, AbsentBoardIsABusErrorWithoutPolling) {
 
 TEST_F(AnalogInputTest, BadChannelOrGainTouchesNoRegister) {
     devices::RecordingBus<devices::ModelBus> recorder(bus_);
-    Dt1401AnalogInput adc(recorder);
+    Dt1401AnalogInput adc(recorder, cage::kDt1401Config);
     std::int16_t counts = 0;
     EXPECT_EQ(adc.read(kAdcChannels, 1, counts), Status::kInvalidArgument);
     EXPECT_EQ(adc.read(0, 3, counts), Status::kInvalidArgument);

@@ -4,6 +4,7 @@
 
 #include <vector>
 
+#include "board/cage/cage_table.hpp"
 #include "host_sim/devices/dt1406_model.hpp"
 #include "host_sim/devices/model_bus.hpp"
 #include "host_sim/devices/recording_bus.hpp"
@@ -15,7 +16,7 @@ using hal::Status;
 
 class Dt1406Test : public ::testing::Test {
   protected:
-    Dt1406Test() { bus_.map(kConfig.base, kWindowSize, board_); }
+    Dt1406Test() { bus_.map(cage::kDt1406Config.base, kWindowSize, board_); }
 
     devices::ModelBus bus_;
     devices::Dt1406Model board_;
@@ -23,14 +24,14 @@ class Dt1406Test : public ::testing::Test {
 
 TEST_F(Dt1406Test, EachChannelIsOneWordWriteToItsOwnRegister) {
     devices::RecordingBus<devices::ModelBus> recorder(bus_);
-    Dt1406AnalogOutput dac(recorder);
+    Dt1406AnalogOutput dac(recorder, cage::kDt1406Config);
     std::vector<devices::Access> expected;
     for (unsigned channel = 0; channel < kChannels; ++channel) {
         const auto counts = static_cast<std::int16_t>(300 * channel - 1000);
         ASSERT_EQ(dac.write(channel, counts), Status::kOk);
-        expected.push_back(devices::write_access(devices::AccessSize::kWord,
-                                                 kConfig.base + reg::kDac0 + 2 * channel,
-                                                 from_signed12(counts, kCoding)));
+        expected.push_back(devices::write_access(
+            devices::AccessSize::kWord, cage::kDt1406Config.base + reg::kDac0 + 2 * channel,
+            from_signed12(counts, kCoding)));
     }
     EXPECT_EQ(recorder.log(), expected);
     for (unsigned channel = 0; channel < kChannels; ++channel) {
@@ -40,7 +41,7 @@ TEST_F(Dt1406Test, EachChannelIsOneWordWriteToItsOwnRegister) {
 }
 
 TEST_F(Dt1406Test, InitCommandsZeroOnEveryChannel) {
-    Dt1406AnalogOutput dac(bus_);
+    Dt1406AnalogOutput dac(bus_, cage::kDt1406Config);
     ASSERT_EQ(dac.write(5, 1234), Status::kOk);
     ASSERT_EQ(dac.init(), Status::kOk);
     for (unsigned channel = 0; channel < kChannels; ++channel) {
@@ -50,12 +51,12 @@ TEST_F(Dt1406Test, InitCommandsZeroOnEveryChannel) {
 }
 
 TEST_F(Dt1406Test, RefusesBadArgumentsAndReportsAnAbsentBoard) {
-    Dt1406AnalogOutput dac(bus_);
+    Dt1406AnalogOutput dac(bus_, cage::kDt1406Config);
     EXPECT_EQ(dac.write(kChannels, 0), Status::kInvalidArgument);
     EXPECT_EQ(dac.write(0, 2048), Status::kInvalidArgument);
     EXPECT_EQ(board_.writes(0), 0u);
     devices::ModelBus empty;
-    Dt1406AnalogOutput absent(empty);
+    Dt1406AnalogOutput absent(empty, cage::kDt1406Config);
     EXPECT_EQ(absent.init(), Status::kBusError);
     EXPECT_EQ(absent.channel_count(), kChannels);
 }

@@ -5,33 +5,12 @@
 namespace mitpar::board::iv3201a {
 namespace {
 
-using hal::BoardId;
-
-constexpr BoardId kBoards[] = {BoardId::kServo, BoardId::kForceIo, BoardId::kLearner};
-
 TEST(DpramWindow, LocalWindowIsTheTopOfDramAndWordAligned) {
     const WindowAddress window = local_dpram_window();
     EXPECT_EQ(window.base + window.size, kRamBase + kRamSize);
     EXPECT_EQ(window.base % 4, 0u);
     EXPECT_EQ(window.size % 4, 0u);
     EXPECT_EQ(to_shared_window(window).word_count, window.size / 4);
-}
-
-TEST(DpramWindow, PeerWindowsAreDisjointInA24AndReachedThroughTheA24Window) {
-    for (BoardId a : kBoards) {
-        const WindowAddress vme_window = vme_dpram_window(a);
-        EXPECT_LE(vme_window.base + vme_window.size, vme::kA24Size);
-        EXPECT_EQ(peer_dpram_window(a).base, kVmeA24LocalBase + vme_window.base);
-        EXPECT_EQ(peer_dpram_window(a).size, kDpramWindowSize);
-        for (BoardId b : kBoards) {
-            if (a == b) {
-                continue;
-            }
-            const WindowAddress other = vme_dpram_window(b);
-            EXPECT_TRUE(vme_window.base + vme_window.size <= other.base ||
-                        other.base + other.size <= vme_window.base);
-        }
-    }
 }
 
 TEST(DpramWindow, VmeWindowsDoNotShadowTheLocalMap) {

@@ -4,6 +4,7 @@
 
 #include <vector>
 
+#include "board/cage/cage_table.hpp"
 #include "host_sim/devices/iv3201a_mailbox_model.hpp"
 #include "host_sim/devices/model_bus.hpp"
 #include "host_sim/devices/recording_bus.hpp"
@@ -22,7 +23,7 @@ class MailboxTest : public ::testing::Test {
     MailboxTest() {
         bus_.map(mailbox::kLocalBase, 0x10, boards_[0].local());
         for (unsigned b = 0; b < hal::kBoardCount; ++b) {
-            bus_.map(a16_local(mailbox::kA16Address[b]), 1, boards_[b].vme());
+            bus_.map(cage::local_a16(cage::kMailboxA16Address[b]), 1, boards_[b].vme());
         }
     }
 
@@ -40,7 +41,7 @@ void count_call(void* context) {
 
 TEST_F(MailboxTest, InitSetsVectorClearsStaleDoorbellThenEnablesAtTheTabledLevel) {
     devices::RecordingBus<devices::ModelBus> recorder(bus_);
-    LocationMonitorMailbox mailbox_driver(recorder);
+    LocationMonitorMailbox mailbox_driver(recorder, cage::mailbox_config());
     ASSERT_EQ(mailbox_driver.init(), hal::Status::kOk);
 
     const std::uint8_t clear = mailbox::kStatusPending | mailbox::kStatusRungAgain;
@@ -57,12 +58,12 @@ TEST_F(MailboxTest, InitSetsVectorClearsStaleDoorbellThenEnablesAtTheTabledLevel
 
 TEST_F(MailboxTest, RingIsOneByteWriteToThePeersA16Address) {
     devices::RecordingBus<devices::ModelBus> recorder(bus_);
-    LocationMonitorMailbox mailbox_driver(recorder);
+    LocationMonitorMailbox mailbox_driver(recorder, cage::mailbox_config());
     ASSERT_EQ(mailbox_driver.ring(BoardId::kLearner), hal::Status::kOk);
 
     const std::vector<devices::Access> expected = {
         write_access(AccessSize::kByte,
-                     kVmeA16LocalBase + mailbox::kA16Address[hal::index_of(BoardId::kLearner)],
+                     kVmeA16LocalBase + cage::kMailboxA16Address[hal::index_of(BoardId::kLearner)],
                      mailbox::kRingValue),
     };
     EXPECT_EQ(recorder.log(), expected);
@@ -71,7 +72,7 @@ TEST_F(MailboxTest, RingIsOneByteWriteToThePeersA16Address) {
 }
 
 TEST_F(MailboxTest, DoorbellRaisesTheInterruptAndHandlingClearsItAndCallsTheHandlerOnce) {
-    LocationMonitorMailbox mailbox_driver(bus_);
+    LocationMonitorMailbox mailbox_driver(bus_, cage::mailbox_config());
     int calls = 0;
     mailbox_driver.on_doorbell(count_call, &calls);
     ASSERT_EQ(mailbox_driver.init(), hal::Status::kOk);
@@ -85,14 +86,14 @@ TEST_F(MailboxTest, DoorbellRaisesTheInterruptAndHandlingClearsItAndCallsTheHand
 }
 
 TEST_F(MailboxTest, DisabledMailboxLatchesTheDoorbellWithoutInterrupting) {
-    LocationMonitorMailbox mailbox_driver(bus_);
+    LocationMonitorMailbox mailbox_driver(bus_, cage::mailbox_config());
     ASSERT_EQ(mailbox_driver.ring(BoardId::kServo), hal::Status::kOk);
     EXPECT_TRUE(boards_[0].pending());
     EXPECT_FALSE(boards_[0].irq_asserted());
 }
 
 TEST_F(MailboxTest, ShutdownTurnsTheInterruptOffAndClearsAPendingDoorbell) {
-    LocationMonitorMailbox mailbox_driver(bus_);
+    LocationMonitorMailbox mailbox_driver(bus_, cage::mailbox_config());
     ASSERT_EQ(mailbox_driver.init(), hal::Status::kOk);
     ASSERT_EQ(mailbox_driver.ring(BoardId::kServo), hal::Status::kOk);
     ASSERT_TRUE(boards_[0].irq_asserted());
@@ -104,7 +105,7 @@ TEST_F(MailboxTest, ShutdownTurnsTheInterruptOffAndClearsAPendingDoorbell) {
 }
 
 TEST_F(MailboxTest, RingingAnAbsentBoardIsABusError) {
-    MailboxConfig config = default_mailbox_config();
+    MailboxConfig config = cage::mailbox_config();
     config.ring_address[hal::index_of(BoardId::kForceIo)] = a16_local(0x0F01);  // nobody there
     LocationMonitorMailbox mailbox_driver(bus_, config);
     EXPECT_EQ(mailbox_driver.ring(BoardId::kForceIo), hal::Status::kBusError);

@@ -4,6 +4,7 @@
 
 #include <vector>
 
+#include "board/cage/cage_table.hpp"
 #include "host_sim/devices/iv3273_model.hpp"
 #include "host_sim/devices/model_bus.hpp"
 #include "host_sim/devices/recording_bus.hpp"
@@ -14,13 +15,13 @@ namespace {
 using devices::AccessSize;
 
 std::uint32_t at(unsigned reg) {
-    return kConfig.base + kLane.offset_of(reg);
+    return cage::kSystemControllerConfig.base + kLane.offset_of(reg);
 }
 
 class SystemControllerTest : public ::testing::Test {
   protected:
     SystemControllerTest() {
-        bus_.map(kConfig.base, kWindowSize, model_);
+        bus_.map(cage::kSystemControllerConfig.base, kWindowSize, model_);
         bus_.set_fault_listener(&model_);
     }
 
@@ -30,7 +31,7 @@ class SystemControllerTest : public ::testing::Test {
 
 TEST_F(SystemControllerTest, ChoosesTheShortestTabledPeriodThatIsLongEnough) {
     devices::RecordingBus<devices::ModelBus> recorder(bus_);
-    SystemController controller(recorder);
+    SystemController controller(recorder, cage::kSystemControllerConfig);
     std::uint32_t chosen = 0;
     ASSERT_EQ(controller.enable_bus_timeout(kTimeoutPeriodUs[1] - 1, chosen), hal::Status::kOk);
     EXPECT_EQ(chosen, kTimeoutPeriodUs[1]);
@@ -50,7 +51,7 @@ TEST_F(SystemControllerTest, ChoosesTheShortestTabledPeriodThatIsLongEnough) {
 }
 
 TEST_F(SystemControllerTest, NamesTheFirstStalledCycleAndCountsLaterOnes) {
-    SystemController controller(bus_);
+    SystemController controller(bus_, cage::kSystemControllerConfig);
     std::uint32_t chosen = 0;
     ASSERT_EQ(controller.enable_bus_timeout(kDefaultTimeoutUs, chosen), hal::Status::kOk);
 
@@ -58,7 +59,7 @@ TEST_F(SystemControllerTest, NamesTheFirstStalledCycleAndCountsLaterOnes) {
     ASSERT_EQ(controller.read_bus_error(report), hal::Status::kOk);
     EXPECT_FALSE(report.timed_out);
 
-    const std::uint32_t stalled = iv3201a::a16_local(0x8123);  // no board answers there
+    const std::uint32_t stalled = cage::local_a16(0x8123);  // no board answers there
     bus_.write16(stalled, 0);
     bus_.read16(stalled + 0x100);
     EXPECT_TRUE(bus_.take_bus_error());
@@ -76,7 +77,7 @@ TEST_F(SystemControllerTest, NamesTheFirstStalledCycleAndCountsLaterOnes) {
 }
 
 TEST_F(SystemControllerTest, NothingIsLatchedWhileTheTimerIsOff) {
-    SystemController controller(bus_);
+    SystemController controller(bus_, cage::kSystemControllerConfig);
     bus_.read8(0x100);
     EXPECT_TRUE(bus_.take_bus_error());  // the model bus still flags it
     BusErrorReport report;
@@ -87,7 +88,7 @@ TEST_F(SystemControllerTest, NothingIsLatchedWhileTheTimerIsOff) {
 
 TEST_F(SystemControllerTest, AnAbsentControllerIsReportedAsABusError) {
     devices::ModelBus empty;
-    SystemController controller(empty);
+    SystemController controller(empty, cage::kSystemControllerConfig);
     BusErrorReport report;
     EXPECT_EQ(controller.read_bus_error(report), hal::Status::kBusError);
 }

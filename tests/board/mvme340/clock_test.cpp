@@ -4,6 +4,7 @@
 
 #include <cstdint>
 
+#include "board/cage/cage_table.hpp"
 #include "board/mvme340/counter_clock.hpp"
 #include "board/mvme340/tick_clock.hpp"
 #include "board/mvme340/timer_tick.hpp"
@@ -13,7 +14,7 @@
 namespace mitpar::board::mvme340 {
 namespace {
 
-constexpr std::uint32_t kBase = pit_base(0);
+constexpr std::uint32_t kBase = cage::pit_base(0);
 constexpr std::uint64_t kClkPerUs = kPitClockHz / 1'000'000;
 
 // Counts how often a clock read masked interrupts, and checks it restored them.

@@ -4,6 +4,7 @@
 
 #include <vector>
 
+#include "board/cage/cage_table.hpp"
 #include "host_sim/devices/mc68230_model.hpp"
 #include "host_sim/devices/model_bus.hpp"
 #include "host_sim/devices/recording_bus.hpp"
@@ -16,7 +17,7 @@ using devices::read_access;
 using devices::write_access;
 using hal::Status;
 
-constexpr std::uint32_t kBase = kJr3PortConfig.base;
+constexpr std::uint32_t kBase = cage::kJr3PortConfig.base;
 
 std::uint32_t at(unsigned reg) {
     return kBase + kLane.offset_of(reg);
@@ -57,7 +58,7 @@ class Jr3PortTest : public ::testing::Test {
 
 TEST_F(Jr3PortTest, InitSetsMode1InputsVectorAndInterlockedHandshakeLast) {
     devices::RecordingBus<devices::ModelBus> recorder(bus_);
-    Mc68230Jr3Port port(recorder);
+    Mc68230Jr3Port port(recorder, cage::kJr3PortConfig);
     ASSERT_EQ(port.init(), Status::kOk);
     const std::vector<devices::Access> expected = {
         write_access(AccessSize::kByte, at(reg::kPgcr), kPgcrMode16Bit),
@@ -75,10 +76,10 @@ TEST_F(Jr3PortTest, InitSetsMode1InputsVectorAndInterlockedHandshakeLast) {
 }
 
 TEST_F(Jr3PortTest, ReadChecksStatusThenTakesHighThenLowByte) {
-    Mc68230Jr3Port setup(bus_);
+    Mc68230Jr3Port setup(bus_, cage::kJr3PortConfig);
     ASSERT_EQ(setup.init(), Status::kOk);
     devices::RecordingBus<devices::ModelBus> recorder(bus_);
-    Mc68230Jr3Port port(recorder);
+    Mc68230Jr3Port port(recorder, cage::kJr3PortConfig);
 
     std::uint16_t word = 0;
     EXPECT_EQ(port.read_word(word), Status::kNotReady);
@@ -101,7 +102,7 @@ TEST_F(Jr3PortTest, ReadChecksStatusThenTakesHighThenLowByte) {
 }
 
 TEST_F(Jr3PortTest, WordsArriveInOrderAndNoneIsLostWhenReadOnEachInterrupt) {
-    Mc68230Jr3Port port(bus_);
+    Mc68230Jr3Port port(bus_, cage::kJr3PortConfig);
     Reader<Mc68230Jr3Port<devices::ModelBus>> reader{&port, {}};
     ASSERT_EQ(port.on_word(&decltype(reader)::on_word, &reader), Status::kOk);
     ASSERT_EQ(port.init(), Status::kOk);
@@ -123,7 +124,7 @@ TEST_F(Jr3PortTest, WordsArriveInOrderAndNoneIsLostWhenReadOnEachInterrupt) {
 }
 
 TEST_F(Jr3PortTest, HandshakeHoldsTheSenderUntilTheWordIsTaken) {
-    Mc68230Jr3Port port(bus_);
+    Mc68230Jr3Port port(bus_, cage::kJr3PortConfig);
     ASSERT_EQ(port.init(), Status::kOk);
     for (std::uint16_t w : {0x1111, 0x2222, 0x3333}) {
         pit_.push_word(w);
@@ -141,7 +142,7 @@ TEST_F(Jr3PortTest, HandshakeHoldsTheSenderUntilTheWordIsTaken) {
 }
 
 TEST_F(Jr3PortTest, ShutdownStopsTheHandshakeAndThePortInterrupt) {
-    Mc68230Jr3Port port(bus_);
+    Mc68230Jr3Port port(bus_, cage::kJr3PortConfig);
     ASSERT_EQ(port.init(), Status::kOk);
     ASSERT_EQ(port.shutdown(), Status::kOk);
     pit_.push_word(0x1234);
@@ -151,7 +152,7 @@ TEST_F(Jr3PortTest, ShutdownStopsTheHandshakeAndThePortInterrupt) {
 }
 
 TEST_F(Jr3PortTest, NoStrobesBeforeInitAndUnhandledWordsAreDroppedNotStuck) {
-    Mc68230Jr3Port port(bus_);
+    Mc68230Jr3Port port(bus_, cage::kJr3PortConfig);
     pit_.push_word(0x4242);
     pit_.advance(10);
     EXPECT_FALSE(pit_.port_irq_asserted());  // handshake not yet enabled
@@ -165,7 +166,7 @@ TEST_F(Jr3PortTest, NoStrobesBeforeInitAndUnhandledWordsAreDroppedNotStuck) {
 
 TEST_F(Jr3PortTest, AbsentBoardIsABusError) {
     devices::ModelBus empty;
-    Mc68230Jr3Port port(empty);
+    Mc68230Jr3Port port(empty, cage::kJr3PortConfig);
     std::uint16_t word = 0;
     EXPECT_EQ(port.init(), Status::kBusError);
     EXPECT_EQ(port.read_word(word), Status::kBusError);

@@ -4,6 +4,7 @@
 
 #include <vector>
 
+#include "board/cage/cage_table.hpp"
 #include "host_sim/devices/mc68230_model.hpp"
 #include "host_sim/devices/model_bus.hpp"
 #include "host_sim/devices/recording_bus.hpp"
@@ -15,7 +16,7 @@ using devices::AccessSize;
 using devices::write_access;
 using hal::Status;
 
-constexpr std::uint32_t kBase = kTickConfig.base;
+constexpr std::uint32_t kBase = cage::kServoTickConfig.base;
 // CLK cycles per millisecond, and per prescaled timer clock.
 constexpr std::uint64_t kClkPerMs = kPitClockHz / 1000;
 
@@ -49,7 +50,7 @@ class TimerTickTest : public ::testing::Test {
 
 TEST_F(TimerTickTest, StartHaltsLoadsVectorAndPreloadClearsStatusThenEnables) {
     devices::RecordingBus<devices::ModelBus> recorder(bus_);
-    Mc68230Tick tick(recorder);
+    Mc68230Tick tick(recorder, cage::kServoTickConfig);
     int calls = 0;
     ASSERT_EQ(tick.start(1000, count_tick, &calls), Status::kOk);
 
@@ -74,7 +75,7 @@ TEST_F(TimerTickTest, StartHaltsLoadsVectorAndPreloadClearsStatusThenEnables) {
 }
 
 TEST_F(TimerTickTest, FirstExpiryComesExactlyOnePeriodAfterStart) {
-    Mc68230Tick tick(bus_);
+    Mc68230Tick tick(bus_, cage::kServoTickConfig);
     int calls = 0;
     ASSERT_EQ(tick.start(1000, count_tick, &calls), Status::kOk);
     pit_.advance(kClkPerMs - 1);
@@ -85,7 +86,7 @@ TEST_F(TimerTickTest, FirstExpiryComesExactlyOnePeriodAfterStart) {
 
 TEST_F(TimerTickTest, AcknowledgeClearsTsrAndDropsTheRequest) {
     devices::RecordingBus<devices::ModelBus> recorder(bus_);
-    Mc68230Tick tick(recorder);
+    Mc68230Tick tick(recorder, cage::kServoTickConfig);
     int calls = 0;
     ASSERT_EQ(tick.start(1000, count_tick, &calls), Status::kOk);
     pit_.advance(kClkPerMs);
@@ -101,7 +102,7 @@ TEST_F(TimerTickTest, AcknowledgeClearsTsrAndDropsTheRequest) {
 }
 
 TEST_F(TimerTickTest, HandlerRunsOncePerExpiryInModelTime) {
-    Mc68230Tick tick(bus_);
+    Mc68230Tick tick(bus_, cage::kServoTickConfig);
     int calls = 0;
     ASSERT_EQ(tick.start(1000, count_tick, &calls), Status::kOk);
     run(tick, 10 * kClkPerMs);
@@ -116,7 +117,7 @@ TEST_F(TimerTickTest, HandlerRunsOncePerExpiryInModelTime) {
 }
 
 TEST_F(TimerTickTest, PeriodIsTheOneTheCounterCanRealise) {
-    Mc68230Tick tick(bus_);
+    Mc68230Tick tick(bus_, cage::kServoTickConfig);
     int calls = 0;
     // 333 us is 83.25 prescaled clocks: the timer runs 83 of them, 332 us.
     ASSERT_EQ(tick.start(333, count_tick, &calls), Status::kOk);
@@ -128,7 +129,7 @@ TEST_F(TimerTickTest, PeriodIsTheOneTheCounterCanRealise) {
 
 TEST_F(TimerTickTest, RefusesPeriodsTheCounterCannotHoldOrAMissingHandler) {
     devices::RecordingBus<devices::ModelBus> recorder(bus_);
-    Mc68230Tick tick(recorder);
+    Mc68230Tick tick(recorder, cage::kServoTickConfig);
     int calls = 0;
     const hal::Microseconds clock_us = kPrescaler * 1'000'000 / kPitClockHz;  // 4 us
     EXPECT_EQ(tick.start(clock_us, count_tick, &calls), Status::kInvalidArgument);
@@ -143,7 +144,7 @@ TEST_F(TimerTickTest, RefusesPeriodsTheCounterCannotHoldOrAMissingHandler) {
 
 TEST_F(TimerTickTest, AbsentBoardIsABusError) {
     devices::ModelBus empty;
-    Mc68230Tick tick(empty);
+    Mc68230Tick tick(empty, cage::kServoTickConfig);
     int calls = 0;
     EXPECT_EQ(tick.start(1000, count_tick, &calls), Status::kBusError);
 }

@@ -5,6 +5,7 @@
 #include <functional>
 #include <vector>
 
+#include "board/cage/cage_table.hpp"
 #include "host_sim/devices/model_bus.hpp"
 #include "host_sim/devices/recording_bus.hpp"
 #include "host_sim/devices/whedco_encoder_model.hpp"
@@ -17,7 +18,7 @@ using devices::read_access;
 using devices::write_access;
 using hal::Status;
 
-const Config kCard = card_config(1);
+const Config kCard = cage::encoder_card_config(1);
 
 std::uint32_t at(unsigned channel, unsigned reg) {
     return kCard.base + kLane.offset_of(channel * reg::kPerChannel + reg);
@@ -157,7 +158,7 @@ TEST_F(EncoderCardTest, BadChannelAndAbsentCard) {
     EXPECT_EQ(encoders.read(kChannelsPerCard, counts), Status::kInvalidArgument);
     EXPECT_EQ(encoders.preset(kChannelsPerCard, 0), Status::kInvalidArgument);
     EXPECT_EQ(encoders.channel_count(), kChannelsPerCard);
-    WhedcoEncoderCard absent(bus_, card_config(0));
+    WhedcoEncoderCard absent(bus_, cage::encoder_card_config(0));
     EXPECT_EQ(absent.read(0, counts), Status::kBusError);
     EXPECT_EQ(absent.preset(0, 0), Status::kBusError);
 }

@@ -14,7 +14,7 @@
 #include "hal/messaging/ring.hpp"
 #include "hal/messaging/shared_block.hpp"
 #include "hal/messaging/topic.hpp"
-#include "host_sim/engine/cage.hpp"
+#include "host_sim/engine/cage_model.hpp"
 #include "host_sim/engine/scheduler.hpp"
 #include "host_sim/plant/presets.hpp"
 
@@ -68,10 +68,10 @@ struct CellRig {
         return result.time;
     }
     bool amplifiers_on() const {
-        return (const_cast<engine::Cage&>(cage).dt1401().driven_lines() & 0x3F) != 0;
+        return (const_cast<engine::CageModel&>(cage).dt1401().driven_lines() & 0x3F) != 0;
     }
 
-    engine::Cage cage;
+    engine::CageModel cage;
     engine::Scheduler scheduler;
 };
 

@@ -14,7 +14,7 @@ namespace {
 using force_io::ForceIoImage;
 using force_io::ForceIoImageConfig;
 
-ForceIoImageConfig plant_config(engine::Cage& cage) {
+ForceIoImageConfig plant_config(engine::CageModel& cage) {
     ForceIoImageConfig config;
     config.service.calibration = cage.plant().config().sensor.calibration();
     return config;

@@ -99,8 +99,8 @@ TEST(ServoImage, SetPointMovesThePlantAndReportsTheMoveDone) {
     cell.run_with_heartbeat(400 * kMillisecond);
     // The thesis's acceptable servo error, 0.002 in, against the plant's stiction: the PD has
     // no integral action, so only its stiffness holds it (axis_config.cpp).
-    EXPECT_NEAR(cell.cage.plant().axis(plant::AxisId::kX).position(), 0.1, 0.002);
-    EXPECT_NEAR(cell.cage.plant().axis(plant::AxisId::kZ).position(), -0.05, 0.002);
+    EXPECT_NEAR(cell.cage.plant().axis(hal::Axis::kX).position(), 0.1, 0.002);
+    EXPECT_NEAR(cell.cage.plant().axis(hal::Axis::kZ).position(), -0.05, 0.002);
     EXPECT_EQ(cell.image.counters().set_points, 1u);
 
     const auto to_force_io = of_type<msg::MoveDone>(drain(cell.move_events));
@@ -110,10 +110,8 @@ TEST(ServoImage, SetPointMovesThePlantAndReportsTheMoveDone) {
     EXPECT_EQ(to_force_io[0], to_learner[0]);
     EXPECT_EQ(to_force_io[0].move_id, 7u);
     EXPECT_FLOAT_EQ(to_force_io[0].commanded_z_in, -0.05f);
-    EXPECT_NEAR(to_force_io[0].grip_x_in, cell.cage.plant().axis(plant::AxisId::kX).position(),
-                0.001);
-    EXPECT_NEAR(to_force_io[0].grip_z_in, cell.cage.plant().axis(plant::AxisId::kZ).position(),
-                0.001);
+    EXPECT_NEAR(to_force_io[0].grip_x_in, cell.cage.plant().axis(hal::Axis::kX).position(), 0.001);
+    EXPECT_NEAR(to_force_io[0].grip_z_in, cell.cage.plant().axis(hal::Axis::kZ).position(), 0.001);
 
     msg::ServoStatus status;
     ASSERT_TRUE(read_topic(cell, cell.dpram(BoardId::kLearner), kServoStatus, status));
@@ -140,9 +138,9 @@ TEST(ServoImage, CorrectiveStepsArriveWithinTheServoErrorSpec) {
         ASSERT_EQ(push(cell.set_points, cell.grip_move(++id, s[0], s[1], s[2])), hal::Status::kOk);
         cell.run_with_heartbeat(cell.scheduler.now() + 300 * kMillisecond);
         plant::Plant& p = cell.cage.plant();
-        EXPECT_NEAR(p.axis(plant::AxisId::kX).position(), s[0], 0.002) << "move " << id;
-        EXPECT_NEAR(p.axis(plant::AxisId::kZ).position(), s[1], 0.002) << "move " << id;
-        EXPECT_NEAR(p.axis(plant::AxisId::kTilt).position(), s[2], 0.0005) << "move " << id;
+        EXPECT_NEAR(p.axis(hal::Axis::kX).position(), s[0], 0.002) << "move " << id;
+        EXPECT_NEAR(p.axis(hal::Axis::kZ).position(), s[1], 0.002) << "move " << id;
+        EXPECT_NEAR(p.axis(hal::Axis::kTilt).position(), s[2], 0.0005) << "move " << id;
         const auto done = of_type<msg::MoveDone>(drain(cell.learner_events));
         ASSERT_EQ(done.size(), 1u) << "move " << id;
         EXPECT_EQ(done[0].move_id, id);
@@ -178,7 +176,7 @@ TEST(ServoImage, SetPointOutsideTravelIsRejectedAndFlagged) {
     ASSERT_EQ(push(cell.set_points, cell.grip_move(3, 50.0f, 0.0f, 0.0f)), hal::Status::kOk);
     cell.run_with_heartbeat(60 * kMillisecond);
     EXPECT_EQ(cell.image.counters().set_points_rejected, 1u);
-    EXPECT_NEAR(cell.cage.plant().axis(plant::AxisId::kX).position(), 0.0, 0.003);
+    EXPECT_NEAR(cell.cage.plant().axis(hal::Axis::kX).position(), 0.0, 0.003);
     msg::ServoStatus status;
     ASSERT_TRUE(read_topic(cell, cell.dpram(BoardId::kLearner), kServoStatus, status));
     EXPECT_NE(status.faults & msg::kFaultSetPointRejected, 0u);
@@ -287,7 +285,7 @@ TEST(ServoImage, ExitAsksToLeaveAndStopTurnsTheAmplifiersOffAndTheDacsToZero) {
     cell.cage.servo().tick.stop();
     cell.image.stop();
     EXPECT_FALSE(cell.amplifiers_on());
-    for (unsigned channel = 0; channel < hal::kServoAxes; ++channel) {
+    for (unsigned channel = 0; channel < hal::kAxisCount; ++channel) {
         EXPECT_EQ(cell.cage.dt1406().volts(channel), 0.0) << "channel " << channel;
     }
 }

@@ -29,7 +29,7 @@ const Wrench kBias{0.8F, -0.3F, 1.3F, 0.2F, 0.4F, -0.1F};  // no contact: offset
 
 Wrench plus(const Wrench& a, const Wrench& b) {
     Wrench out{};
-    for (std::size_t i = 0; i < kAxisCount; ++i) {
+    for (std::size_t i = 0; i < kWrenchComponents; ++i) {
         out[i] = a[i] + b[i];
     }
     return out;
@@ -68,15 +68,15 @@ class ForceIoServiceTest : public ::testing::Test {
 
 TEST_F(ForceIoServiceTest, OffsetResetRemovesTheNoContactReading) {
     sensor_.scan(kBias);
-    EXPECT_NEAR(service_.forces()[index(Axis::kFz)], 1.3F, kQuantum);
+    EXPECT_NEAR(service_.forces()[index(WrenchComponent::kFz)], 1.3F, kQuantum);
     reset_offsets();
-    for (std::size_t i = 0; i < kAxisCount; ++i) {
+    for (std::size_t i = 0; i < kWrenchComponents; ++i) {
         EXPECT_NEAR(service_.offsets()[i], kBias[i], kQuantum) << i;
     }
     sensor_.scan(plus(kBias, Wrench{0, 0, 2.0F, 0, -0.5F, 0}));
-    EXPECT_NEAR(service_.forces()[index(Axis::kFx)], 0.0F, kQuantum);
-    EXPECT_NEAR(service_.forces()[index(Axis::kFz)], 2.0F, kQuantum);
-    EXPECT_NEAR(service_.forces()[index(Axis::kMy)], -0.5F, kQuantum);
+    EXPECT_NEAR(service_.forces()[index(WrenchComponent::kFx)], 0.0F, kQuantum);
+    EXPECT_NEAR(service_.forces()[index(WrenchComponent::kFz)], 2.0F, kQuantum);
+    EXPECT_NEAR(service_.forces()[index(WrenchComponent::kMy)], -0.5F, kQuantum);
 }
 
 TEST_F(ForceIoServiceTest, SettlesAfterTheRingingPlusOneRunOfSamples) {
@@ -140,7 +140,7 @@ TEST_F(ForceIoServiceTest, OverloadAbortsOnceStopsTheSettleAndStaysLatched) {
     sensor_.scan(plus(kBias, Wrench{0, 0, 10.0F, 0, 0, 0}));
     const StepResult step = sensor_.scan(plus(kBias, Wrench{0, 0, 46.0F, 0, 0, 0}));
     EXPECT_EQ(step.abort.reason, AbortReason::kOverload);
-    EXPECT_EQ(step.abort.axis, Axis::kFz);
+    EXPECT_EQ(step.abort.component, WrenchComponent::kFz);
     EXPECT_NEAR(step.abort.value, 46.0F, kQuantum);
     EXPECT_EQ(service_.status().settle, SettleState::kIdle);
     // Reported once; still latched.
@@ -158,7 +158,7 @@ TEST_F(ForceIoServiceTest, SaturatedChannelAborts) {
     raw[1] = 16384;
     const StepResult step = sensor_.scan(raw);
     EXPECT_EQ(step.abort.reason, AbortReason::kSaturation);
-    EXPECT_EQ(step.abort.axis, Axis::kFy);
+    EXPECT_EQ(step.abort.component, WrenchComponent::kFy);
 }
 
 TEST_F(ForceIoServiceTest, SilentSensorAbortsAsDisconnected) {
@@ -196,7 +196,7 @@ TEST_F(ForceIoServiceTest, ContactDuringOffsetResetFailsIt) {
         step = sensor_.scan(plus(kBias, Wrench{0, 0, n == 5 ? 1.0F : 0.0F, 0, 0, 0}));
     }
     EXPECT_EQ(step.event, ForceEvent::kOffsetResetFailed);
-    EXPECT_FLOAT_EQ(service_.offsets()[index(Axis::kFz)], 0.0F);
+    EXPECT_FLOAT_EQ(service_.offsets()[index(WrenchComponent::kFz)], 0.0F);
 }
 
 TEST(ForceIoServiceBatch, WordsMergedIntoABatchGiveTheMergeOfTheirOwnSteps) {
@@ -226,7 +226,7 @@ TEST(ForceIoServiceBatch, WordsMergedIntoABatchGiveTheMergeOfTheirOwnSteps) {
         reset_seen = reset_seen || got.event == ForceEvent::kOffsetsReset;
     }
     EXPECT_TRUE(reset_seen);
-    for (std::size_t i = 0; i < kAxisCount; ++i) {
+    for (std::size_t i = 0; i < kWrenchComponents; ++i) {
         EXPECT_EQ(batched.status().offsets[i], single.status().offsets[i]) << i;
     }
 }

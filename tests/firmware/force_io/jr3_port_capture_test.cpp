@@ -94,7 +94,7 @@ TEST(Jr3PortCapture, InterruptFillsTheRingAndDrainFeedsTheService) {
     EXPECT_TRUE(step.sample);
     EXPECT_FALSE(step.abort);
     EXPECT_EQ(service.stream_counters().samples, 2U);
-    EXPECT_NEAR(service.forces()[index(Axis::kFz)], -2.0F, testing::kQuantum);
+    EXPECT_NEAR(service.forces()[index(WrenchComponent::kFz)], -2.0F, testing::kQuantum);
     EXPECT_EQ(capture.overruns(), 0U);
 }
 

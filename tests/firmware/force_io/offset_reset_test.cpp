@@ -15,9 +15,9 @@ TEST(OffsetAverager, AveragesExactlyTheConfiguredNumberOfSamples) {
     }
     EXPECT_EQ(averager.add(Wrench{0.5F, 0, fz[3], 0, -2.0F, 0}), OffsetOutcome::kDone);
     EXPECT_FALSE(averager.active());
-    EXPECT_FLOAT_EQ(averager.offsets()[index(Axis::kFx)], 0.5F);
-    EXPECT_FLOAT_EQ(averager.offsets()[index(Axis::kFz)], 1.1F);
-    EXPECT_FLOAT_EQ(averager.offsets()[index(Axis::kMy)], -2.0F);
+    EXPECT_FLOAT_EQ(averager.offsets()[index(WrenchComponent::kFx)], 0.5F);
+    EXPECT_FLOAT_EQ(averager.offsets()[index(WrenchComponent::kFz)], 1.1F);
+    EXPECT_FLOAT_EQ(averager.offsets()[index(WrenchComponent::kMy)], -2.0F);
 }
 
 TEST(OffsetAverager, ContactDuringTheResetFailsAndKeepsTheOldOffsets) {
@@ -28,8 +28,8 @@ TEST(OffsetAverager, ContactDuringTheResetFailsAndKeepsTheOldOffsets) {
     averager.begin(OffsetResetConfig{2, {0.5F, 0.5F, 0.5F, 0.5F, 0.5F, 0.5F}});
     averager.add(Wrench{0, 0, 0, 0, 0, 0});
     EXPECT_EQ(averager.add(Wrench{0, 0, 0.6F, 0, 0, 0}), OffsetOutcome::kFailed);
-    EXPECT_FLOAT_EQ(averager.offsets()[index(Axis::kFx)], 0.1F);
-    EXPECT_FLOAT_EQ(averager.offsets()[index(Axis::kFz)], 0.0F);
+    EXPECT_FLOAT_EQ(averager.offsets()[index(WrenchComponent::kFx)], 0.1F);
+    EXPECT_FLOAT_EQ(averager.offsets()[index(WrenchComponent::kFz)], 0.0F);
 }
 
 }  // namespace

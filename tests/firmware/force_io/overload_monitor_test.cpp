@@ -13,7 +13,7 @@ TEST(CheckOverload, AnAxisOverItsLimitAbortsNamingIt) {
     const AbortEvent event =
         check_overload(OverloadConfig{}, RawCounts{}, Wrench{0, 0, -45.1F, 0, 0, 0});
     EXPECT_EQ(event.reason, AbortReason::kOverload);
-    EXPECT_EQ(event.axis, Axis::kFz);
+    EXPECT_EQ(event.component, WrenchComponent::kFz);
     EXPECT_FLOAT_EQ(event.value, -45.1F);
 }
 
@@ -22,7 +22,7 @@ TEST(CheckOverload, ASaturatedRawChannelAbortsEvenWhenTheForceLooksSmall) {
     const AbortEvent event =
         check_overload(OverloadConfig{}, RawCounts{0, 0, 0, -16384, 0, 0}, Wrench{});
     EXPECT_EQ(event.reason, AbortReason::kSaturation);
-    EXPECT_EQ(event.axis, Axis::kMx);
+    EXPECT_EQ(event.component, WrenchComponent::kMx);
     EXPECT_FALSE(check_overload(OverloadConfig{}, RawCounts{16318, 0, 0, 0, 0, 0}, Wrench{}));
 }
 

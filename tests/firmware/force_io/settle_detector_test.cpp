@@ -42,8 +42,8 @@ TEST(SettleDetector, SettlesOnTheRunSamplethInBandSampleAfterTheRinging) {
     }
     EXPECT_EQ(detector.add(sample(n, 0.02F)), SettleState::kSettled);
     EXPECT_EQ(detector.samples_seen(), kRinging + kRun);
-    EXPECT_NEAR(detector.mean()[index(Axis::kFz)], 2.0F, 0.02F);
-    EXPECT_FLOAT_EQ(detector.mean()[index(Axis::kMy)], -1.0F);
+    EXPECT_NEAR(detector.mean()[index(WrenchComponent::kFz)], 2.0F, 0.02F);
+    EXPECT_FLOAT_EQ(detector.mean()[index(WrenchComponent::kMy)], -1.0F);
     // Stays settled until the next move.
     EXPECT_EQ(detector.add(sample(n, 5.0F)), SettleState::kSettled);
 }
@@ -55,14 +55,14 @@ TEST(SettleDetector, OneSampleOutOfTheBandRestartsTheRun) {
         ASSERT_EQ(detector.add(sample(n, 0.01F)), SettleState::kSettling);
     }
     Wrench bump = sample(0, 0.0F);
-    bump[index(Axis::kMy)] += 0.06F;
+    bump[index(WrenchComponent::kMy)] += 0.06F;
     EXPECT_EQ(detector.add(bump), SettleState::kSettling);
     EXPECT_EQ(detector.run_length(), 1U);
 }
 
 TEST(SettleDetector, UnmonitoredAxesDoNotHoldItBack) {
     SettleConfig c = config();
-    c.monitored[index(Axis::kFz)] = false;
+    c.monitored[index(WrenchComponent::kFz)] = false;
     SettleDetector detector;
     detector.begin(c);
     for (std::uint32_t n = 0; n < kRun - 1; ++n) {

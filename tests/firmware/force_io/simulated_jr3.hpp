@@ -12,7 +12,7 @@ namespace mitpar::firmware::force_io::testing {
 inline RawCounts counts_for(const Wrench& forces,
                             const Wrench& full_scale = Jr3Calibration{}.full_scale) {
     RawCounts raw{};
-    for (std::size_t i = 0; i < kAxisCount; ++i) {
+    for (std::size_t i = 0; i < kWrenchComponents; ++i) {
         raw[i] = static_cast<std::int16_t>(std::lround(forces[i] / full_scale[i] * 16384.0F));
     }
     return raw;

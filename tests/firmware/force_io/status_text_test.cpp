@@ -43,11 +43,11 @@ TEST(StatusText, ShowsForcesOffsetsStreamHealthAndSettleState) {
 
 TEST(StatusText, NamesTheAbort) {
     ForceIoStatus status = example();
-    status.abort = AbortEvent{AbortReason::kOverload, Axis::kFz, 46.25F};
+    status.abort = AbortEvent{AbortReason::kOverload, WrenchComponent::kFz, 46.25F};
     EXPECT_NE(format(status).find("overload ABORT: Fz +46.250 over its limit"), std::string::npos);
-    status.abort = AbortEvent{AbortReason::kSaturation, Axis::kMx, -16384.0F};
+    status.abort = AbortEvent{AbortReason::kSaturation, WrenchComponent::kMx, -16384.0F};
     EXPECT_NE(format(status).find("Mx channel saturated at -16384 counts"), std::string::npos);
-    status.abort = AbortEvent{AbortReason::kDisconnected, Axis::kFx, 0.0F};
+    status.abort = AbortEvent{AbortReason::kDisconnected, WrenchComponent::kFx, 0.0F};
     status.connected = false;
     const std::string text = format(status);
     EXPECT_NE(text.find("JR3 DISCONNECTED"), std::string::npos);

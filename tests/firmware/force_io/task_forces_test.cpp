@@ -12,8 +12,8 @@ TEST(TaskForces, ThetaIsMyByDefaultAndTheMappingIsConfigurable) {
     EXPECT_FLOAT_EQ(standard.fz, 3.0F);
     EXPECT_FLOAT_EQ(standard.ftheta, 5.0F);
     TaskAxes turned{};
-    turned.x = Axis::kFy;
-    turned.theta = Axis::kMx;
+    turned.x = WrenchComponent::kFy;
+    turned.theta = WrenchComponent::kMx;
     turned.theta_sign = -1.0F;
     const TaskForces mapped = task_forces(w, turned);
     EXPECT_FLOAT_EQ(mapped.fx, 2.0F);

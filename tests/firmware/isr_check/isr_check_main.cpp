@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <cstdio>
 
+#include "board/cage/cage_table.hpp"
 #include "board/common/mmio_bus.hpp"
 #include "board/ironics_iv3201a/interrupts.hpp"
 #include "board/ironics_iv3201a/runtime.hpp"
@@ -98,7 +99,7 @@ void report_safe_state() {
 
 int firmware_main(const mitpar::hal::BootInfo&) {
     mitpar::board::MmioBus bus;
-    pit::Mc68230Tick<mitpar::board::MmioBus> tick(bus, pit::kTickConfig);
+    pit::Mc68230Tick<mitpar::board::MmioBus> tick(bus, mitpar::board::cage::kServoTickConfig);
     run_phase("saved", tick, iv::FpuContext::kSaved);
     run_phase("untouched", tick, iv::FpuContext::kUntouched);
 

@@ -61,9 +61,9 @@ inline double draw_goal(lrn::Random& errors) {
 inline msg::ServoStatus servo_report(std::uint32_t move_id, float x, float z, float theta) {
     msg::ServoStatus report;
     report.move_id = move_id;
-    report.position[static_cast<std::size_t>(msg::Axis::kX)] = x;
-    report.position[static_cast<std::size_t>(msg::Axis::kZ)] = z;
-    report.position[static_cast<std::size_t>(msg::Axis::kTilt)] = theta;
+    report.position[hal::index_of(hal::Axis::kX)] = x;
+    report.position[hal::index_of(hal::Axis::kZ)] = z;
+    report.position[hal::index_of(hal::Axis::kTilt)] = theta;
     return report;
 }
 

@@ -126,10 +126,10 @@ TEST_F(ServoControllerTest, DrivesGoToTheConfiguredDacBoardsAndChannels) {
         const bool written = std::any_of(dac.log.begin(), dac.log.end(), [&](const DacWrite& w) {
             return w.tick == rig_.controller().tick_count() && w.channel == rig_.dac_channel(axis);
         });
-        EXPECT_TRUE(written) << rig_.config().axes[axis].name;
+        EXPECT_TRUE(written) << hal::name_of(hal::axis_at(axis));
     }
-    EXPECT_EQ(rig_.config().axes[kX].dac.device, DacDevice::kDt1401);
-    EXPECT_EQ(rig_.config().axes[kTilt].dac.device, DacDevice::kDt1406);
+    EXPECT_FALSE(rig_.on_eight_channel_dac(kX));
+    EXPECT_TRUE(rig_.on_eight_channel_dac(kTilt));
 }
 
 TEST_F(ServoControllerTest, TargetsOutsideTravelOrNotANumberAreRefusedWhole) {
@@ -155,8 +155,8 @@ TEST_F(ServoControllerTest, StatusTextNamesAxesErrorsAndAmplifierState) {
     EXPECT_NE(s.find("servo running, amplifiers on"), std::string::npos) << s;
     EXPECT_NE(s.find("trip: none"), std::string::npos) << s;
     EXPECT_NE(s.find("following error"), std::string::npos) << s;
-    for (const AxisConfig& axis : rig_.config().axes) {
-        EXPECT_NE(s.find(std::string("\n") + axis.name + " "), std::string::npos) << axis.name;
+    for (const char* name : hal::kAxisNames) {
+        EXPECT_NE(s.find(std::string("\n") + name + " "), std::string::npos) << name;
     }
 
     rig_.controller().note_overload();
@@ -183,6 +183,39 @@ TEST_F(ServoControllerTest, StatusTextReportsTruncationInABoundedBuffer) {
     char tiny[2] = {'x', 'x'};
     EXPECT_TRUE(format_status(rig_.controller().status(), tiny, sizeof tiny).truncated);
     EXPECT_STREQ(tiny, ".");
+}
+
+// The wiring comes from the composition; the controller still refuses one that would
+// drive two axes from one output or read two from one encoder, and writes nothing then.
+TEST(ServoWiring, InitRefusesAnEncoderDacOrEnableLineSharedByTwoAxes) {
+    std::uint32_t stamp = 0;
+    FakeDac two_channel{2, stamp};
+    FakeDac eight_channel{8, stamp};
+    FakeDigitalIo dio{stamp};
+    FakeEncoderBank encoders{10};
+    const auto init_with = [&](auto rewire) {
+        AxisDrives<hal::AnalogOutput> axes =
+            rig_wiring<hal::AnalogOutput>(two_channel, eight_channel);
+        rewire(axes);
+        ServoController controller(default_servo_config(), HalServoDevices{encoders, dio, axes});
+        return controller.init();
+    };
+    using Axes = AxisDrives<hal::AnalogOutput>;
+    EXPECT_EQ(init_with([](Axes& a) { a[3].encoder_channel = a[0].encoder_channel; }),
+              hal::Status::kInvalidArgument);
+    EXPECT_EQ(init_with([](Axes& a) { a[3].amplifier_enable = a[1].amplifier_enable; }),
+              hal::Status::kInvalidArgument);
+    EXPECT_EQ(init_with([](Axes& a) { a[3].amplifier_enable = 0; }), hal::Status::kInvalidArgument);
+    EXPECT_EQ(init_with([](Axes& a) {
+                  a[3] = {a[2].dac, a[2].dac_channel, 3, 1u << 3};
+              }),
+              hal::Status::kInvalidArgument);
+    EXPECT_EQ(init_with([](Axes& a) { a[4].dac_channel = 8; }), hal::Status::kInvalidArgument);
+    EXPECT_EQ(init_with([](Axes& a) { a[5].dac = nullptr; }), hal::Status::kInvalidArgument);
+    EXPECT_TRUE(dio.log.empty());
+    EXPECT_TRUE(two_channel.log.empty() && eight_channel.log.empty());
+    EXPECT_EQ(init_with([](Axes&) {}), hal::Status::kOk);
+    EXPECT_FALSE(dio.log.empty());
 }
 
 }  // namespace

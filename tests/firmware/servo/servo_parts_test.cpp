@@ -178,17 +178,8 @@ TEST(ServoConfig, DefaultsFollowTheThesis) {
     EXPECT_LE(c.tick_period_us, 1000u);
 }
 
-TEST(ServoConfig, RefusesSharedWiringAndASlowTick) {
+TEST(ServoConfig, RefusesASlowTickAndAnUnreachableFrozenThreshold) {
     ServoConfig c = default_servo_config();
-    c.axes[3].encoder_channel = c.axes[0].encoder_channel;
-    EXPECT_EQ(validate(c), hal::Status::kInvalidArgument);
-    c = default_servo_config();
-    c.axes[3].amp_enable_bit = c.axes[1].amp_enable_bit;
-    EXPECT_EQ(validate(c), hal::Status::kInvalidArgument);
-    c = default_servo_config();
-    c.axes[3].dac = c.axes[2].dac;
-    EXPECT_EQ(validate(c), hal::Status::kInvalidArgument);
-    c = default_servo_config();
     c.tick_period_us = 2000;  // 500 Hz: below the 1 kHz
     EXPECT_EQ(validate(c), hal::Status::kInvalidArgument);
     c = default_servo_config();

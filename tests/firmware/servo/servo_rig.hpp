@@ -13,12 +13,18 @@
 
 namespace mitpar::firmware::servo::testing {
 
-// The default robot, but with X and Y on the DT1401's two DACs so both boards are used.
-inline ServoConfig rig_config() {
-    ServoConfig config = default_servo_config();
-    config.axes[0].dac = {DacDevice::kDt1401, 0};
-    config.axes[1].dac = {DacDevice::kDt1401, 1};
-    return config;
+// The rig's wiring: X and Y on the two-channel DAC board so both boards are used, the
+// others on the eight-channel one at their own index; encoder channel i and enable line
+// i for axis i.
+template <class Dac>
+AxisDrives<Dac> rig_wiring(Dac& two_channel, Dac& eight_channel) {
+    AxisDrives<Dac> axes{};
+    for (unsigned i = 0; i < kAxisCount; ++i) {
+        const bool on_two = i < 2;
+        axes[i] = {on_two ? &two_channel : &eight_channel, i, i,
+                   static_cast<std::uint16_t>(1u << i)};
+    }
+    return axes;
 }
 
 // ~80 units/s^2 per volt and 5/s of viscous drag: what the default gains are for.
@@ -27,11 +33,10 @@ inline constexpr float kPlantViscousPerS = 5.0f;
 
 class ServoRig {
   public:
-    explicit ServoRig(const ServoConfig& config = rig_config())
+    explicit ServoRig(const ServoConfig& config = default_servo_config())
         : config_(config),
-          controller_(config,
-                      HalServoDevices{encoders_, dio_,
-                                      bind_dacs<hal::AnalogOutput>(config, dt1401_, dt1406_)}),
+          wiring_(rig_wiring<hal::AnalogOutput>(dt1401_, dt1406_)),
+          controller_(config, HalServoDevices{encoders_, dio_, wiring_}),
           plants_{make_plant(0), make_plant(1), make_plant(2),
                   make_plant(3), make_plant(4), make_plant(5)} {
         publish_encoders();
@@ -78,21 +83,20 @@ class ServoRig {
     // The encoder of `axis` keeps its current reading from now on.
     void freeze_encoder(unsigned axis) { frozen_[axis] = true; }
     void fault_encoder(unsigned axis, hal::Status status) {
-        encoders_.fault[config_.axes[axis].encoder_channel] = status;
+        encoders_.fault[wiring_[axis].encoder_channel] = status;
     }
 
-    FakeDac& dac_of(unsigned axis) {
-        return config_.axes[axis].dac.device == DacDevice::kDt1401 ? dt1401_ : dt1406_;
-    }
-    unsigned dac_channel(unsigned axis) const { return config_.axes[axis].dac.channel; }
+    FakeDac& dac_of(unsigned axis) { return wiring_[axis].dac == &dt1401_ ? dt1401_ : dt1406_; }
+    bool on_eight_channel_dac(unsigned axis) const { return wiring_[axis].dac == &dt1406_; }
+    unsigned dac_channel(unsigned axis) const { return wiring_[axis].dac_channel; }
     const AxisPlant& plant(unsigned axis) const { return plants_[axis]; }
     bool amplifier_on(unsigned axis) const {
-        return (dio_.outputs >> config_.axes[axis].amp_enable_bit) & 1u;
+        return (dio_.outputs & wiring_[axis].amplifier_enable) != 0;
     }
     std::uint16_t enable_mask() const {
         std::uint16_t mask = 0;
-        for (const AxisConfig& a : config_.axes) {
-            mask = static_cast<std::uint16_t>(mask | (1u << a.amp_enable_bit));
+        for (const AxisDrive<hal::AnalogOutput>& a : wiring_) {
+            mask = static_cast<std::uint16_t>(mask | a.amplifier_enable);
         }
         return mask;
     }
@@ -151,7 +155,7 @@ class ServoRig {
     void publish_encoders() {
         for (unsigned i = 0; i < kAxisCount; ++i) {
             if (!frozen_[i]) {
-                encoders_.preset(config_.axes[i].encoder_channel, plants_[i].counts());
+                encoders_.preset(wiring_[i].encoder_channel, plants_[i].counts());
             }
         }
     }
@@ -161,6 +165,7 @@ class ServoRig {
     FakeDac dt1406_{8, stamp_};
     FakeDigitalIo dio_{stamp_};
     ServoConfig config_;
+    AxisDrives<hal::AnalogOutput> wiring_;
     FakeEncoderBank encoders_{10};
     ServoController controller_;
     std::array<AxisPlant, kAxisCount> plants_;

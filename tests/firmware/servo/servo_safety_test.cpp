@@ -37,8 +37,8 @@ class ServoSafetyTest : public ::testing::Test {
         EXPECT_LE(tick - detectable, kMaxTripLatency);
         EXPECT_EQ(rig_.first_amplifiers_off_tick(), std::optional<std::uint32_t>(tick));
         for (unsigned axis = 0; axis < kAxisCount; ++axis) {
-            EXPECT_TRUE(rig_.dac_zeroed_on(axis, tick)) << rig_.config().axes[axis].name;
-            EXPECT_FALSE(rig_.dac_driven_since(axis, tick)) << rig_.config().axes[axis].name;
+            EXPECT_TRUE(rig_.dac_zeroed_on(axis, tick)) << hal::name_of(hal::axis_at(axis));
+            EXPECT_FALSE(rig_.dac_driven_since(axis, tick)) << hal::name_of(hal::axis_at(axis));
             EXPECT_FALSE(rig_.amplifier_on(axis));
         }
         EXPECT_EQ(rig_.controller().state(), ServoState::kTripped);
@@ -190,7 +190,7 @@ TEST_F(ServoSafetyTest, DacBusErrorTurnsTheAmplifiersOffAndKeepsRetryingTheSafeS
     rig_.run(1);
     const std::uint32_t cleared = rig_.controller().tick_count();
     for (unsigned axis = 0; axis < kAxisCount; ++axis) {
-        const bool on_dt1406 = rig_.config().axes[axis].dac.device == DacDevice::kDt1406;
+        const bool on_dt1406 = rig_.on_eight_channel_dac(axis);
         EXPECT_TRUE(rig_.dac_zeroed_on(axis, on_dt1406 ? cleared : faulted)) << axis;
         EXPECT_FALSE(rig_.dac_driven_since(axis, faulted)) << axis;
     }

@@ -12,6 +12,7 @@
 #include "firmware/servo/servo_controller.hpp"
 #include "firmware/servo/servo_controller_impl.hpp"
 #include "tests/firmware/servo/fake_servo_hal.hpp"
+#include "tests/firmware/servo/servo_rig.hpp"
 
 namespace mitpar::firmware::servo::testing {
 namespace {
@@ -32,7 +33,7 @@ void run_ticks(benchmark::State& state) {
     }
     dio.record = false;
     const ServoConfig config = default_servo_config();
-    Controller controller(config, {encoders, dio, bind_dacs<Dac>(config, dt1401, dt1406)});
+    Controller controller(config, {encoders, dio, rig_wiring<Dac>(dt1401, dt1406)});
     if (controller.init() != hal::Status::kOk || controller.enable(0) != hal::Status::kOk) {
         state.SkipWithError("servo did not start");
         return;

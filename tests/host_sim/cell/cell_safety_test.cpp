@@ -7,10 +7,10 @@
 
 #include <functional>
 
+#include "board/cage/cage_table.hpp"
 #include "firmware/servo/servo_image.hpp"
 #include "host_sim/cell/cell.hpp"
 #include "host_sim/cell/firmware_images.hpp"
-#include "host_sim/engine/cage_table.hpp"
 #include "host_sim/plant/presets.hpp"
 
 namespace mitpar::cell {
@@ -23,8 +23,8 @@ using engine::SimTime;
 
 std::uint16_t enable_mask() {
     std::uint16_t mask = 0;
-    for (unsigned axis = 0; axis < hal::kServoAxes; ++axis) {
-        mask = static_cast<std::uint16_t>(mask | engine::cage::axis_wiring(axis).amplifier_enable);
+    for (const board::cage::AxisWiring& wiring : board::cage::kAxisWiring) {
+        mask = static_cast<std::uint16_t>(mask | board::cage::amplifier_enable_mask(wiring));
     }
     return mask;
 }
@@ -116,7 +116,7 @@ TEST_F(SafetyRig, FrozenEncoderDuringAMoveTurnsTheAmplifiersOff) {
     ASSERT_TRUE(
         run_until(cell_.now() + 5 * kSecond, [&] { return servo().counters().set_points > 0; }));
     ASSERT_TRUE(run_until(cell_.now() + kSecond, [&] {
-        return std::abs(cell_.cage().plant().axis(plant::AxisId::kZ).velocity()) > 0.05;
+        return std::abs(cell_.cage().plant().axis(hal::Axis::kZ).velocity()) > 0.05;
     }));
     const SimTime freeze_at = cell_.now() + kMillisecond;
     cell_.scheduler().faults().freeze_encoder(freeze_at, 2);  // Z

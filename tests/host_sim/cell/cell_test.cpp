@@ -77,7 +77,7 @@ TEST(Cell, EveryAssemblyGetsAFreshSeededHoleOnceThePegIsClear) {
         CellConfig config = script_config(7);
         config.plant.model.hole.width = 10.0;  // a peg that hangs in it touches nothing
         Cell cell(config);
-        cell.cage().plant().axis(plant::AxisId::kZ).set_position(-1.0);
+        cell.cage().plant().axis(hal::Axis::kZ).set_position(-1.0);
         cell.command(hal::BoardId::kLearner, "start 3");
         std::vector<plant::InitialErrors> seen;
         for (int i = 0; i < 3; ++i) {
@@ -85,10 +85,10 @@ TEST(Cell, EveryAssemblyGetsAFreshSeededHoleOnceThePegIsClear) {
                            [&] { return cell.parts().assemblies() > seen.size(); });
             // No hole until the peg rises clear of where the new one will stand.
             EXPECT_FALSE(cell.cage().plant().hole_present()) << "assembly " << i;
-            cell.cage().plant().axis(plant::AxisId::kZ).set_position(5.0);
+            cell.cage().plant().axis(hal::Axis::kZ).set_position(5.0);
             cell.run_until(cell.now() + 2 * kMillisecond);
             EXPECT_TRUE(cell.cage().plant().hole_present());
-            cell.cage().plant().axis(plant::AxisId::kZ).set_position(-1.0);
+            cell.cage().plant().axis(hal::Axis::kZ).set_position(-1.0);
             seen.push_back(cell.parts().current().errors);
         }
         EXPECT_NE(seen[0].theta, seen[1].theta);
@@ -117,17 +117,17 @@ TEST(Cell, EveryProbeApproachGetsTheProbeHoleOnceThePegIsClear) {
     cell.set_log_listener(&recorder);
     const plant::InitialErrors hole{0.05, -0.2};
     cell.set_probe_hole(hole);
-    cell.cage().plant().axis(plant::AxisId::kZ).set_position(-1.0);
+    cell.cage().plant().axis(hal::Axis::kZ).set_position(-1.0);
     cell.command(hal::BoardId::kLearner, "probe 2");
     for (std::size_t i = 0; i < 2; ++i) {
         cell.run_until(cell.now() + kSecond, [&] { return recorder.probes.size() > 2 * i; });
         EXPECT_FALSE(cell.cage().plant().hole_present()) << "approach " << i;
-        cell.cage().plant().axis(plant::AxisId::kZ).set_position(5.0);
+        cell.cage().plant().axis(hal::Axis::kZ).set_position(5.0);
         cell.run_until(cell.now() + 2 * kMillisecond);
         EXPECT_TRUE(cell.cage().plant().hole_present());
         EXPECT_EQ(cell.parts().current().errors.theta, hole.theta);
         EXPECT_EQ(cell.parts().current().errors.x, hole.x);
-        cell.cage().plant().axis(plant::AxisId::kZ).set_position(-1.0);
+        cell.cage().plant().axis(hal::Axis::kZ).set_position(-1.0);
     }
     cell.run_until(cell.now() + kSecond, [&] { return recorder.probes.size() == 4; });
     ASSERT_EQ(recorder.probes.size(), 4u);

@@ -122,7 +122,7 @@ class ScriptLearner {
 };
 
 struct ScriptImages final : CellImages {
-    explicit ScriptImages(engine::Cage& cage)
+    explicit ScriptImages(engine::CageModel& cage)
         : learner(cage.learner()),
           adapter(engine::make_runner("script", learner, cage.learner())) {}
     engine::ImageRunner* runner(hal::BoardId board) override {
@@ -132,7 +132,7 @@ struct ScriptImages final : CellImages {
     engine::ImageAdapter<ScriptLearner> adapter;
 };
 
-inline std::unique_ptr<CellImages> script_images(engine::Cage& cage) {
+inline std::unique_ptr<CellImages> script_images(engine::CageModel& cage) {
     return std::make_unique<ScriptImages>(cage);
 }
 

@@ -28,10 +28,10 @@ class DummyServo {
         if (tick_times_.size() < tick_times_.capacity()) {
             tick_times_.push_back(last_tick_us_);
         }
-        for (unsigned a = 0; a < hal::kServoAxes; ++a) {
-            const hal::AxisWiring& w = p_.axes[a];
+        for (unsigned a = 0; a < hal::kAxisCount; ++a) {
+            const hal::AxisIo& w = p_.axes[a];
             std::int32_t counts = 0;
-            if (p_.encoders[w.encoder_bank]->read(w.encoder_channel, counts) != hal::Status::kOk) {
+            if (w.encoder->read(w.encoder_channel, counts) != hal::Status::kOk) {
                 ++errors_;
                 continue;
             }
@@ -42,7 +42,7 @@ class DummyServo {
             }
             const double command = kp_ * (target_[a] - counts) - kd_ * velocity;
             const double clipped = command > 2047 ? 2047 : (command < -2048 ? -2048 : command);
-            if (p_.axis_dacs.write(w.dac_channel, static_cast<std::int16_t>(clipped)) !=
+            if (w.dac->write(w.dac_channel, static_cast<std::int16_t>(clipped)) !=
                 hal::Status::kOk) {
                 ++errors_;
             }
@@ -70,9 +70,9 @@ class DummyServo {
     double kp_ = 2.0;   // DAC counts per encoder count
     double kd_ = 20.0;  // DAC counts per encoder count per tick
     std::uint16_t enable_mask_ = 0x3F;
-    std::array<bool, hal::kServoAxes> driving_{};
-    std::array<std::int32_t, hal::kServoAxes> target_{};
-    std::array<std::int32_t, hal::kServoAxes> counts_{};
+    std::array<bool, hal::kAxisCount> driving_{};
+    std::array<std::int32_t, hal::kAxisCount> target_{};
+    std::array<std::int32_t, hal::kAxisCount> counts_{};
     std::uint64_t ticks_ = 0;
     std::uint64_t passes_ = 0;
     std::uint64_t doorbells_ = 0;

@@ -3,7 +3,7 @@
 
 #include <cstdint>
 
-#include "host_sim/engine/cage.hpp"
+#include "host_sim/engine/cage_model.hpp"
 #include "host_sim/engine/scheduler.hpp"
 #include "host_sim/plant/presets.hpp"
 #include "tests/host_sim/engine/dummy_images.hpp"
@@ -13,7 +13,7 @@ namespace mitpar::engine::test {
 struct Rig {
     explicit Rig(std::uint64_t seed = 1, SchedulerConfig config = {})
         : cage(plant::preset("coke_can"), seed), scheduler(cage, config) {}
-    Cage cage;
+    CageModel cage;
     Scheduler scheduler;
 };
 

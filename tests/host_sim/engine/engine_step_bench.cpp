@@ -4,7 +4,7 @@
 // Reported side by side; never asserted.
 #include <benchmark/benchmark.h>
 
-#include "host_sim/engine/cage.hpp"
+#include "host_sim/engine/cage_model.hpp"
 #include "host_sim/engine/scheduler.hpp"
 #include "host_sim/plant/plant.hpp"
 #include "host_sim/plant/presets.hpp"
@@ -21,7 +21,7 @@ void report(benchmark::State& state, double sim_seconds) {
 }
 
 struct Images {
-    explicit Images(Cage& cage)
+    explicit Images(CageModel& cage)
         : servo(cage.servo()), force_io(cage.force_io()), learner(cage.learner()) {
         servo.drive(0, 1500);
         servo.drive(2, -2000);
@@ -41,7 +41,7 @@ void BM_CageWithDummyImages(benchmark::State& state) {
     for (SimTime& period : config.background_period) {
         period = background;
     }
-    Cage cage(plant::preset("coke_can"), 1);
+    CageModel cage(plant::preset("coke_can"), 1);
     Scheduler scheduler(cage, config);
     Images images(cage);
     auto s = make_runner("servo", images.servo, cage.servo());
@@ -67,7 +67,7 @@ BENCHMARK(BM_CageWithDummyImages)->Arg(250)->Arg(1000)->Unit(benchmark::kMillise
 
 void BM_PlantAlone(benchmark::State& state) {
     plant::Plant plant(plant::preset("coke_can"), 1);
-    plant.set_dac_volts(plant::AxisId::kX, 0.5);
+    plant.set_dac_volts(hal::Axis::kX, 0.5);
     double simulated = 0;
     for (auto _ : state) {
         for (SimTime t = 0; t < kChunk; t += kMillisecond) {

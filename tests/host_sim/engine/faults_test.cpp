@@ -108,7 +108,7 @@ TEST(Faults, FrozenEncoderStopsFollowingThePlant) {
     EXPECT_EQ(servo.counts(2), at_freeze);
     EXPECT_EQ(rig.cage.whedco(1).counter(0), at_freeze);
     // The servo, blind, keeps pushing: the axis runs on past its target.
-    EXPECT_GT(rig.cage.plant().encoder_counts(plant::AxisId::kZ), 4000 + 1000);
+    EXPECT_GT(rig.cage.plant().encoder_counts(hal::Axis::kZ), 4000 + 1000);
 }
 
 struct Jr3Rig : ::testing::Test {

@@ -30,7 +30,7 @@ TEST(Scheduler, TickArrivesAtTheProgrammedMc68230PeriodInSimTime) {
         for (std::size_t i = 0; i < servo.tick_times().size(); ++i) {
             EXPECT_EQ(servo.tick_times()[i], (i + 1) * actual) << "tick " << i;
         }
-        EXPECT_EQ(rig.cage.pit(cage::kServoTickPit).zero_detects(), servo.ticks());
+        EXPECT_EQ(rig.cage.pit(board::cage::kServoTickPit).zero_detects(), servo.ticks());
     }
 }
 
@@ -79,9 +79,9 @@ TEST(Scheduler, ServoImageDrivesTheAxisAndTheEncoderFollowsInClosedLoop) {
     auto runner = make_runner("servo", servo, rig.cage.servo());
     rig.scheduler.attach(BoardId::kServo, runner);
     rig.scheduler.run_until(2 * kSecond);
-    const std::int32_t plant_counts = rig.cage.plant().encoder_counts(plant::AxisId::kX);
+    const std::int32_t plant_counts = rig.cage.plant().encoder_counts(hal::Axis::kX);
     EXPECT_NEAR(plant_counts, 2000, 50);
-    EXPECT_NEAR(rig.cage.plant().axis(plant::AxisId::kX).position(), 0.5, 0.02);
+    EXPECT_NEAR(rig.cage.plant().axis(hal::Axis::kX).position(), 0.5, 0.02);
     EXPECT_EQ(servo.counts(0), plant_counts);  // read through the Whedco driver and model
     EXPECT_EQ(servo.counts(1), 0);             // Y was not driven
     EXPECT_EQ(servo.errors(), 0u);
@@ -96,7 +96,7 @@ TEST(Scheduler, WithAmplifiersOffTheSameCommandsMoveNothing) {
     rig.scheduler.attach(BoardId::kServo, runner);
     rig.scheduler.run_until(200 * kMillisecond);
     EXPECT_NE(rig.cage.dt1406().counts(0), 0);
-    EXPECT_EQ(rig.cage.plant().encoder_counts(plant::AxisId::kX), 0);
+    EXPECT_EQ(rig.cage.plant().encoder_counts(hal::Axis::kX), 0);
 }
 
 TEST(Scheduler, WatchdogNamesTheStalledImageInsteadOfHanging) {

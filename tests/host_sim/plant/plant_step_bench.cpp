@@ -13,8 +13,8 @@ namespace {
 // Free space: one contact evaluation per step (the fast path).
 void BM_StepFree(benchmark::State& state) {
     Plant plant(preset("coke_can"), 1);
-    for (int a = 0; a < kAxisCount; ++a) {
-        plant.set_dac_volts(static_cast<AxisId>(a), 0.1);
+    for (unsigned a = 0; a < hal::kAxisCount; ++a) {
+        plant.set_dac_volts(static_cast<hal::Axis>(a), 0.1);
     }
     long evals = 0;
     for (auto _ : state) {
@@ -39,11 +39,11 @@ void BM_StepSliding(benchmark::State& state) {
         if (z < -1.8) {
             state.PauseTiming();
             z = -1.2;
-            plant.axis(AxisId::kZ).set_position(0.0);
+            plant.axis(hal::Axis::kZ).set_position(0.0);
             plant.set_hole_error(0.0349, 0.0);
             state.ResumeTiming();
         }
-        plant.axis(AxisId::kZ).set_position(z);
+        plant.axis(hal::Axis::kZ).set_position(z);
         evals += plant.step(1e-3).contact_evaluations;
         ++steps;
     }

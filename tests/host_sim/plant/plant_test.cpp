@@ -53,12 +53,12 @@ TEST(Plant, ContactSeenAtTheSensorWithTheLeverArm) {
     Pose2 g = plant.gripper_from_axes();
     while (plant.contact_mode() == ContactMode::kNone && z > -5.0) {
         z -= 0.002;
-        plant.axis(AxisId::kZ).set_position(z);
+        plant.axis(hal::Axis::kZ).set_position(z);
         g = plant.gripper_from_axes();
         plant.step_with_gripper(1e-3, g);
     }
     for (int i = 0; i < 20; ++i) {
-        plant.axis(AxisId::kZ).set_position(z -= 0.002);
+        plant.axis(hal::Axis::kZ).set_position(z -= 0.002);
         plant.step_with_gripper(1e-3, plant.gripper_from_axes());
     }
     ASSERT_EQ(plant.contact_mode(), ContactMode::kOnePoint);
@@ -80,40 +80,40 @@ TEST(Plant, TableTurnsAboutTheTiltAxisUnderTheMouth) {
     EXPECT_NEAR(plant.mouth_shift(tilt), c.tilt_axis_depth * std::sin(tilt), 1e-12);
     // The gripper's tip in the hole frame: at the mouth's height it sits off the mouth centre
     // by the swing (less a second-order cos term); at the bottom, on the axis, it is centred.
-    plant.axis(AxisId::kZ).set_position(-c.start_height);
+    plant.axis(hal::Axis::kZ).set_position(-c.start_height);
     const Pose2 at_mouth = plant.gripper_from_axes();
     EXPECT_NEAR(at_mouth.x, -c.tilt_axis_depth * std::sin(tilt), 1e-3);
     EXPECT_DOUBLE_EQ(at_mouth.theta, -tilt);
-    plant.axis(AxisId::kZ).set_position(-c.start_height - c.tilt_axis_depth);
+    plant.axis(hal::Axis::kZ).set_position(-c.start_height - c.tilt_axis_depth);
     const Pose2 at_axis = plant.gripper_from_axes();
     EXPECT_NEAR(at_axis.x, 0.0, 1e-12);
     EXPECT_NEAR(at_axis.z, -c.tilt_axis_depth, 1e-12);
     // Centring the mouth under the peg (what the probe does) puts the tip over the mouth
     // centre, up to the mouth's second-order drop, depth x (1 - cos): here 0.005 in.
     plant.set_hole_error(tilt, -plant.mouth_shift(tilt));
-    plant.axis(AxisId::kZ).set_position(-c.start_height);
+    plant.axis(hal::Axis::kZ).set_position(-c.start_height);
     EXPECT_NEAR(plant.gripper_from_axes().x, 0.0, 5e-4);
 }
 
 TEST(Plant, DacDrivesAxesAndContactLoadsThem) {
     Plant plant(preset("coke_can"), 3);
-    plant.set_dac_volts(AxisId::kZ, -3.0);
+    plant.set_dac_volts(hal::Axis::kZ, -3.0);
     for (int i = 0; i < 50; ++i) {
         plant.step(1e-3);
     }
-    EXPECT_LT(plant.axis(AxisId::kZ).position(), -0.01);
-    EXPECT_LT(plant.encoder_counts(AxisId::kZ), -10);
-    plant.set_dac_volts(AxisId::kZ, 0.0);
+    EXPECT_LT(plant.axis(hal::Axis::kZ).position(), -0.01);
+    EXPECT_LT(plant.encoder_counts(hal::Axis::kZ), -10);
+    plant.set_dac_volts(hal::Axis::kZ, 0.0);
     // Same seed, same run.
     Plant a(preset("coke_can"), 9);
     Plant b(preset("coke_can"), 9);
     for (int i = 0; i < 200; ++i) {
-        a.set_dac_volts(AxisId::kX, 0.5);
-        b.set_dac_volts(AxisId::kX, 0.5);
+        a.set_dac_volts(hal::Axis::kX, 0.5);
+        b.set_dac_volts(hal::Axis::kX, 0.5);
         a.step(1e-3);
         b.step(1e-3);
         ASSERT_EQ(a.jr3_words(), b.jr3_words());
-        ASSERT_EQ(a.encoder_counts(AxisId::kX), b.encoder_counts(AxisId::kX));
+        ASSERT_EQ(a.encoder_counts(hal::Axis::kX), b.encoder_counts(hal::Axis::kX));
     }
 }
 

@@ -63,7 +63,7 @@ std::vector<Step> approach(double tilt_deg, Tilted tilted = Tilted::kPeg) {
     Pose2 gripper{0.0, hole ? 0.0 : c.start_height, tilt};
     const auto solve = [&] {
         if (hole) {
-            plant.axis(AxisId::kZ).set_position(gripper.z);
+            plant.axis(hal::Axis::kZ).set_position(gripper.z);
             plant.step_with_gripper(1e-3, plant.gripper_from_axes());
         } else {
             plant.step_with_gripper(1e-3, gripper);

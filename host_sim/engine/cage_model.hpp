@@ -21,6 +21,7 @@
 #include <cstdint>
 #include <memory>
 
+#include "board/cage/cage_table.hpp"
 #include "board/dt1401/analog_input.hpp"
 #include "board/dt1401/analog_output.hpp"
 #include "board/dt1401/digital_io.hpp"
@@ -39,9 +40,9 @@
 #include "host_sim/devices/mc68681_model.hpp"
 #include "host_sim/devices/model_bus.hpp"
 #include "host_sim/devices/whedco_encoder_model.hpp"
-#include "host_sim/engine/cage_table.hpp"
 #include "host_sim/engine/doorbell_gate.hpp"
 #include "host_sim/engine/host_cpu.hpp"
+#include "host_sim/engine/model_clocks.hpp"
 #include "host_sim/engine/ram_model.hpp"
 #include "host_sim/engine/sim_time.hpp"
 #include "host_sim/plant/plant.hpp"
@@ -50,13 +51,13 @@ namespace mitpar::engine {
 
 using CpuBus = devices::ModelBus;
 
-class Cage {
+class CageModel {
   public:
     // Throws std::runtime_error naming the driver if one fails its initialisation.
-    Cage(const plant::PlantConfig& plant_config, std::uint64_t seed);
-    Cage(const Cage&) = delete;
-    Cage& operator=(const Cage&) = delete;
-    ~Cage();
+    CageModel(const plant::PlantConfig& plant_config, std::uint64_t seed);
+    CageModel(const CageModel&) = delete;
+    CageModel& operator=(const CageModel&) = delete;
+    ~CageModel();
 
     hal::ServoPlatform& servo() { return servo_; }
     hal::ForceIoPlatform& force_io() { return force_io_; }
@@ -75,19 +76,22 @@ class Cage {
     // Paces the JR3 interface: one word per interval while the port takes them (0: as
     // fast as the port takes them, the cage's own kJr3WordIntervalClocks). For tests.
     void set_jr3_word_interval(SimTime interval);
+    // What the servo board's safe-state hook does (amplifiers off, DACs 0 V, the tick
+    // stopped), for tests and tools.
+    void servo_safe_state();
     // Faults on the plant side.
     void freeze_encoder(unsigned axis, bool frozen);
     void set_jr3_saturation(std::uint8_t channel_mask) { jr3_saturate_ = channel_mask; }
     void set_jr3_connected(bool connected) { jr3_connected_ = connected; }
 
-    // Interrupts. Bit r set: route r (cage::kIrqRoutes) has its request up. The requests
+    // Interrupts. Bit r set: route r (board::cage::kIrqRoutes) has its request up. The requests
     // come from the models' lines (irq_line.hpp), bit r each, so an instant with nothing
     // raised costs one load.
     std::uint32_t raised_routes() const { return irq_requests_; }
     // Those of the raised routes that their board's mask lets through; and a route's ISR
     // (the driver's handle_interrupt, which calls the image's handler).
     std::uint32_t deliverable_routes() const;
-    void service(const cage::IrqRoute& route);
+    void service(const board::cage::IrqRoute& route);
     const SimInterruptControl& interrupts(hal::BoardId board) const;
 
     // The models, for tests, faults and tools.
@@ -108,9 +112,9 @@ class Cage {
     std::uint64_t jr3_words_lost() const { return jr3_words_lost_; }
 
   private:
-    struct Processor;  // one IV-3201A: its bus, local devices, drivers, clock, mask
-    struct ServoDrivers;
-    struct ForceIoDrivers;
+    struct Processor;     // one IV-3201A: its bus, local devices, drivers, clock, mask
+    struct ServoBoard;    // the servo driver set on the models
+    struct ForceIoBoard;  // the force/IO driver set on the models
 
     Processor& cpu(hal::BoardId board) const { return *cpus_[hal::index_of(board)]; }
     void map_cage(Processor& cpu);
@@ -130,13 +134,13 @@ class Cage {
     std::array<devices::WhedcoEncoderModel, board::whedco::kCards> whedco_;
     std::array<devices::Mc68230Model, board::mvme340::kPits> pits_;
     devices::Iv3273Model iv3273_;
-    RamModel memory_board_{cage::kMemoryBoardSize};
+    RamModel memory_board_{board::cage::kMemoryBoardSize};
     std::array<std::unique_ptr<Processor>, hal::kBoardCount> cpus_;
-    std::unique_ptr<ServoDrivers> servo_drivers_;
-    std::unique_ptr<ForceIoDrivers> force_io_drivers_;
+    std::unique_ptr<ServoBoard> servo_board_;
+    std::unique_ptr<ForceIoBoard> force_io_board_;
 
     plant::Plant plant_;
-    std::array<bool, hal::kServoAxes> frozen_{};
+    std::array<bool, hal::kAxisCount> frozen_{};
     std::uint8_t jr3_saturate_ = 0;
     bool jr3_connected_ = true;
     std::uint64_t jr3_words_queued_ = 0;
