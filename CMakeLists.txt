@@ -21,7 +21,8 @@ if(NOT MITPAR_BOARD_BUILD)
   include(MitparBenchmark)
 endif()
 
-# Layers, bottom up (DESIGN.md §2). Each adds only what its build can use.
+# Layers, bottom up (who may include whom: docs/architecture.md). Each adds only what its
+# build can use.
 foreach(layer toolchain learner hal board firmware host_sim)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt)
     add_subdirectory(${layer})

@@ -1,5 +1,5 @@
 // The mailbox interrupt: a doorbell only. It carries no data, and a lost doorbell must
-// not lose any (receivers also poll), DESIGN.md §3.
+// not lose any: receivers also poll their rings on their tick (hal/messaging/channel.hpp).
 #pragma once
 
 #include "hal/board_id.hpp"

@@ -1,6 +1,7 @@
 // A window of shared memory: this board's dual-ported RAM, a peer's DPRAM seen over
 // VMEbus, or the memory board. Only aligned 32-bit word accesses, no read-modify-write
-// across the bus (TAS is not guaranteed on every backplane), DESIGN.md §3.
+// across the bus (a TAS is not guaranteed to be atomic across VMEbus masters on every
+// backplane).
 #pragma once
 
 #include <cstddef>

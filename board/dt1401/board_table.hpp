@@ -1,6 +1,6 @@
 // Board facts for the Data Translation DT1401 (12-bit ADC with gains, 2 DACs, 16 DIO).
 //
-// No DT1401 manual was found (DESIGN.md §5). The register map is modelled on the
+// No DT1401 manual was found in public sources. The register map is modelled on the
 // same vendor's documented DT2811 (Linux comedi dt2811.c): a control/status register
 // with DONE/ERROR/BUSY, a channel/gain register whose write starts a conversion in
 // mode 0, 12-bit offset-binary data. As a VME A16/D16 slave the registers are 16-bit

@@ -1,11 +1,11 @@
 // Board facts for the Data Translation DT1406 (8-channel 12-bit DAC, the servo's
 // amplifier commands).
 //
-// No DT1406 manual was found (DESIGN.md §5). Modelled on the same vendor's DT2815
+// No DT1406 manual was found in public sources. Modelled on the same vendor's DT2815
 // (8-channel 12-bit DAC, Linux comedi dt2815.c) for channels and coding, presented as
-// a VME A16/D16 slave with one data register per channel, written directly (as the
-// VMIVME-4132 does; boards-research §4). Check against the real manual; only this file
-// changes.
+// a VME A16/D16 slave with one data register per channel, written directly (as VMIC's
+// documented VMIVME-4132 analog output board takes its channels). Check against the real
+// manual; only this file changes.
 #pragma once
 
 #include <cstdint>

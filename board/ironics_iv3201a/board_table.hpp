@@ -1,8 +1,9 @@
 // Board facts for the Ironics IV-3201A (16 MHz MC68020 + MC68881, 1 MB DRAM).
 //
-// No IV-3201A manual was found (DESIGN.md §5). Every address and vector below is a
-// choice for a comparable documented board and must be checked against the real
-// manual; this file is the only place a user with that manual has to change.
+// No IV-3201A manual, driver or emulation was found in public sources. Every address
+// and vector below is a choice for a comparable documented board and must be checked
+// against the real manual; this file is the only place a user with that manual has to
+// change.
 //   - Console: modelled on an MC68681-class DUART (registers on odd bytes, channel A).
 //   - Monitor: modelled on Motorola's 1xxBug (TRAP #15 services, LO/G download).
 //   - Mailbox: modelled on the MVME136/147 location monitor (A16 write -> local IRQ).
@@ -113,8 +114,9 @@ inline constexpr std::uint8_t kVector = 0x40;  // user vector 64
 }  // namespace mailbox
 
 // The DPRAM window (the top of each board's DRAM, see kDpramWindowBase) answers over
-// VMEbus A24 for AM 0x39 and 0x3D alike (as the ENP-10 maps its RAM, boards-research
-// §2.2), at this jumpered base per board (index: hal::BoardId).
+// VMEbus A24 for AM 0x39 and 0x3D alike (user and supervisor data, as the CMC ENP-10, a
+// documented VME card with dual-ported RAM, maps its RAM), at this jumpered base per
+// board (index: hal::BoardId).
 namespace dpram {
 inline constexpr std::uint32_t kA24Base[hal::kBoardCount] = {0x800000, 0x810000, 0x820000};
 inline constexpr std::uint8_t kAddressModifiers[] = {vme::kAmA24UserData,

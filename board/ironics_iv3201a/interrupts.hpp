@@ -4,8 +4,8 @@
 //
 // Both entries save d0-d1/a0-a1 (what a C++ function may clobber; it keeps the other
 // integer registers itself), find the vector's slot from the format/vector word the
-// CPU stacked and call body(context). FpuContext::kSaved adds the 68881 (DESIGN.md §4,
-// the RTEMS m68k context switch): FSAVE; unless the frame is null, FMOVEM.X FP0-FP7
+// CPU stacked and call body(context). FpuContext::kSaved adds the 68881, as the RTEMS
+// m68k context switch saves it: FSAVE; unless the frame is null, FMOVEM.X FP0-FP7
 // and FMOVEM.L FPCR/FPSR/FPIAR; the body runs with FPCR 0 (round to nearest, no
 // exception traps); on the way out the same in reverse, FRESTORE last.
 #pragma once

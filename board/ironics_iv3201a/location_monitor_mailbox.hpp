@@ -1,7 +1,8 @@
 // The IV-3201A mailbox as a hal::Mailbox: ringing a board is one byte write to its
 // A16 mailbox address; our own doorbell is a local interrupt that handle_interrupt()
 // acknowledges (write 1 to the pending bit) before calling the registered handler.
-// A doorbell carries no data: the receiver also polls (DESIGN.md §3).
+// A doorbell carries no data: the receiver also polls its rings on its tick, so a lost
+// doorbell delays a message and loses none (hal/messaging/channel.hpp).
 #pragma once
 
 #include <cstdint>

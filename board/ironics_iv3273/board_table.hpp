@@ -1,9 +1,9 @@
 // Board facts for the Ironics IV-3273 system controller (slot 1: arbiter, SYSCLK,
 // SYSRESET, the VMEbus timer that turns a stalled cycle into BERR).
 //
-// No IV-3273 manual was found (DESIGN.md §5). The register block is modelled on the
+// No IV-3273 manual was found in public sources. The register block is modelled on the
 // Motorola MVME147 VMEchip (system-controller configuration, VMEbus timer, bus error
-// status; boards-research §2.3): 8-bit registers on odd bytes in A16 short I/O.
+// status): 8-bit registers on odd bytes, as the VMEchip has them, in A16 short I/O.
 // Everything below must be checked against the real manual; only this file changes.
 #pragma once
 

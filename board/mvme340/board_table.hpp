@@ -1,12 +1,12 @@
 // Board facts for the Motorola MVME340A parallel interface/timer: the servo tick
 // timer and the JR3 force-sensor port.
 //
-// No MVME340A manual was found (DESIGN.md §5). Its "48 bits of I/O and three timers"
-// fit three MC68230 PI/Ts [inferred, boards-research §9]; the register map and bit
-// fields below are the MC68230's (boards-research §1), its 8-bit registers on the odd
-// byte lane (register n at base + 2n + 1, as the Force CPU-1 trace shows). Base
-// addresses, the PI/T clock and the JR3 wiring are assumptions: check them against
-// the real manual; only this file changes.
+// No MVME340A manual was found in public sources; the one description found gives it
+// "48 bits of I/O and three timers", which fits three MC68230 PI/Ts [inferred: each has
+// 16 lines in ports A and B and one 24-bit timer]. The register map and bit fields below
+// are the MC68230's, its 8-bit registers on the odd byte lane (register n at base + 2n
+// + 1, as the Force CPU-1 trace shows). Base addresses, the PI/T clock and the JR3
+// wiring are assumptions: check them against the real manual; only this file changes.
 #pragma once
 
 #include <cstdint>
@@ -58,7 +58,7 @@ inline constexpr std::uint8_t kPgcrMode16Bit = 0x40;  // mode 1: unidirectional 
 inline constexpr std::uint8_t kPgcrH34Enable = 0x20;
 inline constexpr std::uint8_t kPgcrH12Enable = 0x10;
 // PSRR bits 4-3 = 11: PC5 = PIRQ, PC6 = PIACK, i.e. vectored port interrupts [inferred
-// layout, boards-research §1.2].
+// layout, not checked against the MC68230 data sheet].
 inline constexpr std::uint8_t kPsrrPirqPiack = 0x18;
 // PACR/PBCR: bits 7-6 submode, 5-3 H2 (H4) control, 2 H2 interrupt enable,
 // 1 H1 (H3) service request enable, 0 H1 (H3) status control.

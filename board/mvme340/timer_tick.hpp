@@ -4,7 +4,7 @@
 // handle_interrupt() is the ISR body: it clears TSR bit 0 (which drops the request)
 // and calls the registered handler. An IV-3201A interrupt entry saves only the integer
 // registers unless it is the 68881-saving one (board/ironics_iv3201a/interrupts.hpp,
-// FpuContext::kSaved, DESIGN.md §4): a handler that uses floating point needs that one
+// FpuContext::kSaved): a handler that uses floating point needs that one
 // (the servo board's tick has it).
 #pragma once
 

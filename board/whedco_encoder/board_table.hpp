@@ -1,11 +1,11 @@
 // Board facts for the Whedco dual-channel encoder cards (32-bit quadrature counters).
 //
-// No Whedco manual was found (DESIGN.md §5). Each channel is modelled on an LS7166
-// (byte-wide data register behind an auto-incrementing pointer, a control register
-// whose top two bits select MCR/ICR/OCCR/QR, a latch that copies the counter to the
-// output latch so a multi-byte read is one consistent value), widened to 32 bits as
-// the LS7366R is. Registers on odd bytes in A16 short I/O. Check against the real
-// manual; only this file changes.
+// No Whedco manual or register description was found in public sources. Each channel
+// is modelled on an LS7166 (byte-wide data register behind an auto-incrementing
+// pointer, a control register whose top two bits select MCR/ICR/OCCR/QR, a latch that
+// copies the counter to the output latch so a multi-byte read is one consistent value),
+// widened to 32 bits as the LS7366R is. Registers on odd bytes in A16 short I/O. Check
+// against the real manual; only this file changes.
 #pragma once
 
 #include <cstdint>

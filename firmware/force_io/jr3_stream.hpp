@@ -1,7 +1,7 @@
 // The JR3 word stream on the MVME340 handshake port: the project's one definition of it.
 // The firmware decodes it and the host plant simulation encodes it, both from this file.
 //
-// The 1988 parallel output of the JR3 interface is undocumented (boards-research.md §5.2).
+// No public description of the 1988 JR3 interface's parallel output was found.
 // This format is modelled on the JR3 serial frame (a channel number and a 16-bit value;
 // channel 0 excitation, 1-6 raw coupled Fx Fy Fz Mx My Mz, 7 calibration). A user with
 // the real manual changes this file and its tests, nothing else.

@@ -3,7 +3,8 @@
 // safe state (amplifiers off, every axis DAC at 0 V) on the same tick.
 //
 // REQUIREMENT, 68881 context: tick() uses the FPU. On the IV-3201A it runs from the
-// timer interrupt, whose entry saves only the integer registers (DESIGN.md §4). The
+// timer interrupt, and an interrupt entry saves only the integer registers unless it is
+// installed with FpuContext::kSaved (board/ironics_iv3201a/interrupts.hpp). The
 // tick's ISR entry MUST save the 68881 state before calling tick() (FSAVE; if the frame
 // is not null, FMOVEM.X FP0-FP7 and FMOVEM.L FPCR/FPSR/FPIAR) and restore it on the way
 // out (FMOVEM, FRESTORE), or the interrupted code's floating-point state is corrupted.
@@ -11,8 +12,8 @@
 //
 // Context: set_target, note_heartbeat, note_overload, enable, disable, reset_trip and
 // status run in the tick's context (the messaging receivers are polled on the tick,
-// DESIGN.md §3) or with the tick masked (hal::CriticalSection). The constructor does
-// no I/O; init() writes the safe state.
+// hal/messaging/channel.hpp) or with the tick masked (hal::CriticalSection). The
+// constructor does no I/O; init() writes the safe state.
 //
 // Devices are a template parameter only so that a benchmark can measure the tick with
 // the HAL calls devirtualised; the firmware uses ServoController (the HAL interfaces,

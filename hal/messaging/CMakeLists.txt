@@ -1,4 +1,4 @@
-# Inter-board messaging over shared windows (DESIGN.md §3): envelopes with CRC, SPSC
+# Inter-board messaging over shared windows (docs/architecture.md): envelopes with CRC, SPSC
 # rings, latest-value topics, the shared block directory, doorbell channels, messages.
 mitpar_firmware_library(mitpar_messaging
   crc32.cpp

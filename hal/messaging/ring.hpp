@@ -1,5 +1,6 @@
 // Single-producer / single-consumer ring of fixed-size envelope slots in a shared window
-// (DESIGN.md §3; slots addressed by index as in RTEMS shmdr). Layout in words:
+// (slots addressed by index, as RTEMS's shared-memory driver addresses its envelopes).
+// Layout in words:
 //
 //   0  head         written only by the producer   \  guarded index: low half the
 //   1  tail         written only by the consumer   /  counter, high half its complement

@@ -1,6 +1,6 @@
-# mitpar_cell: the whole cell in software (issue 5) — the cage, the scheduler, the three
-# firmware images, the host's side (consoles, the assembly log reader, part changes) and
-# the SeriesRunner of `mitpar-sim run` and the cell probe of `mitpar-sim probe`.
+# mitpar_cell: the whole cell in software — the cage, the scheduler, the three firmware
+# images, the host's side (consoles, the assembly log reader, part changes) and the
+# SeriesRunner of `mitpar-sim run` and the cell probe of `mitpar-sim probe`.
 mitpar_host_library(mitpar_cell
   assembly_log_reader.cpp
   part_changer.cpp

@@ -1,5 +1,5 @@
 // MC68230 PI/T (register map and bits in board/mvme340/board_table.hpp, behaviour
-// after boards-research §1 and MAME 68230pit.cpp, with the handshake MAME lacks).
+// as MAME's 68230 model has it, plus the interlocked input handshake that model lacks).
 //
 // Timer: counts the CLK input given to advance() through the /32 prescaler; the
 // first prescaled clock after enable and the one after each zero detect load CPR,

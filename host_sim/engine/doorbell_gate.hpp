@@ -1,5 +1,6 @@
 // The VMEbus face of a board's mailbox, with a gate the fault injector can close: a ring
-// that the gate drops never reaches the location monitor (a lost doorbell, DESIGN.md §3).
+// that the gate drops never reaches the location monitor (a lost doorbell, which the
+// receiver's polling must survive: hal/messaging/channel.hpp).
 #pragma once
 
 #include <cstdint>

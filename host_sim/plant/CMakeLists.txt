@@ -1,5 +1,5 @@
 # mitpar_plant: what the three images sense and drive — peg and hole contact, the peg's
-# compliance, six robot axes and the JR3 (issue 4). Units: see units.hpp.
+# compliance, six robot axes and the JR3. Units: see units.hpp.
 find_package(tomlplusplus REQUIRED)
 
 mitpar_host_library(mitpar_plant

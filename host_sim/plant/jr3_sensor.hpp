@@ -3,10 +3,11 @@
 // moments; 15-bit converters, ±16384 counts = full scale; noise ±0.006 lb; the default
 // 163 Hz filter; offsets that the reset before each assembly removes, and a slow drift.
 // The sensor reports its raw, coupled strain channels: the true wrench is mixed through the
-// inverse of the decoupling matrix that the force/IO image applies (boards-research.md
-// §5.2), then offset, filtered, noised, converted and saturated. Its output is the word
-// stream of firmware/force_io/jr3_stream.hpp, made by the firmware's own encoder: the
-// stream has one definition, and the plant and the image cannot drift apart.
+// inverse of the decoupling matrix that the force/IO image applies
+// (firmware/force_io/decoupling.hpp), then offset, filtered, noised, converted and
+// saturated. Its output is the word stream of firmware/force_io/jr3_stream.hpp, made by
+// the firmware's own encoder: the stream has one definition, and the plant and the image
+// cannot drift apart.
 
 #include <array>
 #include <cstdint>

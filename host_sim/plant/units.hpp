@@ -1,5 +1,5 @@
 #pragma once
-// Units of the plant (the thesis' own units, DESIGN.md §6): length in inches, force in pounds
+// Units of the plant (the thesis' own units): length in inches, force in pounds
 // (lbf), moment in inch-pounds, angle in radians, time in seconds. Mass enters only as inertia
 // in lb·in·s² (weight / 386.09 in/s²). Every quantity in host_sim/plant is in these units unless
 // its name says otherwise (…_deg, …_counts, …_volts).

@@ -43,7 +43,7 @@ TEST(Random, PlusOrMinusOneIsBalanced) {
 }
 
 TEST(Random, ClippedGaussianClampsAtTwoSigma) {
-    // ±5° tilt as 2σ (DESIGN.md §6): σ = 2.5.
+    // ±5° tilt as 2σ (host_sim/plant/initial_errors.hpp): σ = 2.5.
     Random r(11);
     constexpr int kN = 50000;
     int at_clip = 0, within_one_sigma = 0;

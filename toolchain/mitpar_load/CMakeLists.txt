@@ -1,4 +1,5 @@
-# mitpar-load: the host side of the ROM monitor download (DESIGN.md §4).
+# mitpar-load: the host side of the ROM monitor download (S-records into the monitor's
+# load command, then its go; the dialogue is a table in monitors/).
 find_package(CLI11 CONFIG REQUIRED)
 find_package(tomlplusplus REQUIRED)
 

@@ -1,5 +1,5 @@
-// The system test of issue 5: the basic experiment on the whole simulated cell (three
-// firmware images, drivers, device models, plant) learns. One fixed seed, generous bounds;
+// The system test: the basic experiment on the whole simulated cell (three firmware
+// images, drivers, device models, plant) learns. One fixed seed, generous bounds;
 // the 10-seed figures are the benchmark's (README). Built and run optimised (the `system`
 // label, ./mitpar test): under the sanitizers the 150 assemblies take minutes.
 #include <gtest/gtest.h>

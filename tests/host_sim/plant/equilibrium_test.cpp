@@ -1,5 +1,5 @@
 // The compliant peg against the hole: sliding laws, stick without creep, wedging (Whitney's
-// quasi-static analysis, as quoted in issue 4).
+// quasi-static analysis of a compliantly held peg; host_sim/plant/peg_equilibrium.hpp).
 #include "host_sim/plant/peg_equilibrium.hpp"
 
 #include <gtest/gtest.h>

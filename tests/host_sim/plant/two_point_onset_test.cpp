@@ -1,4 +1,4 @@
-// Issue 4, thesis §2.2: "During one point contact, the values of dFx/dZ and dFθ/dZ will have
+// Thesis §2.2: "During one point contact, the values of dFx/dZ and dFθ/dZ will have
 // the same sign. At the onset of two point contact, the value of dFθ/dZ will reverse in sign,
 // because the contact forces are now reducing the misalignment of the peg rather than
 // increasing it."

@@ -22,7 +22,8 @@ std::string error_of(std::string_view text, std::size_t line = 12) {
 }
 
 TEST(SrecRecord, KnownRecordsFromPublishedExamples) {
-    // Examples quoted in boards-research.md §7 (Motorola monitor manuals).
+    // Records printed as examples in published S-record descriptions (a monitor manual's
+    // entry records, a tool's checksum examples).
     EXPECT_EQ(parse_record("S0030000FC", "f", 1), (Record{RecordType::kHeader, 0, {}}));
     EXPECT_EQ(parse_record("S5030001FB", "f", 1), (Record{RecordType::kCount16, 1, {}}));
     EXPECT_EQ(parse_record("S9030800F4", "f", 1), (Record{RecordType::kEntry16, 0x0800, {}}));
