@@ -6,14 +6,15 @@
 
 namespace mitpar::learner {
 
-// Everything the algorithm can be told. Defaults are the thesis numbers (DESIGN.md §6);
-// the state ranges, like the thesis' (§2.3), are starting points to be tuned so that the
-// measurements span them. Units: inches, radians, lb, in·lb.
+// Everything the algorithm can be told. Defaults are the thesis' numbers where it gives
+// them (each names its section); the state ranges, like the thesis' (§2.3), are set so
+// that the measurements span them. Units: inches, radians, lb, in·lb. How the defaults the
+// thesis does not give were chosen, with the measurements: docs/tuning.md.
 struct LearnerConfig {
-    // NAP step. §2.4.1: "the increments were chosen so that the forces in X and Θ would never
-    // be more than 1 lb or 1 inch-lb above the maximum allowed by the force limit"; §4.1's
-    // probe used 0.025 in, which on the coke can's lead-in (600 lb/in across the peg) jumps
-    // past the JR3's limits on about 5% of assemblies; 0.020 in does not (measured, seeds 1-4).
+    // NAP step, in. §2.4.1: "the increments were chosen so that the forces in X and Θ would
+    // never be more than 1 lb or 1 inch-lb above the maximum allowed by the force limit".
+    // 0.020 in keeps one step on the coke can's lead-in (600 lb/in across the peg) inside the
+    // JR3's range.
     double increment_z = 0.020;
     double increment_x = 0.010;      // corrective X move (§2.4.2)
     double increment_theta = 0.001;  // corrective Θ move, rad (§2.4.2)
@@ -26,14 +27,12 @@ struct LearnerConfig {
     double largest_z_error = 0.050;  // LARGEST_EXPECTED_Z_ERROR
     double finish_force = 10.0;      // Z_FINISH_FORCE (5 x the side-contact Fz, §2.4.1)
     StateSet state_set = StateSet::kDefault5;
-    // Fx and Fθ from the §4.1 probe (`mitpar-sim probe`, coke can, 1-5°, through the cell):
-    // at the limit |Fx| 0.52-0.96 lb, |Fθ| 1.95-3.17 in·lb, ΔFx/ΔZ about 6-20 lb/in; in an
-    // assembly the lead-in and two-point contacts reach further. ±2 in·lb put every Fθ in
-    // bin 0 or 5. The derivatives' ranges were then widened as §2.3 says the thesis did
-    // ("the ranges were adjusted so that the state measurements spanned the range of each
-    // of the states"): at ±40 lb/in and ±120 in·lb/in the two end bins took 54% and 59% of
-    // basic's branch points (seed 1), at twice that 49% each; PI1 after 50 went from
-    // 0.73 to 0.82 (basic, seeds 1-10) and 0.74 to 0.86 (seeds 11-15).
+    // Per state: {min, max, levels}. Each range spans the values its state takes in an
+    // assembly of the coke can, as §2.3 says the thesis set them ("the ranges were adjusted
+    // so that the state measurements spanned the range of each of the states"): Fx and Fθ
+    // cover what the §4.1 probe (`mitpar-sim probe`) reads at the force limit and what the
+    // lead-in and two-point contacts add; the derivatives' are wide enough that the two end
+    // bins do not take most of the branch points.
     StateRanges ranges = {{
         {-1.5, 1.5, 6},      // Fx, lb
         {-2.0, 2.0, 6},      // Fz, lb
@@ -46,11 +45,11 @@ struct LearnerConfig {
     bool flexible_range = false;  // Test3
     bool use_experience = true;   // consult the table (the first 30 of §4.2 did not)
     bool bold_move = false;       // Test10
-    // Θ made by a bold move per inch of stored X correction (the table stores X only; X and
-    // Θ are coupled, §2.4.2). With the table turning about the hole's bottom and every Θ
-    // step carrying x_theta_coupling of X, the search's explicit X ends up about
-    // -coupling × its Θ (measured: -0.2 rad/in on the simulated cell): the default is
-    // -1/coupling. The bold Θ steps carry their coupled X too, as the search's do.
+    // Θ made by a bold move per inch of stored X correction, rad/in (the table stores X
+    // only; X and Θ are coupled, §2.4.2). With the table turning about the hole's bottom
+    // and every Θ step carrying x_theta_coupling of X, the search's explicit X ends up about
+    // -coupling × its Θ: the default is -1/coupling. The bold Θ steps carry their coupled X
+    // too, as the search's do.
     double bold_theta_per_x = -0.25;
     // How a rejected corrective step is left (the forces rose after it). Appendix D's code
     // (arms 3, 5, 9, 11) keeps it: the next Θ branch starts where the step left the peg, a
