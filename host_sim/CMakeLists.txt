@@ -1,5 +1,6 @@
 # host_sim/: host-only simulation: register-level device models, the plant (peg and
-# hole, robot axes, JR3) and the mitpar-sim CLI. Nothing here is built for the boards.
+# hole, robot axes, JR3), the mitpar-sim CLI and the emulated engine's timing (emulated/).
+# Nothing here is built for the boards.
 if(NOT MITPAR_BOARD_BUILD)
   add_subdirectory(devices)
   add_subdirectory(plant)
@@ -7,4 +8,5 @@ if(NOT MITPAR_BOARD_BUILD)
   add_subdirectory(series)
   add_subdirectory(cell)
   add_subdirectory(cli)
+  add_subdirectory(emulated)
 endif()

@@ -1,0 +1,14 @@
+# The emulated engine's foundations: the 68020 + 68881 cycle model (Capstone-decoded
+# instructions timed with the manuals' tables), the per-block cost cache the engine charges
+# from, and the memory regions' wait states.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CAPSTONE REQUIRED IMPORTED_TARGET capstone)
+
+mitpar_host_library(mitpar_emulated_timing
+  mc68020_timing.cpp
+  mc68881_timing.cpp
+  operand_decoder.cpp
+  fpu_instruction_cost.cpp
+  cycle_model.cpp
+  block_cost_cache.cpp)
+target_link_libraries(mitpar_emulated_timing PUBLIC PkgConfig::CAPSTONE)
