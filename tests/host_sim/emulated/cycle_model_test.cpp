@@ -6,7 +6,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cstddef>
 #include <cstdint>
+#include <span>
 #include <vector>
 
 namespace mitpar::emulated {
@@ -195,6 +197,77 @@ TEST_F(CycleModelTest, UndecodableWordIsUnknownOneWordLongAndNotFree) {
     EXPECT_FALSE(cost.known);
     EXPECT_EQ(length, 2u);
     EXPECT_GT(cost.cycles.cache, 0u);
+}
+
+// A mix of the instructions GCC emits for the images, as `m68k-linux-gnu-objdump -d`
+// prints them (MIT syntax).
+const std::vector<std::uint8_t> kMix = {
+    0x22, 0x00,                                      // movel %d0,%d1
+    0xD0, 0x98,                                      // addl %a0@+,%d0
+    0xD1, 0x90,                                      // addl %d0,%a0@
+    0x22, 0x90,                                      // movel %a0@,%a1@
+    0x74, 0x05,                                      // moveq #5,%d2
+    0x52, 0x80,                                      // addql #1,%d0
+    0x06, 0x83, 0x12, 0x34, 0x56, 0x78,              // addil #305419896,%d3
+    0xB0, 0x81,                                      // cmpl %d1,%d0
+    0x67, 0x0A,                                      // beqs 0x20
+    0x66, 0x00, 0x00, 0x08,                          // bnew 0x20
+    0x60, 0xFF, 0x00, 0x00, 0x00, 0x04,              // bral 0x20
+    0x51, 0xC8, 0xFF, 0xFE,                          // dbf %d0,0x20
+    0x24, 0x30, 0x18, 0x08,                          // movel %a0@(8,%d1:l),%d2
+    0x24, 0x30, 0x1D, 0x20, 0x12, 0x34,              // movel %a0@(1234,%d1:l:4),%d2
+    0x24, 0x30, 0x19, 0x30, 0x12, 0x34, 0x56, 0x78,  // movel %a0@(12345678,%d1:l),%d2
+    0xF2, 0x00, 0x00, 0x80,                          // fmovex %fp0,%fp1
+    0xF2, 0x00, 0x05, 0x22,                          // faddx %fp1,%fp2
+    0xF2, 0x00, 0x09, 0xA3,                          // fmulx %fp2,%fp3
+    0xF2, 0x00, 0x0E, 0x20,                          // fdivx %fp3,%fp4
+    0xF2, 0x10, 0x54, 0x22,                          // faddd %a0@,%fp0
+    0xF2, 0x28, 0x44, 0xA3, 0x00, 0x10,              // fmuls %a0@(16),%fp1
+    0xF2, 0x00, 0x41, 0x20,                          // fdivl %d0,%fp2
+    0xF2, 0x19, 0x55, 0x80,                          // fmoved %a1@+,%fp3
+    0xF2, 0x21, 0x75, 0x80,                          // fmoved %fp3,%a1@-
+    0xF2, 0x00, 0x00, 0x04,                          // fsqrtx %fp0,%fp0
+    0xF2, 0x27, 0xE0, 0xFF,                          // fmovemx %fp0-%fp7,%sp@-
+    0xF3, 0x27,                                      // fsave %sp@-
+    0xF3, 0x5F,                                      // frestore %sp@+
+    0x4C, 0x01, 0x28, 0x00,                          // mulsl %d1,%d2
+    0x4E, 0x90,                                      // jsr %a0@
+    0x4E, 0x75,                                      // rts
+    0x43, 0xE8, 0x00, 0x0C,                          // lea %a0@(12),%a1
+    0xF2, 0x8E, 0xFF, 0xAA,                          // fbne 0x20
+    0xF2, 0x00, 0xA8, 0x00,                          // fmovel %fpsr,%d0
+    0xF2, 0x27, 0xBC, 0x00,                          // fmoveml %fpiar/%fpsr/%fpcr,%sp@-
+    0x48, 0xE7, 0xFF, 0xFE,                          // moveml %d0-%fp,%sp@-
+    0xF2, 0x00, 0x00, 0x0E,                          // fsinx %fp0,%fp0
+    0xE5, 0x88,                                      // lsll #2,%d0
+    0xE3, 0xA8,                                      // lsll %d1,%d0
+    0xE2, 0x80,                                      // asrl #1,%d0
+    0xC1, 0xD0,                                      // mulsw %a0@,%d0
+    0x52, 0x90,                                      // addql #1,%a0@
+    0x4C, 0xDF, 0x00, 0x03,                          // moveml %sp@+,%d0-%d1
+    0x66, 0xFF, 0x00, 0x00, 0x00, 0x04,              // bnel 0x9c
+    0x4E, 0x71,                                      // nop
+};
+
+TEST_F(CycleModelTest, EveryInstructionOfAMixIsKnownAndItsCasesAreOrdered) {
+    std::size_t offset = 0;
+    unsigned instructions = 0;
+    while (offset < kMix.size()) {
+        unsigned length = 0;
+        const InstructionCost cost =
+            model_.cost(std::span(kMix).subspan(offset), 0x10000 + offset, length);
+        SCOPED_TRACE(::testing::Message() << "instruction at offset " << offset);
+        EXPECT_TRUE(cost.known);
+        EXPECT_LE(cost.cycles.best, cost.cycles.cache);
+        EXPECT_LE(cost.cycles.cache, cost.cycles.worst);
+        EXPECT_LE(cost.taken.best, cost.taken.cache);
+        EXPECT_LE(cost.taken.cache, cost.taken.worst);
+        EXPECT_GT(cost.cycles.cache, 0u);
+        offset += length;
+        ++instructions;
+    }
+    EXPECT_EQ(offset, kMix.size());
+    EXPECT_EQ(instructions, 45u);  // one a line above
 }
 
 }  // namespace
