@@ -1,8 +1,10 @@
 # firmware/<image>/: composition roots. They know hal/ interfaces, never a board:
 # mitpar_add_image comes from the board selected for this build, and the platform each
 # image runs on from the board's builders (hal/board_platforms.hpp, board/cage).
+add_subdirectory(protocol)
+
 mitpar_firmware_library(mitpar_firmware_common common/banner.cpp common/line_reader.cpp common/command_console.cpp common/links.cpp)
-target_link_libraries(mitpar_firmware_common PUBLIC mitpar_messaging mitpar_hal)
+target_link_libraries(mitpar_firmware_common PUBLIC mitpar_protocol mitpar_messaging mitpar_hal)
 target_compile_definitions(mitpar_firmware_common PRIVATE MITPAR_VERSION="${MITPAR_VERSION_STRING}")
 
 add_subdirectory(force_io)

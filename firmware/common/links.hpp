@@ -1,15 +1,15 @@
-// The image side of the cell's channels (cell_channels.hpp): one object per channel an
-// image writes or reads in a shared block, attached by channel id. A link to a peer's
+// The image side of the cell's channels (firmware/protocol/cell_channels.hpp): one object per
+// channel an image writes or reads in a shared block, attached by channel id. A link to a peer's
 // block attaches when that peer has formatted it; until then attach() says kNotReady
 // (normal at boot: the images call it again on later passes) and sends fail kNotReady.
 #pragma once
 
 #include <cstdint>
 
+#include "firmware/protocol/messages.hpp"
 #include "hal/board_id.hpp"
 #include "hal/mailbox.hpp"
 #include "hal/messaging/channel.hpp"
-#include "hal/messaging/messages.hpp"
 #include "hal/messaging/shared_block.hpp"
 #include "hal/messaging/topic.hpp"
 #include "hal/shared_window.hpp"
@@ -41,7 +41,7 @@ class RingLink {
             return hal::Status::kNotReady;
         }
         hal::messaging::Message wire;
-        hal::messaging::encode(message, wire);
+        protocol::encode(message, wire);
         return sender_.send(wire);
     }
     const hal::messaging::Sender& sender() const { return sender_; }
@@ -63,7 +63,7 @@ class TopicOut {
             return hal::Status::kNotReady;
         }
         hal::messaging::Message wire;
-        hal::messaging::encode(message, wire);
+        protocol::encode(message, wire);
         return writer_.publish(wire.type, wire.payload, wire.length);
     }
 
@@ -86,7 +86,7 @@ class TopicIn {
             return hal::Status::kNotReady;
         }
         const hal::Status status = reader_.read(wire_, update);
-        return status != hal::Status::kOk ? status : hal::messaging::decode(wire_, out);
+        return status != hal::Status::kOk ? status : protocol::decode(wire_, out);
     }
     // False while a read could only repeat the value already read (TopicReader::has_news).
     bool has_news() const { return attached_ && reader_.has_news(); }

@@ -16,4 +16,4 @@ target_link_libraries(mitpar_force_io PUBLIC mitpar_hal)
 
 # The force/IO image: the service composed with the force/IO platform and the messaging.
 mitpar_firmware_library(mitpar_force_io_image force_io_image.cpp)
-target_link_libraries(mitpar_force_io_image PUBLIC mitpar_force_io mitpar_firmware_common mitpar_messaging mitpar_hal)
+target_link_libraries(mitpar_force_io_image PUBLIC mitpar_force_io mitpar_firmware_common mitpar_protocol mitpar_messaging mitpar_hal)

@@ -1,7 +1,7 @@
 #include "firmware/force_io/force_io_image.hpp"
 
-#include "firmware/common/cell_channels.hpp"
 #include "firmware/force_io/status_text.hpp"
+#include "firmware/protocol/cell_channels.hpp"
 
 namespace mitpar::firmware::force_io {
 
@@ -11,9 +11,9 @@ using hal::Status;
 
 namespace {
 
-msg::Component component_of(Axis axis) {
-    return static_cast<msg::Component>(static_cast<std::uint32_t>(msg::Component::kFx) +
-                                       static_cast<std::uint32_t>(axis));
+protocol::Component component_of(Axis axis) {
+    return static_cast<protocol::Component>(static_cast<std::uint32_t>(protocol::Component::kFx) +
+                                            static_cast<std::uint32_t>(axis));
 }
 
 }  // namespace
@@ -29,12 +29,12 @@ Status ForceIoImage::start() {
         return status;
     }
     const msg::BlockResult formatted =
-        msg::format_block(platform_.own_dpram, BoardId::kForceIo, cell::kForceIoDpram,
-                          cell::count_of(cell::kForceIoDpram));
+        msg::format_block(platform_.own_dpram, BoardId::kForceIo, protocol::kForceIoDpram,
+                          protocol::count_of(protocol::kForceIoDpram));
     if (!formatted.ok()) {
         return formatted.status;
     }
-    for (const std::uint16_t id : {cell::kForceCommands, cell::kMoveEvents}) {
+    for (const std::uint16_t id : {protocol::kForceCommands, protocol::kMoveEvents}) {
         const Status status =
             receive_channel(endpoint_, platform_.own_dpram, id, &ForceIoImage::on_message, this);
         if (status != Status::kOk) {
@@ -56,14 +56,14 @@ bool ForceIoImage::peers_attached() const {
 void ForceIoImage::try_attach() {
     const hal::SharedWindow learner = platform_.peer_dpram[hal::index_of(BoardId::kLearner)];
     if (!to_learner_.attached()) {
-        to_learner_.attach(learner, cell::kForceEvents, &platform_.mailbox, BoardId::kLearner);
+        to_learner_.attach(learner, protocol::kForceEvents, &platform_.mailbox, BoardId::kLearner);
     }
     if (!heartbeat_topic_.attached()) {
-        heartbeat_topic_.attach(learner, cell::kForceIoHeartbeat);
+        heartbeat_topic_.attach(learner, protocol::kForceIoHeartbeat);
     }
     if (!to_servo_.attached()) {
-        to_servo_.attach(platform_.peer_dpram[hal::index_of(BoardId::kServo)], cell::kServoAborts,
-                         &platform_.mailbox, BoardId::kServo);
+        to_servo_.attach(platform_.peer_dpram[hal::index_of(BoardId::kServo)],
+                         protocol::kServoAborts, &platform_.mailbox, BoardId::kServo);
     }
 }
 
@@ -79,19 +79,19 @@ void ForceIoImage::run_background_once() {
     if (now - last_heartbeat_ >= config_.heartbeat_period) {
         last_heartbeat_ = now;
         const bool faulted = static_cast<bool>(service_.latched_abort());
-        count(heartbeat_topic_.publish(
-            msg::Heartbeat{BoardId::kForceIo, ++heartbeat_counter_,
-                           msg::kHeartbeatRunning | (faulted ? msg::kHeartbeatFaulted : 0u)}));
+        count(heartbeat_topic_.publish(protocol::Heartbeat{
+            BoardId::kForceIo, ++heartbeat_counter_,
+            protocol::kHeartbeatRunning | (faulted ? protocol::kHeartbeatFaulted : 0u)}));
     }
     console_.poll();
 }
 
 void ForceIoImage::on_message(void* context, const msg::Message& message) {
     auto& self = *static_cast<ForceIoImage*>(context);
-    switch (static_cast<msg::MessageType>(message.type)) {
-        case msg::MessageType::kForceCommand: {
-            msg::ForceCommand command;
-            if (msg::decode(message, command) == Status::kOk) {
+    switch (static_cast<protocol::MessageType>(message.type)) {
+        case protocol::MessageType::kForceCommand: {
+            protocol::ForceCommand command;
+            if (protocol::decode(message, command) == Status::kOk) {
                 ++self.counters_.offset_requests;
                 self.offset_assembly_ = command.assembly;
                 self.offset_pending_ = true;
@@ -102,9 +102,9 @@ void ForceIoImage::on_message(void* context, const msg::Message& message) {
             }
             break;
         }
-        case msg::MessageType::kMoveDone: {
-            msg::MoveDone done;
-            if (msg::decode(message, done) == Status::kOk) {
+        case protocol::MessageType::kMoveDone: {
+            protocol::MoveDone done;
+            if (protocol::decode(message, done) == Status::kOk) {
                 self.on_move_done(done);
                 return;
             }
@@ -116,7 +116,7 @@ void ForceIoImage::on_message(void* context, const msg::Message& message) {
     ++self.counters_.bad_messages;
 }
 
-void ForceIoImage::on_move_done(const msg::MoveDone& done) {
+void ForceIoImage::on_move_done(const protocol::MoveDone& done) {
     ++counters_.moves;
     const float dz = have_last_z_ ? done.commanded_z_in - last_z_ : 0.0F;
     last_z_ = done.commanded_z_in;
@@ -140,10 +140,10 @@ void ForceIoImage::handle(const StepResult& result) {
             if (offset_pending_) {
                 offset_pending_ = false;
                 ++counters_.offset_replies;
-                const msg::OffsetResetDone done{offset_assembly_,
-                                                result.event == ForceEvent::kOffsetsReset
-                                                    ? msg::OffsetResult::kOk
-                                                    : msg::OffsetResult::kFailed};
+                const protocol::OffsetResetDone done{offset_assembly_,
+                                                     result.event == ForceEvent::kOffsetsReset
+                                                         ? protocol::OffsetResult::kOk
+                                                         : protocol::OffsetResult::kFailed};
                 count(to_learner_.send(done));
             }
             break;
@@ -155,7 +155,7 @@ void ForceIoImage::handle(const StepResult& result) {
                 settle_pending_ = false;
                 ++counters_.settled;
                 const SettledForces& s = result.settled;
-                msg::Settled out;
+                protocol::Settled out;
                 out.move_id = move_.move_id;
                 out.mean = {s.task.fx,     s.wrench[index(Axis::kFy)],
                             s.task.fz,     s.wrench[index(Axis::kMx)],
@@ -177,27 +177,27 @@ void ForceIoImage::handle(const StepResult& result) {
 }
 
 void ForceIoImage::send_abort(const AbortEvent& event) {
-    msg::Abort abort;
+    protocol::Abort abort;
     abort.source = BoardId::kForceIo;
     abort.move_id = move_.move_id;
     abort.value = event.value;
     switch (event.reason) {
         case AbortReason::kOverload:
-            abort.reason = msg::AbortReason::kForceOverload;
+            abort.reason = protocol::AbortReason::kForceOverload;
             abort.component = component_of(event.axis);
             abort.limit = config_.service.overload.limits[index(event.axis)];
             break;
         case AbortReason::kSaturation:
             // A channel at the converter's end reads at least full scale: an overload whose
             // size is unknown, not a broken sensor (a disconnect is that).
-            abort.reason = msg::AbortReason::kForceOverload;
+            abort.reason = protocol::AbortReason::kForceOverload;
             abort.component = component_of(event.axis);
             abort.limit = config_.service.overload.saturation_counts;
             break;
         case AbortReason::kDisconnected:
         case AbortReason::kNone:
-            abort.reason = msg::AbortReason::kSensorFault;
-            abort.component = msg::Component::kLink;
+            abort.reason = protocol::AbortReason::kSensorFault;
+            abort.component = protocol::Component::kLink;
             break;
     }
     // The servo trips on any Abort from this board (its one abort channel).

@@ -1,6 +1,6 @@
 // The force/IO image: the JR3 service on the force/IO board's port, answering the
 // learner's offset-reset requests, settling after each move the servo reports done, and
-// raising overload and sensor aborts to servo and learner (cell_channels.hpp).
+// raising overload and sensor aborts to servo and learner (firmware/protocol/cell_channels.hpp).
 //
 // Contexts (host_sim/engine/image_runner.hpp):
 //   JR3 port interrupt   Jr3PortCapture::on_word: words into the capture ring only.
@@ -26,8 +26,8 @@
 #include "firmware/common/links.hpp"
 #include "firmware/force_io/force_io_service.hpp"
 #include "firmware/force_io/jr3_port_capture.hpp"
+#include "firmware/protocol/messages.hpp"
 #include "hal/messaging/channel.hpp"
-#include "hal/messaging/messages.hpp"
 #include "hal/platform.hpp"
 #include "hal/status.hpp"
 #include "hal/time.hpp"
@@ -78,7 +78,7 @@ class ForceIoImage {
   private:
     static void on_message(void* context, const hal::messaging::Message& message);
     static void on_command(void* context, const char* line, std::size_t length);
-    void on_move_done(const hal::messaging::MoveDone& done);
+    void on_move_done(const protocol::MoveDone& done);
     void handle(const StepResult& result);
     void send_abort(const AbortEvent& event);
     void try_attach();
@@ -101,7 +101,7 @@ class ForceIoImage {
     bool offset_pending_ = false;
     bool settle_pending_ = false;
     bool exit_requested_ = false;
-    hal::messaging::MoveDone move_{};
+    protocol::MoveDone move_{};
     bool have_last_z_ = false;
     float last_z_ = 0.0F;
     std::uint64_t progress_ = 0;

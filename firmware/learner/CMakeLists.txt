@@ -12,4 +12,4 @@ mitpar_firmware_library(mitpar_learner_image
   table_loader.cpp
   learner_console.cpp
   learner_image.cpp)
-target_link_libraries(mitpar_learner_image PUBLIC mitpar_learner mitpar_messaging mitpar_firmware_common mitpar_hal)
+target_link_libraries(mitpar_learner_image PUBLIC mitpar_learner mitpar_protocol mitpar_messaging mitpar_firmware_common mitpar_hal)

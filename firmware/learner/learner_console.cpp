@@ -11,7 +11,6 @@
 namespace mitpar::firmware::learner {
 
 namespace lrn = mitpar::learner;
-namespace msg = hal::messaging;
 
 namespace {
 
@@ -182,7 +181,7 @@ void LearnerConsole::status() {
         print("series: %u of %u done, %u inserted\n", static_cast<unsigned>(s.completed),
               static_cast<unsigned>(s.series_length), static_cast<unsigned>(s.inserted));
     }
-    if (s.stopped_between != hal::messaging::AssemblyReason::kNone) {
+    if (s.stopped_between != protocol::AssemblyReason::kNone) {
         print("stopped: between assemblies (%s)\n", to_string(s.stopped_between));
     }
     print("branch: %s (move %u)\n", to_string(s.branch), static_cast<unsigned>(s.move_id));
@@ -287,7 +286,7 @@ void LearnerConsole::probe(const Token* t, std::size_t count) {
 void LearnerConsole::probe_results() {
     const std::size_t n = service_.status().probe_results;
     for (std::size_t i = 0; i < n; ++i) {
-        const msg::ProbeRecord& r = service_.probe_result(i);
+        const protocol::ProbeRecord& r = service_.probe_result(i);
         print("approach %u: %s (%s), step %u, Z %.4f, F %.6f %.6f %.6f, dF/dZ %.6f %.6f %.6f\n",
               static_cast<unsigned>(r.number), to_string(r.outcome), to_string(r.reason),
               static_cast<unsigned>(r.step), static_cast<double>(r.z_in), static_cast<double>(r.fx),

@@ -2,7 +2,7 @@
 
 #include <utility>
 
-#include "firmware/common/cell_channels.hpp"
+#include "firmware/protocol/cell_channels.hpp"
 #include "hal/messaging/shared_block.hpp"
 
 namespace mitpar::firmware::learner {
@@ -16,33 +16,33 @@ namespace {
 // The TableStore's part of the memory board: right after the shared block.
 hal::SharedWindow table_window(hal::SharedWindow memory_board) {
     const std::size_t block =
-        msg::block_words(cell::kMemoryBoard, cell::count_of(cell::kMemoryBoard));
+        msg::block_words(protocol::kMemoryBoard, protocol::count_of(protocol::kMemoryBoard));
     return memory_board.slice(block, table_store_words(kLearnedStates));
 }
 
 }  // namespace
 
-Status LearnerImage::Links::send_set_point(const msg::SetPoint& set_point) {
+Status LearnerImage::Links::send_set_point(const protocol::SetPoint& set_point) {
     return to_servo.send(set_point);
 }
 
 Status LearnerImage::Links::request_offset_reset(std::uint32_t assembly) {
-    return to_force_io.send(msg::ForceCommand{msg::ForceOp::kOffsetReset, assembly});
+    return to_force_io.send(protocol::ForceCommand{protocol::ForceOp::kOffsetReset, assembly});
 }
 
-Status LearnerImage::Links::send_assembly_record(const msg::AssemblyRecord& record) {
+Status LearnerImage::Links::send_assembly_record(const protocol::AssemblyRecord& record) {
     return log.send(record);
 }
 
-Status LearnerImage::Links::send_branch_point(const msg::BranchPointRecord& point) {
+Status LearnerImage::Links::send_branch_point(const protocol::BranchPointRecord& point) {
     return log.send(point);
 }
 
-Status LearnerImage::Links::send_probe_record(const msg::ProbeRecord& record) {
+Status LearnerImage::Links::send_probe_record(const protocol::ProbeRecord& record) {
     return log.send(record);
 }
 
-Status LearnerImage::Links::send_heartbeat(const msg::Heartbeat& beat) {
+Status LearnerImage::Links::send_heartbeat(const protocol::Heartbeat& beat) {
     return heartbeat.publish(beat);
 }
 
@@ -56,35 +56,35 @@ LearnerImage::LearnerImage(hal::LearnerPlatform& platform, const LearnerImageCon
 
 Status LearnerImage::start() {
     const msg::BlockResult own =
-        msg::format_block(platform_.own_dpram, BoardId::kLearner, cell::kLearnerDpram,
-                          cell::count_of(cell::kLearnerDpram));
+        msg::format_block(platform_.own_dpram, BoardId::kLearner, protocol::kLearnerDpram,
+                          protocol::count_of(protocol::kLearnerDpram));
     if (!own.ok()) {
         return own.status;
     }
     const msg::BlockResult log =
-        msg::format_block(platform_.memory_board, BoardId::kLearner, cell::kMemoryBoard,
-                          cell::count_of(cell::kMemoryBoard));
+        msg::format_block(platform_.memory_board, BoardId::kLearner, protocol::kMemoryBoard,
+                          protocol::count_of(protocol::kMemoryBoard));
     if (!log.ok()) {
         return log.status;
     }
-    for (const std::uint16_t id : {cell::kForceEvents, cell::kServoEvents}) {
+    for (const std::uint16_t id : {protocol::kForceEvents, protocol::kServoEvents}) {
         const Status status =
             receive_channel(endpoint_, platform_.own_dpram, id, &LearnerImage::on_message, this);
         if (status != Status::kOk) {
             return status;
         }
     }
-    for (auto [topic, id] : {std::pair{&servo_status_, cell::kServoStatus},
-                             std::pair{&servo_heartbeat_, cell::kServoHeartbeat},
-                             std::pair{&force_io_heartbeat_, cell::kForceIoHeartbeat}}) {
+    for (auto [topic, id] : {std::pair{&servo_status_, protocol::kServoStatus},
+                             std::pair{&servo_heartbeat_, protocol::kServoHeartbeat},
+                             std::pair{&force_io_heartbeat_, protocol::kForceIoHeartbeat}}) {
         const Status status = topic->attach(platform_.own_dpram, id);
         if (status != Status::kOk) {
             return status;
         }
     }
     // The assembly log needs no doorbell: the host polls the memory board.
-    const Status status =
-        links_.log.attach(platform_.memory_board, cell::kAssemblyLog, nullptr, BoardId::kLearner);
+    const Status status = links_.log.attach(platform_.memory_board, protocol::kAssemblyLog, nullptr,
+                                            BoardId::kLearner);
     if (status != Status::kOk) {
         return status;
     }
@@ -106,14 +106,14 @@ bool LearnerImage::peers_attached() const {
 void LearnerImage::try_attach() {
     const hal::SharedWindow servo = platform_.peer_dpram[hal::index_of(BoardId::kServo)];
     if (!links_.to_servo.attached()) {
-        links_.to_servo.attach(servo, cell::kSetPoints, &platform_.mailbox, BoardId::kServo);
+        links_.to_servo.attach(servo, protocol::kSetPoints, &platform_.mailbox, BoardId::kServo);
     }
     if (!links_.heartbeat.attached()) {
-        links_.heartbeat.attach(servo, cell::kLearnerHeartbeat);
+        links_.heartbeat.attach(servo, protocol::kLearnerHeartbeat);
     }
     if (!links_.to_force_io.attached()) {
         links_.to_force_io.attach(platform_.peer_dpram[hal::index_of(BoardId::kForceIo)],
-                                  cell::kForceCommands, &platform_.mailbox, BoardId::kForceIo);
+                                  protocol::kForceCommands, &platform_.mailbox, BoardId::kForceIo);
     }
 }
 
@@ -135,7 +135,7 @@ void LearnerImage::read_servo_status() {
     if (!servo_status_.has_news()) {
         return;  // the status last read: not worth its 20 words over the VME bus again
     }
-    msg::ServoStatus status;
+    protocol::ServoStatus status;
     msg::TopicUpdate update;
     if (servo_status_.read(status, update) == Status::kOk && update.updates > 0) {
         service_.on_servo_status(status);
@@ -151,7 +151,7 @@ void LearnerImage::watch_peers(hal::Microseconds now) {
     for (const Peer& peer : {Peer{servo_heartbeat_, servo_watch_, BoardId::kServo},
                              Peer{force_io_heartbeat_, force_io_watch_, BoardId::kForceIo}}) {
         // No news is the counter already seen: the watch needs no second copy of it.
-        msg::Heartbeat beat;
+        protocol::Heartbeat beat;
         msg::TopicUpdate update;
         const bool have = peer.topic.has_news() && peer.topic.read(beat, update) == Status::kOk;
         if (peer.watch.alive(have, beat.counter, now, config_.heartbeat_timeout)) {
@@ -161,10 +161,10 @@ void LearnerImage::watch_peers(hal::Microseconds now) {
         if (!peer_lost_ && service_.running()) {
             peer_lost_ = true;
             ++counters_.peers_lost;
-            msg::Abort abort;
-            abort.reason = msg::AbortReason::kHeartbeatLost;
+            protocol::Abort abort;
+            abort.reason = protocol::AbortReason::kHeartbeatLost;
             abort.source = peer.board;
-            abort.component = msg::Component::kLink;
+            abort.component = protocol::Component::kLink;
             abort.value = static_cast<float>(peer.watch.age(now)) * 1e-6F;
             abort.limit = static_cast<float>(config_.heartbeat_timeout) * 1e-6F;
             service_.on_abort(abort);
@@ -176,32 +176,32 @@ void LearnerImage::watch_peers(hal::Microseconds now) {
 
 void LearnerImage::on_message(void* context, const msg::Message& message) {
     auto& self = *static_cast<LearnerImage*>(context);
-    switch (static_cast<msg::MessageType>(message.type)) {
-        case msg::MessageType::kSettled: {
-            msg::Settled settled;
-            if (msg::decode(message, settled) == Status::kOk) {
+    switch (static_cast<protocol::MessageType>(message.type)) {
+        case protocol::MessageType::kSettled: {
+            protocol::Settled settled;
+            if (protocol::decode(message, settled) == Status::kOk) {
                 self.service_.on_settled(settled);
                 return;
             }
             break;
         }
-        case msg::MessageType::kOffsetResetDone: {
-            msg::OffsetResetDone done;
-            if (msg::decode(message, done) == Status::kOk) {
-                self.service_.on_offsets_reset(done.result == msg::OffsetResult::kOk);
+        case protocol::MessageType::kOffsetResetDone: {
+            protocol::OffsetResetDone done;
+            if (protocol::decode(message, done) == Status::kOk) {
+                self.service_.on_offsets_reset(done.result == protocol::OffsetResult::kOk);
                 return;
             }
             break;
         }
-        case msg::MessageType::kAbort: {
-            msg::Abort abort;
-            if (msg::decode(message, abort) == Status::kOk) {
+        case protocol::MessageType::kAbort: {
+            protocol::Abort abort;
+            if (protocol::decode(message, abort) == Status::kOk) {
                 self.service_.on_abort(abort);
                 return;
             }
             break;
         }
-        case msg::MessageType::kMoveDone:
+        case protocol::MessageType::kMoveDone:
             return;  // the pose comes with ServoStatus and Settled
         default:
             break;

@@ -1,6 +1,6 @@
 // The learner image: the series service (learner_service.hpp) on the learner board's
-// platform and the cell's channels (cell_channels.hpp), the table kept on the memory
-// board, and the operator console.
+// platform and the cell's channels (firmware/protocol/cell_channels.hpp), the table kept on the
+// memory board, and the operator console.
 //
 // Memory board layout (words): the shared block with the assembly log (kMemoryBoard),
 // formatted by this image at boot, then the TableStore's A/B copies, which formatting
@@ -23,8 +23,8 @@
 #include "firmware/learner/learner_service.hpp"
 #include "firmware/learner/table_store.hpp"
 #include "firmware/learner/word_store.hpp"
+#include "firmware/protocol/messages.hpp"
 #include "hal/messaging/channel.hpp"
-#include "hal/messaging/messages.hpp"
 #include "hal/platform.hpp"
 #include "hal/status.hpp"
 #include "hal/time.hpp"
@@ -69,12 +69,12 @@ class LearnerImage {
     // LearnerOutputs on the cell's rings and topics.
     class Links final : public LearnerOutputs {
       public:
-        hal::Status send_set_point(const hal::messaging::SetPoint& set_point) override;
+        hal::Status send_set_point(const protocol::SetPoint& set_point) override;
         hal::Status request_offset_reset(std::uint32_t assembly) override;
-        hal::Status send_assembly_record(const hal::messaging::AssemblyRecord& record) override;
-        hal::Status send_branch_point(const hal::messaging::BranchPointRecord& point) override;
-        hal::Status send_probe_record(const hal::messaging::ProbeRecord& record) override;
-        hal::Status send_heartbeat(const hal::messaging::Heartbeat& heartbeat) override;
+        hal::Status send_assembly_record(const protocol::AssemblyRecord& record) override;
+        hal::Status send_branch_point(const protocol::BranchPointRecord& point) override;
+        hal::Status send_probe_record(const protocol::ProbeRecord& record) override;
+        hal::Status send_heartbeat(const protocol::Heartbeat& heartbeat) override;
 
         RingLink to_servo;     // kSetPoints
         RingLink to_force_io;  // kForceCommands

@@ -5,55 +5,54 @@
 namespace mitpar::firmware::learner {
 
 namespace lrn = mitpar::learner;
-namespace msg = hal::messaging;
 
 namespace {
 
-msg::AssemblyReason wire_reason(lrn::Reason reason) {
+protocol::AssemblyReason wire_reason(lrn::Reason reason) {
     switch (reason) {
         case lrn::Reason::kNone:
         case lrn::Reason::kReachedBottom:
-            return msg::AssemblyReason::kNone;
+            return protocol::AssemblyReason::kNone;
         case lrn::Reason::kSearchExhausted:
-            return msg::AssemblyReason::kNoMoveLeft;
+            return protocol::AssemblyReason::kNoMoveLeft;
         case lrn::Reason::kMoveLimit:
-            return msg::AssemblyReason::kMoveLimit;
+            return protocol::AssemblyReason::kMoveLimit;
         case lrn::Reason::kInvalidMeasurement:
-            return msg::AssemblyReason::kInvalidMeasurement;
+            return protocol::AssemblyReason::kInvalidMeasurement;
         case lrn::Reason::kInvalidConfig:
-            return msg::AssemblyReason::kInvalidConfig;
+            return protocol::AssemblyReason::kInvalidConfig;
         case lrn::Reason::kAborted:
-            return msg::AssemblyReason::kOperator;
+            return protocol::AssemblyReason::kOperator;
     }
-    return msg::AssemblyReason::kNone;
+    return protocol::AssemblyReason::kNone;
 }
 
-msg::AssemblyReason wire_reason(msg::AbortReason reason) {
+protocol::AssemblyReason wire_reason(protocol::AbortReason reason) {
     switch (reason) {
-        case msg::AbortReason::kForceOverload:
-            return msg::AssemblyReason::kForceOverload;
-        case msg::AbortReason::kSensorFault:
-            return msg::AssemblyReason::kSensorFault;
-        case msg::AbortReason::kServoFault:
-            return msg::AssemblyReason::kServoFault;
-        case msg::AbortReason::kHeartbeatLost:
-            return msg::AssemblyReason::kLinkLost;
-        case msg::AbortReason::kOperator:
-            return msg::AssemblyReason::kOperator;
-        case msg::AbortReason::kMoveRejected:
-            return msg::AssemblyReason::kMoveRejected;
+        case protocol::AbortReason::kForceOverload:
+            return protocol::AssemblyReason::kForceOverload;
+        case protocol::AbortReason::kSensorFault:
+            return protocol::AssemblyReason::kSensorFault;
+        case protocol::AbortReason::kServoFault:
+            return protocol::AssemblyReason::kServoFault;
+        case protocol::AbortReason::kHeartbeatLost:
+            return protocol::AssemblyReason::kLinkLost;
+        case protocol::AbortReason::kOperator:
+            return protocol::AssemblyReason::kOperator;
+        case protocol::AbortReason::kMoveRejected:
+            return protocol::AssemblyReason::kMoveRejected;
     }
-    return msg::AssemblyReason::kOperator;
+    return protocol::AssemblyReason::kOperator;
 }
 
 }  // namespace
 
 namespace {
 
-msg::SetPoint grip_set_point(std::uint32_t move_id, const lrn::GripCommand& pose) {
-    msg::SetPoint set_point;
+protocol::SetPoint grip_set_point(std::uint32_t move_id, const lrn::GripCommand& pose) {
+    protocol::SetPoint set_point;
     set_point.move_id = move_id;
-    set_point.frame = msg::SetPointFrame::kGrip;
+    set_point.frame = protocol::SetPointFrame::kGrip;
     set_point.grip_x_in = static_cast<float>(pose.x);
     set_point.grip_z_in = static_cast<float>(pose.z);
     set_point.grip_theta_rad = static_cast<float>(pose.theta);
@@ -102,7 +101,7 @@ hal::Status LearnerService::begin_run(RunKind kind, std::uint32_t count, std::ui
     }
     kind_ = kind;
     series_length_ = count;
-    stopped_between_ = msg::AssemblyReason::kNone;
+    stopped_between_ = protocol::AssemblyReason::kNone;
     withdraw_overloads_ = 0;
     assembly_ = 0;
     completed_ = 0;
@@ -123,7 +122,7 @@ bool LearnerService::stop() {
         move_id_ = 0;
         return true;
     }
-    end_assembly(msg::AssemblyOutcome::kAborted, msg::AssemblyReason::kOperator,
+    end_assembly(protocol::AssemblyOutcome::kAborted, protocol::AssemblyReason::kOperator,
                  state_ == SeriesState::kMoving, true);
     return true;
 }
@@ -141,19 +140,20 @@ void LearnerService::begin_assembly() {
     move_id_ = 0;
     if (kind_ == RunKind::kProbe) {
         probe_ = ProbeDriver(config_, settings_.probe_travel);
-        report_probe(msg::ProbeOutcome::kStarted, msg::AssemblyReason::kNone);
+        report_probe(protocol::ProbeOutcome::kStarted, protocol::AssemblyReason::kNone);
     } else {
         driver_ = lrn::MoveDriver(config_, table_, seed_for(settings_.seed, assembly_));
-        msg::AssemblyRecord started;
+        protocol::AssemblyRecord started;
         started.number = assembly_;
-        started.outcome = msg::AssemblyOutcome::kStarted;
+        started.outcome = protocol::AssemblyOutcome::kStarted;
         count(out_.send_assembly_record(started));
     }
     state_ = SeriesState::kResetting;
     waiting_since_ = now_;
     if (out_.request_offset_reset(assembly_) != hal::Status::kOk) {
         ++send_failures_;
-        end_assembly(msg::AssemblyOutcome::kAborted, msg::AssemblyReason::kLinkLost, false, true);
+        end_assembly(protocol::AssemblyOutcome::kAborted, protocol::AssemblyReason::kLinkLost,
+                     false, true);
     }
 }
 
@@ -174,7 +174,8 @@ void LearnerService::send_move(const lrn::GripCommand& command) {
     if (out_.send_set_point(grip_set_point(move_id_, command)) != hal::Status::kOk) {
         // The servo will never settle a move it did not get: stop rather than wait.
         ++send_failures_;
-        end_assembly(msg::AssemblyOutcome::kAborted, msg::AssemblyReason::kLinkLost, false, true);
+        end_assembly(protocol::AssemblyOutcome::kAborted, protocol::AssemblyReason::kLinkLost,
+                     false, true);
     }
 }
 
@@ -184,15 +185,15 @@ void LearnerService::on_offsets_reset(bool ok) {
         return;
     }
     if (!ok) {
-        end_assembly(msg::AssemblyOutcome::kFailed, msg::AssemblyReason::kOffsetResetFailed, false,
-                     false);
+        end_assembly(protocol::AssemblyOutcome::kFailed,
+                     protocol::AssemblyReason::kOffsetResetFailed, false, false);
         return;
     }
     state_ = SeriesState::kMoving;
     send_move({settings_.start_x, settings_.start_z, settings_.start_theta});
 }
 
-void LearnerService::on_servo_status(const msg::ServoStatus& status) {
+void LearnerService::on_servo_status(const protocol::ServoStatus& status) {
     const bool up = status.amplifiers_enabled != 0 && status.faults == 0;
     if (state_ == SeriesState::kAwaitingServo) {
         // A status from before the trip may still be in flight: wait for one that counts a
@@ -206,13 +207,13 @@ void LearnerService::on_servo_status(const msg::ServoStatus& status) {
     if (move_id_ == 0 || status.move_id != move_id_) {
         return;
     }
-    reported_ = {status.position[static_cast<std::size_t>(msg::Axis::kX)],
-                 status.position[static_cast<std::size_t>(msg::Axis::kZ)],
-                 status.position[static_cast<std::size_t>(msg::Axis::kTilt)]};
+    reported_ = {status.position[static_cast<std::size_t>(protocol::Axis::kX)],
+                 status.position[static_cast<std::size_t>(protocol::Axis::kZ)],
+                 status.position[static_cast<std::size_t>(protocol::Axis::kTilt)]};
     reported_fresh_ = true;
 }
 
-void LearnerService::on_settled(const msg::Settled& settled) {
+void LearnerService::on_settled(const protocol::Settled& settled) {
     if (state_ == SeriesState::kWithdrawing && settled.move_id == move_id_) {
         move_id_ = 0;
         withdraw_overloads_ = 0;
@@ -247,27 +248,28 @@ void LearnerService::on_settled(const msg::Settled& settled) {
             return;
         case lrn::Outcome::kSuccess:
             // Withdrawn like any other end: the next offset reset needs the peg out.
-            end_assembly(msg::AssemblyOutcome::kInserted, msg::AssemblyReason::kNone, true, false);
+            end_assembly(protocol::AssemblyOutcome::kInserted, protocol::AssemblyReason::kNone,
+                         true, false);
             return;
         case lrn::Outcome::kFailure:
-            end_assembly(msg::AssemblyOutcome::kFailed, wire_reason(step.reason), true, false);
+            end_assembly(protocol::AssemblyOutcome::kFailed, wire_reason(step.reason), true, false);
             return;
     }
 }
 
-void LearnerService::on_abort(const msg::Abort& abort) {
+void LearnerService::on_abort(const protocol::Abort& abort) {
     if (!running()) {
         ++ignored_aborts_;
         return;
     }
-    if (abort.reason == msg::AbortReason::kMoveRejected) {
+    if (abort.reason == protocol::AbortReason::kMoveRejected) {
         on_move_rejected(abort);
         return;
     }
     // Only an overload leaves the cell fit for the next assembly. It trips the servo
     // (amplifiers off, latched) with the peg perhaps still in the hole: the withdraw waits
     // until the operator's `reset` has the servo running again (on_servo_status).
-    const bool overload = abort.reason == msg::AbortReason::kForceOverload;
+    const bool overload = abort.reason == protocol::AbortReason::kForceOverload;
     faulted_ = faulted_ || !overload;
     if (state_ == SeriesState::kAwaitingServo || state_ == SeriesState::kWithdrawing) {
         // No assembly to end; a fault ends the series (saying why), an overload retries the
@@ -283,11 +285,11 @@ void LearnerService::on_abort(const msg::Abort& abort) {
         return;
     }
     if (overload) {
-        end_assembly(msg::AssemblyOutcome::kAborted, wire_reason(abort.reason), false, true);
+        end_assembly(protocol::AssemblyOutcome::kAborted, wire_reason(abort.reason), false, true);
         await_servo();
         return;
     }
-    end_assembly(msg::AssemblyOutcome::kAborted, wire_reason(abort.reason),
+    end_assembly(protocol::AssemblyOutcome::kAborted, wire_reason(abort.reason),
                  state_ == SeriesState::kMoving, true);
 }
 
@@ -299,11 +301,11 @@ void LearnerService::tick(hal::Microseconds now) {
     }
     ticked_ = true;
     last_heartbeat_ = now;
-    msg::Heartbeat heartbeat;
+    protocol::Heartbeat heartbeat;
     heartbeat.board = hal::BoardId::kLearner;
     heartbeat.counter = ++heartbeat_counter_;
-    heartbeat.flags =
-        (running() ? msg::kHeartbeatRunning : 0u) | (faulted_ ? msg::kHeartbeatFaulted : 0u);
+    heartbeat.flags = (running() ? protocol::kHeartbeatRunning : 0u) |
+                      (faulted_ ? protocol::kHeartbeatFaulted : 0u);
     count(out_.send_heartbeat(heartbeat));
 }
 
@@ -315,10 +317,10 @@ void LearnerService::learn() {
     }
 }
 
-void LearnerService::report(msg::AssemblyOutcome outcome, msg::AssemblyReason reason) {
+void LearnerService::report(protocol::AssemblyOutcome outcome, protocol::AssemblyReason reason) {
     const lrn::AssemblyRecord& record = driver_.record();
     const lrn::AssemblyMetrics& metrics = record.metrics;
-    msg::AssemblyRecord out;
+    protocol::AssemblyRecord out;
     out.number = assembly_;
     out.outcome = outcome;
     out.reason = reason;
@@ -332,14 +334,14 @@ void LearnerService::report(msg::AssemblyOutcome outcome, msg::AssemblyReason re
 
     // The distance backtracking stored for each point (learner/backtracking.cpp).
     std::int32_t remaining = record.total_net_x;
-    const bool inserted = outcome == msg::AssemblyOutcome::kInserted;
+    const bool inserted = outcome == protocol::AssemblyOutcome::kInserted;
     for (std::uint32_t i = 0; i < record.count; ++i) {
         const lrn::BranchPoint& p = record.points[i];
-        msg::BranchPointRecord point;
+        protocol::BranchPointRecord point;
         point.assembly = assembly_;
         point.index = i;
         point.key_count = p.key.count;
-        for (std::size_t k = 0; k < msg::kBranchKeySlots; ++k) {
+        for (std::size_t k = 0; k < protocol::kBranchKeySlots; ++k) {
             point.key[k] = p.key.index[k];
         }
         point.net_x = p.net_x;
@@ -348,22 +350,23 @@ void LearnerService::report(msg::AssemblyOutcome outcome, msg::AssemblyReason re
         point.first_x_direction = p.first_x_direction;
         point.theta_direction_first_x = p.theta_direction_first_x;
         point.theta_direction_second_x = p.theta_direction_second_x;
-        point.flags = (p.known ? msg::kBranchKnown : 0u) | (p.bold ? msg::kBranchBold : 0u);
+        point.flags =
+            (p.known ? protocol::kBranchKnown : 0u) | (p.bold ? protocol::kBranchBold : 0u);
         count(out_.send_branch_point(point));
         remaining -= p.net_x;
     }
 }
 
-void LearnerService::end_assembly(msg::AssemblyOutcome outcome, msg::AssemblyReason reason,
-                                  bool withdraw, bool end_series) {
+void LearnerService::end_assembly(protocol::AssemblyOutcome outcome,
+                                  protocol::AssemblyReason reason, bool withdraw, bool end_series) {
     if (kind_ == RunKind::kProbe) {
-        end_approach(msg::ProbeOutcome::kAborted, reason, withdraw, end_series);
+        end_approach(protocol::ProbeOutcome::kAborted, reason, withdraw, end_series);
         return;
     }
     if (!driver_.done()) {
         driver_.abort();
     }
-    if (outcome == msg::AssemblyOutcome::kInserted) {
+    if (outcome == protocol::AssemblyOutcome::kInserted) {
         ++inserted_;
         learn();
     }
@@ -376,7 +379,7 @@ void LearnerService::end_assembly(msg::AssemblyOutcome outcome, msg::AssemblyRea
     after_end(retract_id, end_series);
 }
 
-void LearnerService::end_approach(msg::ProbeOutcome outcome, msg::AssemblyReason reason,
+void LearnerService::end_approach(protocol::ProbeOutcome outcome, protocol::AssemblyReason reason,
                                   bool withdraw, bool end_series) {
     const std::uint32_t retract_id = withdraw ? send_retract() : 0;
     report_probe(outcome, reason);
@@ -397,22 +400,22 @@ void LearnerService::after_end(std::uint32_t retract_id, bool end_series) {
 
 void LearnerService::probe_step(const lrn::Measurement& m) {
     const ProbeStep step = probe_.step(m);
-    if (step.outcome != msg::ProbeOutcome::kStep) {
+    if (step.outcome != protocol::ProbeOutcome::kStep) {
         end_approach(step.outcome, step.reason, true, false);
         return;
     }
-    report_probe(msg::ProbeOutcome::kStep, msg::AssemblyReason::kNone);
+    report_probe(protocol::ProbeOutcome::kStep, protocol::AssemblyReason::kNone);
     send_move(step.next);
 }
 
-void LearnerService::report_probe(msg::ProbeOutcome outcome, msg::AssemblyReason reason) {
-    msg::ProbeRecord record = probe_.values();
+void LearnerService::report_probe(protocol::ProbeOutcome outcome, protocol::AssemblyReason reason) {
+    protocol::ProbeRecord record = probe_.values();
     record.number = assembly_;
     record.outcome = outcome;
     record.reason = reason;
     count(out_.send_probe_record(record));
     const bool result =
-        outcome != msg::ProbeOutcome::kStarted && outcome != msg::ProbeOutcome::kStep;
+        outcome != protocol::ProbeOutcome::kStarted && outcome != protocol::ProbeOutcome::kStep;
     if (result && probe_result_count_ < kMaxProbeApproaches) {
         probe_results_[probe_result_count_++] = record;
     }
@@ -431,21 +434,21 @@ std::uint32_t LearnerService::send_retract() {
 // The servo refused a set point (outside an axis's travel): it holds where it was, still
 // running. A refused search move fails the assembly and the series goes on; a refused
 // withdraw leaves the peg where it is and ends the series.
-void LearnerService::on_move_rejected(const msg::Abort& abort) {
+void LearnerService::on_move_rejected(const protocol::Abort& abort) {
     if (abort.move_id != move_id_) {
         ++stale_;
         return;
     }
     if (state_ == SeriesState::kMoving) {
         commanded_ = before_;  // where the servo still is: the retract starts there
-        end_assembly(msg::AssemblyOutcome::kFailed, msg::AssemblyReason::kMoveRejected, true,
-                     false);
+        end_assembly(protocol::AssemblyOutcome::kFailed, protocol::AssemblyReason::kMoveRejected,
+                     true, false);
     } else if (state_ == SeriesState::kWithdrawing) {
-        stop_between_assemblies(msg::AssemblyReason::kMoveRejected);
+        stop_between_assemblies(protocol::AssemblyReason::kMoveRejected);
     }
 }
 
-void LearnerService::stop_between_assemblies(msg::AssemblyReason reason) {
+void LearnerService::stop_between_assemblies(protocol::AssemblyReason reason) {
     faulted_ = true;
     stopped_between_ = reason;
     state_ = SeriesState::kIdle;
@@ -459,11 +462,12 @@ void LearnerService::check_answer_timeout() {
         return;
     }
     if (state_ == SeriesState::kWithdrawing) {  // no assembly left to end
-        stop_between_assemblies(msg::AssemblyReason::kNoAnswer);
+        stop_between_assemblies(protocol::AssemblyReason::kNoAnswer);
         return;
     }
     faulted_ = true;
-    end_assembly(msg::AssemblyOutcome::kAborted, msg::AssemblyReason::kNoAnswer, false, true);
+    end_assembly(protocol::AssemblyOutcome::kAborted, protocol::AssemblyReason::kNoAnswer, false,
+                 true);
 }
 
 void LearnerService::await_servo() {

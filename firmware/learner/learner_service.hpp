@@ -39,7 +39,7 @@
 #include "firmware/learner/series_window.hpp"
 #include "firmware/learner/service_settings.hpp"
 #include "firmware/learner/table_store.hpp"
-#include "hal/messaging/messages.hpp"
+#include "firmware/protocol/messages.hpp"
 #include "hal/status.hpp"
 #include "hal/time.hpp"
 #include "learner/config.hpp"
@@ -63,8 +63,8 @@ struct LearnerStatus {
     std::size_t table_capacity = 0;
     std::uint32_t table_generation = 0;  // of the stored copy; 0: never stored
     bool have_last = false;
-    hal::messaging::AssemblyOutcome last_outcome = hal::messaging::AssemblyOutcome::kInserted;
-    hal::messaging::AssemblyReason last_reason = hal::messaging::AssemblyReason::kNone;
+    protocol::AssemblyOutcome last_outcome = protocol::AssemblyOutcome::kInserted;
+    protocol::AssemblyReason last_reason = protocol::AssemblyReason::kNone;
     bool have_window = false;
     mitpar::learner::PerformanceWindow window{};
     std::size_t window_assemblies = 0;
@@ -77,7 +77,7 @@ struct LearnerStatus {
     std::uint32_t heartbeats = 0;
     // Why the last series stopped between assemblies (a refused or unanswered withdraw),
     // kNone if it did not.
-    hal::messaging::AssemblyReason stopped_between = hal::messaging::AssemblyReason::kNone;
+    protocol::AssemblyReason stopped_between = protocol::AssemblyReason::kNone;
 };
 
 // A withdraw that overloads the sensor this many times in a row (the peg wedged in the
@@ -113,14 +113,14 @@ class LearnerService {
     bool running() const { return state_ != SeriesState::kIdle; }
     RunKind kind() const { return kind_; }
     // The result records of the running (or last) probe, in order (status().probe_results).
-    const hal::messaging::ProbeRecord& probe_result(std::size_t index) const {
+    const protocol::ProbeRecord& probe_result(std::size_t index) const {
         return probe_results_[index];
     }
 
     void on_offsets_reset(bool ok);
-    void on_settled(const hal::messaging::Settled& settled);
-    void on_servo_status(const hal::messaging::ServoStatus& status);
-    void on_abort(const hal::messaging::Abort& abort);
+    void on_settled(const protocol::Settled& settled);
+    void on_servo_status(const protocol::ServoStatus& status);
+    void on_abort(const protocol::Abort& abort);
     // Heartbeat every settings().heartbeat_period, starting with the first tick.
     void tick(hal::Microseconds now);
 
@@ -141,20 +141,20 @@ class LearnerService {
     void withdraw();
     void await_servo();
     void check_answer_timeout();
-    void on_move_rejected(const hal::messaging::Abort& abort);
-    void stop_between_assemblies(hal::messaging::AssemblyReason reason);
+    void on_move_rejected(const protocol::Abort& abort);
+    void stop_between_assemblies(protocol::AssemblyReason reason);
     void send_move(const mitpar::learner::GripCommand& command);
     // Ends the running assembly, or (a probe) the approach as aborted with `reason`.
-    void end_assembly(hal::messaging::AssemblyOutcome outcome,
-                      hal::messaging::AssemblyReason reason, bool withdraw, bool end_series);
-    void end_approach(hal::messaging::ProbeOutcome outcome, hal::messaging::AssemblyReason reason,
+    void end_assembly(protocol::AssemblyOutcome outcome, protocol::AssemblyReason reason,
+                      bool withdraw, bool end_series);
+    void end_approach(protocol::ProbeOutcome outcome, protocol::AssemblyReason reason,
                       bool withdraw, bool end_series);
     // After either end's record: the withdraw to wait for, the next one, or idle.
     void after_end(std::uint32_t retract_id, bool end_series);
     void probe_step(const mitpar::learner::Measurement& m);
-    void report_probe(hal::messaging::ProbeOutcome outcome, hal::messaging::AssemblyReason reason);
+    void report_probe(protocol::ProbeOutcome outcome, protocol::AssemblyReason reason);
     void learn();
-    void report(hal::messaging::AssemblyOutcome outcome, hal::messaging::AssemblyReason reason);
+    void report(protocol::AssemblyOutcome outcome, protocol::AssemblyReason reason);
     void count(hal::Status status);
 
     mitpar::learner::StateTable& table_;
@@ -188,15 +188,15 @@ class LearnerService {
     std::uint32_t servo_resets_ = 0;        // the servo's trip_resets before the last trip
     std::uint32_t withdraw_overloads_ = 0;  // overloaded withdraws since the last settled one
     hal::Microseconds waiting_since_ = 0;   // when the awaited Settled was asked for
-    hal::messaging::AssemblyReason stopped_between_ = hal::messaging::AssemblyReason::kNone;
+    protocol::AssemblyReason stopped_between_ = protocol::AssemblyReason::kNone;
 
     bool have_last_ = false;
-    hal::messaging::AssemblyOutcome last_outcome_ = hal::messaging::AssemblyOutcome::kInserted;
-    hal::messaging::AssemblyReason last_reason_ = hal::messaging::AssemblyReason::kNone;
+    protocol::AssemblyOutcome last_outcome_ = protocol::AssemblyOutcome::kInserted;
+    protocol::AssemblyReason last_reason_ = protocol::AssemblyReason::kNone;
     SeriesWindow window_{};
 
     ProbeDriver probe_{};
-    hal::messaging::ProbeRecord probe_results_[kMaxProbeApproaches] = {};
+    protocol::ProbeRecord probe_results_[kMaxProbeApproaches] = {};
     std::size_t probe_result_count_ = 0;
 
     std::uint32_t stale_ = 0;

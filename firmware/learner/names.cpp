@@ -2,7 +2,6 @@
 
 namespace mitpar::firmware::learner {
 
-namespace msg = hal::messaging;
 using mitpar::learner::SearchBranch;
 
 const char* to_string(SeriesState state) {
@@ -21,63 +20,63 @@ const char* to_string(SeriesState state) {
     return "unknown";
 }
 
-const char* to_string(msg::AssemblyOutcome outcome) {
+const char* to_string(protocol::AssemblyOutcome outcome) {
     switch (outcome) {
-        case msg::AssemblyOutcome::kInserted:
+        case protocol::AssemblyOutcome::kInserted:
             return "inserted";
-        case msg::AssemblyOutcome::kFailed:
+        case protocol::AssemblyOutcome::kFailed:
             return "failed";
-        case msg::AssemblyOutcome::kAborted:
+        case protocol::AssemblyOutcome::kAborted:
             return "aborted";
-        case msg::AssemblyOutcome::kStarted:
+        case protocol::AssemblyOutcome::kStarted:
             return "started";
     }
     return "unknown";
 }
 
-const char* to_string(msg::AssemblyReason reason) {
+const char* to_string(protocol::AssemblyReason reason) {
     switch (reason) {
-        case msg::AssemblyReason::kNone:
+        case protocol::AssemblyReason::kNone:
             return "none";
-        case msg::AssemblyReason::kMoveLimit:
+        case protocol::AssemblyReason::kMoveLimit:
             return "move limit";
-        case msg::AssemblyReason::kForceOverload:
+        case protocol::AssemblyReason::kForceOverload:
             return "force overload";
-        case msg::AssemblyReason::kNoMoveLeft:
+        case protocol::AssemblyReason::kNoMoveLeft:
             return "search exhausted";
-        case msg::AssemblyReason::kOperator:
+        case protocol::AssemblyReason::kOperator:
             return "operator";
-        case msg::AssemblyReason::kLinkLost:
+        case protocol::AssemblyReason::kLinkLost:
             return "link lost";
-        case msg::AssemblyReason::kSensorFault:
+        case protocol::AssemblyReason::kSensorFault:
             return "sensor fault";
-        case msg::AssemblyReason::kServoFault:
+        case protocol::AssemblyReason::kServoFault:
             return "servo fault";
-        case msg::AssemblyReason::kInvalidMeasurement:
+        case protocol::AssemblyReason::kInvalidMeasurement:
             return "invalid measurement";
-        case msg::AssemblyReason::kInvalidConfig:
+        case protocol::AssemblyReason::kInvalidConfig:
             return "invalid configuration";
-        case msg::AssemblyReason::kOffsetResetFailed:
+        case protocol::AssemblyReason::kOffsetResetFailed:
             return "offset reset failed";
-        case msg::AssemblyReason::kNoAnswer:
+        case protocol::AssemblyReason::kNoAnswer:
             return "no answer";
-        case msg::AssemblyReason::kMoveRejected:
+        case protocol::AssemblyReason::kMoveRejected:
             return "move rejected";
     }
     return "unknown";
 }
 
-const char* to_string(msg::ProbeOutcome outcome) {
+const char* to_string(protocol::ProbeOutcome outcome) {
     switch (outcome) {
-        case msg::ProbeOutcome::kStarted:
+        case protocol::ProbeOutcome::kStarted:
             return "started";
-        case msg::ProbeOutcome::kStep:
+        case protocol::ProbeOutcome::kStep:
             return "step";
-        case msg::ProbeOutcome::kReachedLimit:
+        case protocol::ProbeOutcome::kReachedLimit:
             return "reached the limit";
-        case msg::ProbeOutcome::kGaveUp:
+        case protocol::ProbeOutcome::kGaveUp:
             return "gave up";
-        case msg::ProbeOutcome::kAborted:
+        case protocol::ProbeOutcome::kAborted:
             return "aborted";
     }
     return "unknown";

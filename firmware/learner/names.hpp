@@ -3,7 +3,7 @@
 
 #include <cstdint>
 
-#include "hal/messaging/messages.hpp"
+#include "firmware/protocol/messages.hpp"
 #include "learner/move_driver.hpp"
 
 namespace mitpar::firmware::learner {
@@ -18,9 +18,9 @@ enum class SeriesState : std::uint8_t { kIdle, kResetting, kMoving, kWithdrawing
 enum class RunKind : std::uint8_t { kSeries, kProbe };
 
 const char* to_string(SeriesState state);
-const char* to_string(hal::messaging::AssemblyOutcome outcome);
-const char* to_string(hal::messaging::AssemblyReason reason);
-const char* to_string(hal::messaging::ProbeOutcome outcome);
+const char* to_string(protocol::AssemblyOutcome outcome);
+const char* to_string(protocol::AssemblyReason reason);
+const char* to_string(protocol::ProbeOutcome outcome);
 const char* to_string(mitpar::learner::SearchBranch branch);
 
 }  // namespace mitpar::firmware::learner

@@ -5,7 +5,6 @@
 namespace mitpar::firmware::learner {
 
 namespace lrn = mitpar::learner;
-namespace msg = hal::messaging;
 
 namespace {
 
@@ -19,8 +18,8 @@ bool finite(const lrn::Measurement& m) {
 ProbeStep ProbeDriver::step(const lrn::Measurement& m) {
     ProbeStep out;
     if (!finite(m)) {
-        out.outcome = msg::ProbeOutcome::kAborted;
-        out.reason = msg::AssemblyReason::kInvalidMeasurement;
+        out.outcome = protocol::ProbeOutcome::kAborted;
+        out.reason = protocol::AssemblyReason::kInvalidMeasurement;
         return out;
     }
     values_.step = steps_;
@@ -45,11 +44,11 @@ ProbeStep ProbeDriver::step(const lrn::Measurement& m) {
     }
     previous_ = m;
     if (lrn::force_magnitude(m.fx, m.fz, m.ftheta, config_.torque_arm) >= config_.force_limit) {
-        out.outcome = msg::ProbeOutcome::kReachedLimit;
+        out.outcome = protocol::ProbeOutcome::kReachedLimit;
         return out;
     }
     if (static_cast<double>(steps_ + 1) * config_.increment_z > travel_) {
-        out.outcome = msg::ProbeOutcome::kGaveUp;
+        out.outcome = protocol::ProbeOutcome::kGaveUp;
         return out;
     }
     ++steps_;

@@ -10,7 +10,7 @@
 
 #include <cstdint>
 
-#include "hal/messaging/messages.hpp"
+#include "firmware/protocol/messages.hpp"
 #include "learner/config.hpp"
 #include "learner/move_driver.hpp"
 
@@ -18,8 +18,8 @@ namespace mitpar::firmware::learner {
 
 struct ProbeStep {
     // kStep: move to `next` and measure again; otherwise the approach is over.
-    hal::messaging::ProbeOutcome outcome = hal::messaging::ProbeOutcome::kStep;
-    hal::messaging::AssemblyReason reason = hal::messaging::AssemblyReason::kNone;
+    protocol::ProbeOutcome outcome = protocol::ProbeOutcome::kStep;
+    protocol::AssemblyReason reason = protocol::AssemblyReason::kNone;
     mitpar::learner::GripCommand next{};
 };
 
@@ -31,7 +31,7 @@ class ProbeDriver {
 
     ProbeStep step(const mitpar::learner::Measurement& m);
     // The values of the last measurement: number and outcome are the caller's.
-    const hal::messaging::ProbeRecord& values() const { return values_; }
+    const protocol::ProbeRecord& values() const { return values_; }
 
   private:
     mitpar::learner::LearnerConfig config_{};
@@ -40,7 +40,7 @@ class ProbeDriver {
     mitpar::learner::GripCommand origin_{};
     std::uint32_t steps_ = 0;  // NAP increments commanded
     mitpar::learner::Measurement previous_{};
-    hal::messaging::ProbeRecord values_{};
+    protocol::ProbeRecord values_{};
 };
 
 }  // namespace mitpar::firmware::learner

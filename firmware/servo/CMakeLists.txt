@@ -13,4 +13,4 @@ target_link_libraries(mitpar_servo PUBLIC mitpar_hal)
 
 # The servo image: the controller composed with the servo platform and the messaging.
 mitpar_firmware_library(mitpar_servo_image servo_image.cpp)
-target_link_libraries(mitpar_servo_image PUBLIC mitpar_servo mitpar_firmware_common mitpar_messaging mitpar_hal)
+target_link_libraries(mitpar_servo_image PUBLIC mitpar_servo mitpar_firmware_common mitpar_protocol mitpar_messaging mitpar_hal)

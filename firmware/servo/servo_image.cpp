@@ -5,7 +5,7 @@
 
 #include <math.h>
 
-#include "firmware/common/cell_channels.hpp"
+#include "firmware/protocol/cell_channels.hpp"
 #include "firmware/servo/status_format.hpp"
 #include "hal/interrupts.hpp"
 
@@ -39,23 +39,23 @@ std::uint32_t fault_bits(TripCause cause) {
         case TripCause::kNone:
             return 0;
         case TripCause::kHeartbeatLost:
-            return msg::kFaultWatchdog;
+            return protocol::kFaultWatchdog;
         case TripCause::kForceOverload:
-            return kFaultOverload;
+            return protocol::kFaultOverload;
         case TripCause::kFollowingError:
-            return msg::kFaultFollowingError;
+            return protocol::kFaultFollowingError;
         case TripCause::kFrozenEncoder:
-            return kFaultEncoder;
+            return protocol::kFaultEncoder;
         case TripCause::kHalError:
-            return msg::kFaultAmplifier;
+            return protocol::kFaultAmplifier;
     }
     return 0;
 }
 
-msg::Component axis_component(std::uint8_t axis) {
-    return axis < kAxisCount ? static_cast<msg::Component>(
-                                   static_cast<std::uint32_t>(msg::Component::kAxisX) + axis)
-                             : msg::Component::kNone;
+protocol::Component axis_component(std::uint8_t axis) {
+    return axis < kAxisCount ? static_cast<protocol::Component>(
+                                   static_cast<std::uint32_t>(protocol::Component::kAxisX) + axis)
+                             : protocol::Component::kNone;
 }
 
 }  // namespace
@@ -111,12 +111,13 @@ Status ServoImage::start() {
     if (const Status status = controller_.init(); status != Status::kOk) {
         return status;
     }
-    const msg::BlockResult formatted = msg::format_block(
-        platform_.own_dpram, BoardId::kServo, cell::kServoDpram, cell::count_of(cell::kServoDpram));
+    const msg::BlockResult formatted =
+        msg::format_block(platform_.own_dpram, BoardId::kServo, protocol::kServoDpram,
+                          protocol::count_of(protocol::kServoDpram));
     if (!formatted.ok()) {
         return formatted.status;
     }
-    for (const std::uint16_t id : {cell::kSetPoints, cell::kServoAborts}) {
+    for (const std::uint16_t id : {protocol::kSetPoints, protocol::kServoAborts}) {
         const Status status =
             receive_channel(endpoint_, platform_.own_dpram, id, &ServoImage::on_message, this);
         if (status != Status::kOk) {
@@ -124,7 +125,7 @@ Status ServoImage::start() {
         }
     }
     if (const Status status =
-            learner_heartbeat_.attach(platform_.own_dpram, cell::kLearnerHeartbeat);
+            learner_heartbeat_.attach(platform_.own_dpram, protocol::kLearnerHeartbeat);
         status != Status::kOk) {
         return status;
     }
@@ -142,16 +143,16 @@ void ServoImage::try_attach() {
     const hal::SharedWindow learner = platform_.peer_dpram[hal::index_of(BoardId::kLearner)];
     const hal::SharedWindow force_io = platform_.peer_dpram[hal::index_of(BoardId::kForceIo)];
     if (!to_learner_.attached()) {
-        to_learner_.attach(learner, cell::kServoEvents, &platform_.mailbox, BoardId::kLearner);
+        to_learner_.attach(learner, protocol::kServoEvents, &platform_.mailbox, BoardId::kLearner);
     }
     if (!status_topic_.attached()) {
-        status_topic_.attach(learner, cell::kServoStatus);
+        status_topic_.attach(learner, protocol::kServoStatus);
     }
     if (!heartbeat_topic_.attached()) {
-        heartbeat_topic_.attach(learner, cell::kServoHeartbeat);
+        heartbeat_topic_.attach(learner, protocol::kServoHeartbeat);
     }
     if (!to_force_io_.attached()) {
-        to_force_io_.attach(force_io, cell::kMoveEvents, &platform_.mailbox, BoardId::kForceIo);
+        to_force_io_.attach(force_io, protocol::kMoveEvents, &platform_.mailbox, BoardId::kForceIo);
     }
 }
 
@@ -196,7 +197,7 @@ void ServoImage::read_heartbeat(hal::Microseconds now) {
     if (!learner_heartbeat_.has_news()) {
         return;  // a beat already heard is not fresh again
     }
-    msg::Heartbeat heartbeat;
+    protocol::Heartbeat heartbeat;
     msg::TopicUpdate update;
     if (learner_heartbeat_.read(heartbeat, update) != Status::kOk || update.updates == 0 ||
         heartbeat.board != BoardId::kLearner) {
@@ -209,19 +210,19 @@ void ServoImage::read_heartbeat(hal::Microseconds now) {
 
 void ServoImage::on_message(void* context, const msg::Message& message) {
     auto& self = *static_cast<ServoImage*>(context);
-    switch (static_cast<msg::MessageType>(message.type)) {
-        case msg::MessageType::kSetPoint: {
-            msg::SetPoint set_point;
-            if (msg::decode(message, set_point) == Status::kOk) {
+    switch (static_cast<protocol::MessageType>(message.type)) {
+        case protocol::MessageType::kSetPoint: {
+            protocol::SetPoint set_point;
+            if (protocol::decode(message, set_point) == Status::kOk) {
                 self.apply(set_point);
                 return;
             }
             ++self.counters_.set_points_rejected;
             break;
         }
-        case msg::MessageType::kAbort: {
-            msg::Abort abort;
-            if (msg::decode(message, abort) == Status::kOk) {
+        case protocol::MessageType::kAbort: {
+            protocol::Abort abort;
+            if (protocol::decode(message, abort) == Status::kOk) {
                 ++self.counters_.overloads;
                 self.controller_.note_overload();
                 return;
@@ -237,28 +238,28 @@ void ServoImage::on_message(void* context, const msg::Message& message) {
 // Tells the learner at once that a move will never be done, and why: the first axis whose
 // target is outside its travel (or none: the servo was not running).
 void ServoImage::refuse(std::uint32_t move_id, const AxisPositions& target) {
-    msg::Abort abort;
-    abort.reason = msg::AbortReason::kMoveRejected;
+    protocol::Abort abort;
+    abort.reason = protocol::AbortReason::kMoveRejected;
     abort.source = BoardId::kServo;
     abort.move_id = move_id;
     const unsigned i = first_axis_outside_travel(config_.servo, target);
     if (i < kAxisCount) {
         const AxisLimits& l = config_.servo.axes[i].limits;
-        abort.component =
-            static_cast<msg::Component>(static_cast<std::uint32_t>(msg::Component::kAxisX) + i);
+        abort.component = static_cast<protocol::Component>(
+            static_cast<std::uint32_t>(protocol::Component::kAxisX) + i);
         abort.value = target[i];
         abort.limit = target[i] < l.travel_min ? l.travel_min : l.travel_max;
     }
     count(to_learner_.send(abort));
 }
 
-void ServoImage::apply(const msg::SetPoint& set_point) {
+void ServoImage::apply(const protocol::SetPoint& set_point) {
     const ServoStatus now = controller_.status();
     AxisPositions target{};
     for (unsigned i = 0; i < kAxisCount; ++i) {
         target[i] = now.axes[i].target;
     }
-    if (set_point.frame == msg::SetPointFrame::kGrip) {
+    if (set_point.frame == protocol::SetPointFrame::kGrip) {
         target[kX] = set_point.grip_x_in;
         target[kZ] = set_point.grip_z_in;
         target[kTilt] = set_point.grip_theta_rad;
@@ -269,12 +270,12 @@ void ServoImage::apply(const msg::SetPoint& set_point) {
     }
     if (controller_.set_target(target, set_point.move_id) != Status::kOk) {
         ++counters_.set_points_rejected;
-        extra_faults_ |= msg::kFaultSetPointRejected;
+        extra_faults_ |= protocol::kFaultSetPointRejected;
         refuse(set_point.move_id, target);
         return;
     }
     ++counters_.set_points;
-    extra_faults_ &= ~msg::kFaultSetPointRejected;
+    extra_faults_ &= ~protocol::kFaultSetPointRejected;
     move_pending_ = true;
     move_id_ = set_point.move_id;
     commanded_z_ = target[kZ];
@@ -320,14 +321,14 @@ void ServoImage::track_move(const ServoStatus& status) {
     ++counters_.moves_done;
     const bool only_timed_out = timed_out && !in_position && still_ticks < limits.stalled_ticks;
     counters_.moves_timed_out += only_timed_out ? 1 : 0;
-    const msg::MoveDone done{
-        move_id_,
-        commanded_z_,
-        status.axes[kX].position,
-        status.axes[kZ].position,
-        status.axes[kTilt].position,
-        status.tick,
-        (in_position ? msg::kMoveInPosition : 0u) | (only_timed_out ? msg::kMoveTimedOut : 0u)};
+    const protocol::MoveDone done{move_id_,
+                                  commanded_z_,
+                                  status.axes[kX].position,
+                                  status.axes[kZ].position,
+                                  status.axes[kTilt].position,
+                                  status.tick,
+                                  (in_position ? protocol::kMoveInPosition : 0u) |
+                                      (only_timed_out ? protocol::kMoveTimedOut : 0u)};
     // The learner takes the measured pose from the ServoStatus of this move id: publish
     // it before the Settled that the move-done starts can reach the learner.
     publish(status);
@@ -339,22 +340,22 @@ void ServoImage::report_trip(const ServoStatus& status) {
     if (!trip_to_report(status.state)) {
         return;
     }
-    msg::Abort abort;
+    protocol::Abort abort;
     abort.source = BoardId::kServo;
     abort.move_id = status.move_id;
     const Trip& trip = status.trip;
     switch (trip.cause) {
         case TripCause::kHeartbeatLost:
-            abort.reason = msg::AbortReason::kHeartbeatLost;
-            abort.component = msg::Component::kLink;
+            abort.reason = protocol::AbortReason::kHeartbeatLost;
+            abort.component = protocol::Component::kLink;
             abort.value = static_cast<float>(status.heartbeat_age_us) * 1e-6f;
             abort.limit = static_cast<float>(config_.servo.heartbeat_timeout_us) * 1e-6f;
             break;
         case TripCause::kForceOverload:
-            abort.reason = msg::AbortReason::kForceOverload;
+            abort.reason = protocol::AbortReason::kForceOverload;
             break;
         default:
-            abort.reason = msg::AbortReason::kServoFault;
+            abort.reason = protocol::AbortReason::kServoFault;
             abort.component = axis_component(trip.axis);
             if (trip.axis < kAxisCount) {
                 abort.value = status.axes[trip.axis].following_error;
@@ -371,7 +372,7 @@ void ServoImage::report_trip(const ServoStatus& status) {
 }
 
 void ServoImage::publish(const ServoStatus& status) {
-    msg::ServoStatus out;
+    protocol::ServoStatus out;
     out.tick = status.tick;
     out.move_id = status.move_id;
     for (unsigned i = 0; i < kAxisCount; ++i) {
@@ -383,9 +384,10 @@ void ServoImage::publish(const ServoStatus& status) {
     out.trip_resets = trip_resets_;
     count(status_topic_.publish(out));
 
-    std::uint32_t flags = status.state == ServoState::kRunning ? msg::kHeartbeatRunning : 0;
-    flags |= status.state == ServoState::kTripped ? msg::kHeartbeatFaulted : 0;
-    count(heartbeat_topic_.publish(msg::Heartbeat{BoardId::kServo, ++heartbeat_counter_, flags}));
+    std::uint32_t flags = status.state == ServoState::kRunning ? protocol::kHeartbeatRunning : 0;
+    flags |= status.state == ServoState::kTripped ? protocol::kHeartbeatFaulted : 0;
+    count(heartbeat_topic_.publish(
+        protocol::Heartbeat{BoardId::kServo, ++heartbeat_counter_, flags}));
 }
 
 void ServoImage::count(Status status) {

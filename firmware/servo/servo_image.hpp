@@ -1,6 +1,6 @@
 // The servo image: the six-axis controller on the servo board's devices, fed by the
 // learner's set points and heartbeat and force_io's overload aborts, reporting moves
-// that reached their set point, its status and its trips (cell_channels.hpp).
+// that reached their set point, its status and its trips (firmware/protocol/cell_channels.hpp).
 //
 // Contexts (host_sim/engine/image_runner.hpp):
 //   on_tick()            timer interrupt, 1 kHz: attach retries, drains the receive rings
@@ -34,21 +34,17 @@
 
 #include "firmware/common/command_console.hpp"
 #include "firmware/common/links.hpp"
+#include "firmware/protocol/messages.hpp"
 #include "firmware/servo/axis_config.hpp"
 #include "firmware/servo/servo_controller.hpp"
 #include "firmware/servo/still_detector.hpp"
 #include "hal/encoder.hpp"
 #include "hal/messaging/channel.hpp"
-#include "hal/messaging/messages.hpp"
 #include "hal/platform.hpp"
 #include "hal/status.hpp"
 #include "hal/time.hpp"
 
 namespace mitpar::firmware::servo {
-
-// ServoStatus::faults bits beyond the catalogue's (messages.hpp has bits 0-4).
-inline constexpr std::uint32_t kFaultEncoder = 1u << 5;
-inline constexpr std::uint32_t kFaultOverload = 1u << 6;
 
 struct MoveDoneConfig {
     float position_in = 0.003f;    // |target - position| on X and Z
@@ -130,7 +126,7 @@ class ServoImage {
   private:
     static void on_message(void* context, const hal::messaging::Message& message);
     static void on_command(void* context, const char* line, std::size_t length);
-    void apply(const hal::messaging::SetPoint& set_point);
+    void apply(const protocol::SetPoint& set_point);
     void try_attach();
     void read_heartbeat(hal::Microseconds now);
     // What a tick's status is read for (on_tick builds one only then): a pending move to

@@ -1,11 +1,11 @@
 # Inter-board messaging over shared windows (DESIGN.md §3): envelopes with CRC, SPSC
-# rings, latest-value topics, the shared block directory, doorbell channels, messages.
+# rings, latest-value topics, the shared block directory, doorbell channels. What the
+# cell sends over them is firmware/protocol's.
 mitpar_firmware_library(mitpar_messaging
   crc32.cpp
   envelope.cpp
   ring.cpp
   topic.cpp
   shared_block.cpp
-  channel.cpp
-  messages.cpp)
+  channel.cpp)
 target_link_libraries(mitpar_messaging PUBLIC mitpar_hal)

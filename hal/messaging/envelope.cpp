@@ -11,7 +11,7 @@ std::uint32_t encode_header(std::uint16_t type, std::uint16_t length) {
 
 bool decode_header(std::uint32_t header, std::uint16_t& type, std::uint16_t& length) {
     const std::uint32_t len = (header >> 8) & 0xFFu;
-    if ((header & 0xFFu) != (~len & 0xFFu) || len > kMaxPayloadWords) {
+    if ((header & 0xFFu) != (~len & 0xFFu) || len > kEnvelopeMaxPayloadWords) {
         return false;
     }
     type = static_cast<std::uint16_t>(header >> 16);
@@ -30,7 +30,7 @@ std::uint32_t envelope_crc(std::uint32_t header, std::uint32_t sequence,
 
 Status write_envelope(SharedWindow envelope, std::uint16_t type, std::uint32_t sequence,
                       const std::uint32_t* payload, std::uint16_t length) {
-    if (length > kMaxPayloadWords || (payload == nullptr && length != 0) ||
+    if (length > kEnvelopeMaxPayloadWords || (payload == nullptr && length != 0) ||
         envelope.word_count < envelope_words(length)) {
         return Status::kInvalidArgument;
     }

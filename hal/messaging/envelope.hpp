@@ -17,7 +17,8 @@
 
 namespace mitpar::hal::messaging {
 
-inline constexpr std::size_t kMaxPayloadWords = 32;
+// The most payload an envelope carries; a channel may give its envelopes less room.
+inline constexpr std::size_t kEnvelopeMaxPayloadWords = 32;
 inline constexpr std::size_t kEnvelopeHeaderWord = 0;
 inline constexpr std::size_t kEnvelopeSequenceWord = 1;
 inline constexpr std::size_t kEnvelopeCrcWord = 2;
@@ -33,11 +34,11 @@ struct Message {
     std::uint16_t type = 0;
     std::uint16_t length = 0;  // payload words
     std::uint32_t sequence = 0;
-    std::uint32_t payload[kMaxPayloadWords] = {};
+    std::uint32_t payload[kEnvelopeMaxPayloadWords] = {};
 };
 
 std::uint32_t encode_header(std::uint16_t type, std::uint16_t length);
-// False if the length and its complement disagree or the length exceeds kMaxPayloadWords.
+// False if the length and its complement disagree or the length exceeds kEnvelopeMaxPayloadWords.
 bool decode_header(std::uint32_t header, std::uint16_t& type, std::uint16_t& length);
 std::uint32_t envelope_crc(std::uint32_t header, std::uint32_t sequence,
                            const std::uint32_t* payload, std::size_t length);

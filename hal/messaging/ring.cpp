@@ -36,7 +36,7 @@ bool last_sequence(const SharedWindow& ring, const RingGeometry& geometry, std::
 
 Status format_ring(SharedWindow window, std::uint32_t capacity, std::size_t max_payload_words) {
     if (!is_power_of_two(capacity) || capacity > kMaxRingCapacity ||
-        max_payload_words > kMaxPayloadWords) {
+        max_payload_words > kEnvelopeMaxPayloadWords) {
         return Status::kInvalidArgument;
     }
     const std::size_t words = ring_words(capacity, max_payload_words);
@@ -61,7 +61,7 @@ Status read_ring_geometry(SharedWindow window, RingGeometry& out) {
     out.slot_words = window.load(kRingSlotWordsWord);
     if (!is_power_of_two(out.capacity) || out.capacity > kMaxRingCapacity ||
         out.slot_words < kEnvelopeOverheadWords ||
-        out.slot_words > envelope_words(kMaxPayloadWords) ||
+        out.slot_words > envelope_words(kEnvelopeMaxPayloadWords) ||
         window.word_count < kRingControlWords + out.capacity * out.slot_words) {
         return Status::kCorrupt;
     }

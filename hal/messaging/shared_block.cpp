@@ -37,7 +37,7 @@ bool valid_party(std::uint32_t party) {
 }
 
 bool valid_spec(const ChannelSpec& spec) {
-    if (spec.max_payload_words > kMaxPayloadWords ||
+    if (spec.max_payload_words > kEnvelopeMaxPayloadWords ||
         !valid_party(static_cast<std::uint32_t>(spec.producer)) ||
         !valid_party(static_cast<std::uint32_t>(spec.consumer))) {
         return false;

@@ -24,8 +24,8 @@
 namespace mitpar::hal::messaging {
 
 inline constexpr std::uint32_t kBlockMagic = 0x4D504152u;  // "MPAR"
-// The block's layout and its messages' (messages.hpp): 2 added ServoStatus::trip_resets
-// and AbortReason::kMoveRejected.
+// The block's layout and its messages' (firmware/protocol/messages.hpp): 2 added
+// ServoStatus::trip_resets and AbortReason::kMoveRejected.
 inline constexpr std::uint32_t kLayoutVersion = 2;
 inline constexpr std::uint32_t kByteOrderMarker = 0x01020304u;
 inline constexpr std::size_t kMaxChannels = 16;

@@ -14,7 +14,7 @@ std::uint32_t next_generation(std::uint32_t generation) {
 }  // namespace
 
 Status format_topic(SharedWindow window, std::size_t max_payload_words) {
-    if (max_payload_words > kMaxPayloadWords) {
+    if (max_payload_words > kEnvelopeMaxPayloadWords) {
         return Status::kInvalidArgument;
     }
     const std::size_t words = topic_words(max_payload_words);
@@ -44,7 +44,7 @@ Status TopicWriter::publish(std::uint16_t type, const std::uint32_t* payload,
         return Status::kNotReady;
     }
     const SharedWindow envelope = window_.slice(kTopicEnvelopeWord, window_.word_count - 1);
-    if (length > kMaxPayloadWords || envelope.word_count < envelope_words(length)) {
+    if (length > kEnvelopeMaxPayloadWords || envelope.word_count < envelope_words(length)) {
         return Status::kInvalidArgument;
     }
     const std::uint32_t done = next_generation(generation_);

@@ -1,6 +1,6 @@
 #include "host_sim/cell/assembly_log_reader.hpp"
 
-#include "firmware/common/cell_channels.hpp"
+#include "firmware/protocol/cell_channels.hpp"
 #include "hal/messaging/shared_block.hpp"
 
 namespace mitpar::cell {
@@ -14,7 +14,7 @@ bool AssemblyLogReader::attach() {
         return false;  // not formatted yet: the learner is still booting
     }
     hal::SharedWindow ring;
-    if (!block.channel(firmware::cell::kAssemblyLog, msg::ChannelKind::kRing, ring).ok() ||
+    if (!block.channel(protocol::kAssemblyLog, msg::ChannelKind::kRing, ring).ok() ||
         ring_.attach(ring) != hal::Status::kOk) {
         return false;
     }
@@ -30,23 +30,24 @@ unsigned AssemblyLogReader::poll(AssemblyLogListener& listener) {
     last_head_word_ = ring_window_.load(msg::kRingHeadWord);
     return ring_.drain(
         [&](const msg::Message& m) {
-            if (m.type == static_cast<std::uint16_t>(msg::MessageType::kAssemblyRecord)) {
-                msg::AssemblyRecord record;
-                if (msg::decode(m, record) == hal::Status::kOk) {
+            if (m.type == static_cast<std::uint16_t>(protocol::MessageType::kAssemblyRecord)) {
+                protocol::AssemblyRecord record;
+                if (protocol::decode(m, record) == hal::Status::kOk) {
                     ++stats_.records;
                     listener.on_assembly(record);
                     return;
                 }
-            } else if (m.type == static_cast<std::uint16_t>(msg::MessageType::kBranchPointRecord)) {
-                msg::BranchPointRecord point;
-                if (msg::decode(m, point) == hal::Status::kOk) {
+            } else if (m.type ==
+                       static_cast<std::uint16_t>(protocol::MessageType::kBranchPointRecord)) {
+                protocol::BranchPointRecord point;
+                if (protocol::decode(m, point) == hal::Status::kOk) {
                     ++stats_.branch_points;
                     listener.on_branch_point(point);
                     return;
                 }
-            } else if (m.type == static_cast<std::uint16_t>(msg::MessageType::kProbeRecord)) {
-                msg::ProbeRecord probe;
-                if (msg::decode(m, probe) == hal::Status::kOk) {
+            } else if (m.type == static_cast<std::uint16_t>(protocol::MessageType::kProbeRecord)) {
+                protocol::ProbeRecord probe;
+                if (protocol::decode(m, probe) == hal::Status::kOk) {
                     ++stats_.probe_records;
                     listener.on_probe(probe);
                     return;

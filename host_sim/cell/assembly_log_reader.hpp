@@ -1,12 +1,12 @@
 // The host's end of the learner's assembly log: the kAssemblyLog ring on the memory board
-// (firmware/common/cell_channels.hpp), read as the Unix host reads it, through its own view
+// (firmware/protocol/cell_channels.hpp), read as the Unix host reads it, through its own view
 // of the board (Party::kHost). The learner formats the board at its start; until then the
 // reader keeps trying to attach. Every verified message is decoded and handed on.
 #pragma once
 
 #include <cstdint>
 
-#include "hal/messaging/messages.hpp"
+#include "firmware/protocol/messages.hpp"
 #include "hal/messaging/ring.hpp"
 #include "hal/messaging/shared_block.hpp"
 #include "hal/shared_window.hpp"
@@ -15,10 +15,11 @@ namespace mitpar::cell {
 
 class AssemblyLogListener {
   public:
-    virtual void on_assembly(const hal::messaging::AssemblyRecord& record) = 0;
-    virtual void on_branch_point(const hal::messaging::BranchPointRecord& point) = 0;
-    // The learner's `probe` (messages.hpp ProbeRecord); a series has no use for it.
-    virtual void on_probe(const hal::messaging::ProbeRecord& /*record*/) {}
+    virtual void on_assembly(const protocol::AssemblyRecord& record) = 0;
+    virtual void on_branch_point(const protocol::BranchPointRecord& point) = 0;
+    // The learner's `probe` (firmware/protocol/messages.hpp ProbeRecord); a series has
+    // no use for it.
+    virtual void on_probe(const protocol::ProbeRecord& /*record*/) {}
 
   protected:
     ~AssemblyLogListener() = default;

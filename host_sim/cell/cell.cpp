@@ -172,8 +172,8 @@ std::string Cell::command(hal::BoardId board, const std::string& line, const std
     return answer;
 }
 
-void Cell::on_assembly(const hal::messaging::AssemblyRecord& record) {
-    if (record.outcome == hal::messaging::AssemblyOutcome::kStarted) {
+void Cell::on_assembly(const protocol::AssemblyRecord& record) {
+    if (record.outcome == protocol::AssemblyOutcome::kStarted) {
         parts_.begin_assembly();
         parts_.present_if_clear();
     }
@@ -182,14 +182,14 @@ void Cell::on_assembly(const hal::messaging::AssemblyRecord& record) {
     }
 }
 
-void Cell::on_branch_point(const hal::messaging::BranchPointRecord& point) {
+void Cell::on_branch_point(const protocol::BranchPointRecord& point) {
     if (listener_ != nullptr) {
         listener_->on_branch_point(point);
     }
 }
 
-void Cell::on_probe(const hal::messaging::ProbeRecord& record) {
-    if (record.outcome == hal::messaging::ProbeOutcome::kStarted) {
+void Cell::on_probe(const protocol::ProbeRecord& record) {
+    if (record.outcome == protocol::ProbeOutcome::kStarted) {
         parts_.begin_probe(probe_hole_);
         parts_.present_if_clear();
     }

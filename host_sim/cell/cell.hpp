@@ -90,9 +90,9 @@ class Cell final : private AssemblyLogListener {
     // Runs until the board's output after `from` ends with `prompt`; throws CellError.
     void await_prompt(hal::BoardId board, std::size_t from, const std::string& prompt,
                       const std::string& line);
-    void on_assembly(const hal::messaging::AssemblyRecord& record) override;
-    void on_branch_point(const hal::messaging::BranchPointRecord& point) override;
-    void on_probe(const hal::messaging::ProbeRecord& record) override;
+    void on_assembly(const protocol::AssemblyRecord& record) override;
+    void on_branch_point(const protocol::BranchPointRecord& point) override;
+    void on_probe(const protocol::ProbeRecord& record) override;
 
     CellConfig config_;
     std::unique_ptr<engine::Cage> cage_;

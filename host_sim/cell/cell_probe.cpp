@@ -11,7 +11,6 @@
 
 namespace mitpar::cell {
 
-namespace msg = hal::messaging;
 namespace fl = firmware::learner;
 
 namespace {
@@ -21,10 +20,10 @@ class Collector final : public AssemblyLogListener {
   public:
     Collector(Cell& cell, const ProbeTrace& trace) : cell_(cell), trace_(trace) {}
 
-    void on_assembly(const msg::AssemblyRecord&) override {}
-    void on_branch_point(const msg::BranchPointRecord&) override {}
-    void on_probe(const msg::ProbeRecord& record) override {
-        if (record.outcome == msg::ProbeOutcome::kStarted) {
+    void on_assembly(const protocol::AssemblyRecord&) override {}
+    void on_branch_point(const protocol::BranchPointRecord&) override {}
+    void on_probe(const protocol::ProbeRecord& record) override {
+        if (record.outcome == protocol::ProbeOutcome::kStarted) {
             return;
         }
         ProbeSample s;
@@ -44,7 +43,7 @@ class Collector final : public AssemblyLogListener {
         if (trace_) {
             trace_(s);
         }
-        if (record.outcome != msg::ProbeOutcome::kStep) {
+        if (record.outcome != protocol::ProbeOutcome::kStep) {
             result_ = s;
             done_ = true;
         }

@@ -15,7 +15,7 @@
 #include <functional>
 #include <vector>
 
-#include "hal/messaging/messages.hpp"
+#include "firmware/protocol/messages.hpp"
 #include "host_sim/engine/sim_time.hpp"
 #include "host_sim/plant/geometry.hpp"
 #include "host_sim/plant/plant_config.hpp"
@@ -50,9 +50,9 @@ struct ProbeSample {
     // The plant's contact when the record reached the host (the engineer looking at the
     // cage; the learner does not know it).
     plant::ContactMode mode = plant::ContactMode::kNone;
-    hal::messaging::ProbeOutcome outcome = hal::messaging::ProbeOutcome::kStep;
-    hal::messaging::AssemblyReason reason = hal::messaging::AssemblyReason::kNone;
-    bool reached_limit() const { return outcome == hal::messaging::ProbeOutcome::kReachedLimit; }
+    protocol::ProbeOutcome outcome = protocol::ProbeOutcome::kStep;
+    protocol::AssemblyReason reason = protocol::AssemblyReason::kNone;
+    bool reached_limit() const { return outcome == protocol::ProbeOutcome::kReachedLimit; }
 };
 
 struct ProbeResult {

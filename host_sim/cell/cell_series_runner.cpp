@@ -15,7 +15,6 @@
 
 namespace mitpar::cell {
 
-namespace msg = hal::messaging;
 namespace fl = firmware::learner;
 using hal::BoardId;
 
@@ -27,24 +26,24 @@ class Forwarder final : public AssemblyLogListener {
     Forwarder(Cell& cell, series::SeriesObserver& out)
         : cell_(cell), out_(out), began_(cell.now()) {}
 
-    void on_assembly(const msg::AssemblyRecord& record) override {
-        msg::AssemblyRecord shifted = record;
+    void on_assembly(const protocol::AssemblyRecord& record) override {
+        protocol::AssemblyRecord shifted = record;
         shifted.number += offset_;
-        if (record.outcome != msg::AssemblyOutcome::kStarted) {
+        if (record.outcome != protocol::AssemblyOutcome::kStarted) {
             ++results_;
             last_ = shifted;
         }
         out_.on_assembly(shifted, elapsed_us());
     }
-    void on_branch_point(const msg::BranchPointRecord& point) override {
-        msg::BranchPointRecord shifted = point;
+    void on_branch_point(const protocol::BranchPointRecord& point) override {
+        protocol::BranchPointRecord shifted = point;
         shifted.assembly += offset_;
         out_.on_branch_point(shifted);
     }
 
     void set_offset(std::uint32_t offset) { offset_ = offset; }
     std::uint32_t results() const { return results_; }
-    const msg::AssemblyRecord& last() const { return last_; }
+    const protocol::AssemblyRecord& last() const { return last_; }
     std::uint64_t elapsed_us() const { return (cell_.now() - began_) / engine::kMicrosecond; }
 
   private:
@@ -53,7 +52,7 @@ class Forwarder final : public AssemblyLogListener {
     engine::SimTime began_;
     std::uint32_t offset_ = 0;
     std::uint32_t results_ = 0;
-    msg::AssemblyRecord last_{};
+    protocol::AssemblyRecord last_{};
 };
 
 bool run_phase(Cell& cell, Forwarder& forwarder, std::uint32_t count, engine::SimTime limit,
@@ -88,12 +87,12 @@ bool run_phase(Cell& cell, Forwarder& forwarder, std::uint32_t count, engine::Si
             stop.message = result.message;
             return false;
         }
-        if (forwarder.last().outcome == msg::AssemblyOutcome::kAborted &&
-            forwarder.last().reason == msg::AssemblyReason::kForceOverload) {
+        if (forwarder.last().outcome == protocol::AssemblyOutcome::kAborted &&
+            forwarder.last().reason == protocol::AssemblyReason::kForceOverload) {
             attend_to_cell(cell);
         }
         // A fault abort ends the learner's series: the cell needs the operator.
-        if (forwarder.last().outcome == msg::AssemblyOutcome::kAborted &&
+        if (forwarder.last().outcome == protocol::AssemblyOutcome::kAborted &&
             forwarder.results() < target && learner_idle(cell)) {
             stop.message = "the learner ended the series at assembly " +
                            std::to_string(forwarder.last().number) + ": aborted, " +

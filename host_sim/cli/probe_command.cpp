@@ -19,7 +19,6 @@ namespace mitpar::sim {
 using cell::ProbeOptions;
 using cell::ProbeResult;
 using cell::ProbeSample;
-namespace msg = hal::messaging;
 
 namespace {
 
@@ -68,7 +67,7 @@ std::string annotation(const ProbeSample& s) {
         return "";
     }
     std::string text = std::string(" (") + firmware::learner::to_string(s.outcome);
-    if (s.reason != msg::AssemblyReason::kNone) {
+    if (s.reason != protocol::AssemblyReason::kNone) {
         text += std::string(": ") + firmware::learner::to_string(s.reason);
     }
     return text + ")";
@@ -203,8 +202,8 @@ void add_probe_command(CLI::App& app, PlantChoice& plant_choice, int& status) {
         if (*trace) {
             tracer = [csv](const ProbeSample& s) {
                 if (*csv) {
-                    print_probe_csv_row(s.outcome == msg::ProbeOutcome::kStep ? "step" : "last", s,
-                                        std::cout);
+                    print_probe_csv_row(
+                        s.outcome == protocol::ProbeOutcome::kStep ? "step" : "last", s, std::cout);
                 } else {
                     print_trace_line(s, std::cout);
                 }

@@ -22,6 +22,6 @@ target_link_libraries(mitpar_series
   PUBLIC mitpar_plant
   PRIVATE tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
 # Firmware libraries linked only: their no-exceptions rules are not this host code's.
-foreach(firmware_lib mitpar_learner_image mitpar_learner mitpar_messaging mitpar_hal)
+foreach(firmware_lib mitpar_learner_image mitpar_learner mitpar_protocol mitpar_messaging mitpar_hal)
   target_link_libraries(mitpar_series PUBLIC $<LINK_ONLY:${firmware_lib}>)
 endforeach()

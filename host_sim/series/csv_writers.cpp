@@ -27,7 +27,7 @@ void write_assemblies_csv(const SeriesLog& log, std::ostream& out) {
     out << "number,outcome,reason,necessary_x_moves,total_x_moves,new_states,states_visited,"
            "branch_points,sim_seconds,pi1,pi2\n";
     for (const AssemblyRow& row : log.rows()) {
-        const hal::messaging::AssemblyRecord& r = row.record;
+        const protocol::AssemblyRecord& r = row.record;
         out << r.number << ',' << fl::to_string(r.outcome) << ',' << fl::to_string(r.reason) << ','
             << r.necessary_x_moves << ',' << r.total_x_moves << ',' << r.new_states << ','
             << r.states_visited << ',' << r.branch_points << ','
@@ -38,11 +38,11 @@ void write_assemblies_csv(const SeriesLog& log, std::ostream& out) {
 
 void write_branch_points_csv(const SeriesLog& log, std::ostream& out) {
     out << "assembly,outcome,branch,states,net_x,net_theta\n";
-    for (const hal::messaging::BranchPointRecord& b : log.branch_points()) {
+    for (const protocol::BranchPointRecord& b : log.branch_points()) {
         const auto outcome = log.outcome_of(b.assembly);
         out << b.assembly << ',' << (outcome ? fl::to_string(*outcome) : "unknown") << ','
             << b.index + 1 << ',';
-        for (std::uint32_t i = 0; i < b.key_count && i < hal::messaging::kBranchKeySlots; ++i) {
+        for (std::uint32_t i = 0; i < b.key_count && i < protocol::kBranchKeySlots; ++i) {
             out << (i == 0 ? "" : " ") << b.key[i];
         }
         out << ',' << b.net_x << ',' << b.net_theta << '\n';

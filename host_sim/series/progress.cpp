@@ -11,14 +11,14 @@ ProgressObserver::ProgressObserver(SeriesObserver& inner, std::uint32_t total, s
                                    bool in_place)
     : inner_(inner), total_(total), out_(out), in_place_(in_place) {}
 
-void ProgressObserver::on_assembly(const hal::messaging::AssemblyRecord& record,
+void ProgressObserver::on_assembly(const protocol::AssemblyRecord& record,
                                    std::uint64_t sim_time_us) {
     inner_.on_assembly(record, sim_time_us);
-    if (record.outcome == hal::messaging::AssemblyOutcome::kStarted) {
+    if (record.outcome == protocol::AssemblyOutcome::kStarted) {
         return;
     }
     ++finished_;
-    inserted_ += record.outcome == hal::messaging::AssemblyOutcome::kInserted ? 1 : 0;
+    inserted_ += record.outcome == protocol::AssemblyOutcome::kInserted ? 1 : 0;
     metrics_.push_back(metrics_of(record));
     if (!in_place_ && finished_ % 10 != 0 && finished_ != total_) {
         return;
@@ -42,7 +42,7 @@ void ProgressObserver::on_assembly(const hal::messaging::AssemblyRecord& record,
     }
 }
 
-void ProgressObserver::on_branch_point(const hal::messaging::BranchPointRecord& record) {
+void ProgressObserver::on_branch_point(const protocol::BranchPointRecord& record) {
     inner_.on_branch_point(record);
 }
 

@@ -17,9 +17,8 @@ namespace mitpar::series {
 class ProgressObserver : public SeriesObserver {
   public:
     ProgressObserver(SeriesObserver& inner, std::uint32_t total, std::ostream& out, bool in_place);
-    void on_assembly(const hal::messaging::AssemblyRecord& record,
-                     std::uint64_t sim_time_us) override;
-    void on_branch_point(const hal::messaging::BranchPointRecord& record) override;
+    void on_assembly(const protocol::AssemblyRecord& record, std::uint64_t sim_time_us) override;
+    void on_branch_point(const protocol::BranchPointRecord& record) override;
     // Ends an in-place line.
     void finish();
 

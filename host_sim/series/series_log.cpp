@@ -2,8 +2,8 @@
 
 namespace mitpar::series {
 
-using hal::messaging::AssemblyOutcome;
-using hal::messaging::AssemblyRecord;
+using protocol::AssemblyOutcome;
+using protocol::AssemblyRecord;
 
 learner::AssemblyMetrics metrics_of(const AssemblyRecord& r) {
     learner::AssemblyMetrics m;
@@ -38,7 +38,7 @@ void SeriesLog::on_assembly(const AssemblyRecord& record, std::uint64_t sim_time
     inserted_ += record.outcome == AssemblyOutcome::kInserted ? 1 : 0;
 }
 
-void SeriesLog::on_branch_point(const hal::messaging::BranchPointRecord& record) {
+void SeriesLog::on_branch_point(const protocol::BranchPointRecord& record) {
     branch_points_.push_back(record);
 }
 

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "hal/messaging/messages.hpp"
+#include "firmware/protocol/messages.hpp"
 #include "host_sim/series/series_plan.hpp"
 #include "learner/state_table.hpp"
 
@@ -19,10 +19,9 @@ class SeriesObserver {
     virtual ~SeriesObserver() = default;
     // Every AssemblyRecord, kStarted announcements included; sim_time_us is the simulated
     // time (since the series began) at which the host received it.
-    virtual void on_assembly(const hal::messaging::AssemblyRecord& record,
-                             std::uint64_t sim_time_us) = 0;
+    virtual void on_assembly(const protocol::AssemblyRecord& record, std::uint64_t sim_time_us) = 0;
     // The branch points of an assembly, after its finishing AssemblyRecord, in order.
-    virtual void on_branch_point(const hal::messaging::BranchPointRecord& record) = 0;
+    virtual void on_branch_point(const protocol::BranchPointRecord& record) = 0;
 };
 
 struct SeriesOutcome {

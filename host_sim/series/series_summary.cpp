@@ -7,8 +7,8 @@
 namespace mitpar::series {
 namespace {
 
-using hal::messaging::AssemblyOutcome;
-using hal::messaging::BranchPointRecord;
+using protocol::AssemblyOutcome;
+using protocol::BranchPointRecord;
 
 std::optional<double> ratio(std::size_t num, std::size_t den) {
     if (den == 0) {
@@ -42,7 +42,7 @@ std::optional<double> median(std::vector<std::uint32_t> v) {
 }
 
 std::vector<std::int32_t> key_of(const BranchPointRecord& b) {
-    const std::size_t n = std::min<std::size_t>(b.key_count, hal::messaging::kBranchKeySlots);
+    const std::size_t n = std::min<std::size_t>(b.key_count, protocol::kBranchKeySlots);
     return {b.key, b.key + n};
 }
 

@@ -22,8 +22,8 @@
 #include "board/dt1401/board_table.hpp"
 #include "board/dt1406/board_table.hpp"
 #include "board/mvme340/board_table.hpp"
-#include "firmware/common/cell_channels.hpp"
-#include "hal/messaging/messages.hpp"
+#include "firmware/protocol/cell_channels.hpp"
+#include "firmware/protocol/messages.hpp"
 #include "hal/messaging/shared_block.hpp"
 #include "hal/messaging/topic.hpp"
 #include "host_sim/engine/cage.hpp"
@@ -243,7 +243,7 @@ class LearnerStandIn final : public toolchain::HarnessDevices {
             msg::SharedBlock block;
             hal::SharedWindow channel;
             if (!block.attach(run_.cage().dpram(BoardId::kServo).window()).ok() ||
-                !block.channel(firmware::cell::kLearnerHeartbeat, msg::ChannelKind::kTopic, channel)
+                !block.channel(protocol::kLearnerHeartbeat, msg::ChannelKind::kTopic, channel)
                      .ok() ||
                 writer_.attach(channel) != hal::Status::kOk) {
                 return;  // the servo has not formatted its block yet
@@ -251,7 +251,8 @@ class LearnerStandIn final : public toolchain::HarnessDevices {
             attached_ = true;
         }
         msg::Message wire;
-        msg::encode(msg::Heartbeat{BoardId::kLearner, ++beats_, msg::kHeartbeatRunning}, wire);
+        protocol::encode(
+            protocol::Heartbeat{BoardId::kLearner, ++beats_, protocol::kHeartbeatRunning}, wire);
         ASSERT_EQ(writer_.publish(wire.type, wire.payload, wire.length), hal::Status::kOk);
     }
 

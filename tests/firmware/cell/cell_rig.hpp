@@ -8,9 +8,9 @@
 
 #include <gtest/gtest.h>
 
-#include "firmware/common/cell_channels.hpp"
+#include "firmware/protocol/cell_channels.hpp"
+#include "firmware/protocol/messages.hpp"
 #include "hal/messaging/channel.hpp"
-#include "hal/messaging/messages.hpp"
 #include "hal/messaging/ring.hpp"
 #include "hal/messaging/shared_block.hpp"
 #include "hal/messaging/topic.hpp"
@@ -24,6 +24,8 @@ using engine::kMillisecond;
 using engine::SimTime;
 using hal::BoardId;
 namespace msg = hal::messaging;
+using msg::ChannelKind;
+using msg::ChannelSpec;
 
 struct CellRig {
     explicit CellRig(std::uint64_t seed = 1)
@@ -78,7 +80,7 @@ struct CellRig {
 template <typename M>
 hal::Status push(msg::RingProducer& ring, const M& message) {
     msg::Message wire;
-    msg::encode(message, wire);
+    protocol::encode(message, wire);
     return ring.push(wire.type, wire.payload, wire.length);
 }
 
@@ -95,7 +97,7 @@ std::vector<M> of_type(const std::vector<msg::Message>& messages) {
     for (const msg::Message& m : messages) {
         M decoded;
         if (m.type == static_cast<std::uint16_t>(M::kType) &&
-            msg::decode(m, decoded) == hal::Status::kOk) {
+            protocol::decode(m, decoded) == hal::Status::kOk) {
             out.push_back(decoded);
         }
     }
@@ -110,7 +112,7 @@ struct TopicStandIn {
     template <typename M>
     void publish(const M& message) {
         msg::Message wire;
-        msg::encode(message, wire);
+        protocol::encode(message, wire);
         ASSERT_EQ(writer.publish(wire.type, wire.payload, wire.length), hal::Status::kOk);
     }
     msg::TopicWriter writer;
@@ -125,7 +127,7 @@ bool read_topic(CellRig& rig, hal::SharedWindow block, std::uint16_t id, M& out)
     msg::Message wire;
     msg::TopicUpdate update;
     return reader.read(wire, update) == hal::Status::kOk &&
-           msg::decode(wire, out) == hal::Status::kOk;
+           protocol::decode(wire, out) == hal::Status::kOk;
 }
 
 }  // namespace mitpar::firmware::cell::test

@@ -21,24 +21,25 @@ struct LearnerCell : CellRig {
     LearnerCell()
         : image(std::make_unique<LearnerImage>(cage.learner())),
           runner(engine::make_runner("learner", *image, cage.learner())) {
-        format_as(BoardId::kServo, kServoDpram);
-        format_as(BoardId::kForceIo, kForceIoDpram);
+        format_as(BoardId::kServo, protocol::kServoDpram);
+        format_as(BoardId::kForceIo, protocol::kForceIoDpram);
         scheduler.attach(BoardId::kLearner, runner);
         scheduler.run_until(kMillisecond);
-        set_points = consumer(dpram(BoardId::kServo), kSetPoints);
-        force_commands = consumer(dpram(BoardId::kForceIo), kForceCommands);
-        log = consumer(cage.processor(BoardId::kLearner).memory_board, kAssemblyLog);
-        force_events = producer(dpram(BoardId::kLearner), kForceEvents);
+        set_points = consumer(dpram(BoardId::kServo), protocol::kSetPoints);
+        force_commands = consumer(dpram(BoardId::kForceIo), protocol::kForceCommands);
+        log = consumer(cage.processor(BoardId::kLearner).memory_board, protocol::kAssemblyLog);
+        force_events = producer(dpram(BoardId::kLearner), protocol::kForceEvents);
         // The learner formats its block when it starts: attach the stand-ins after that.
-        servo_heartbeat.emplace(*this, dpram(BoardId::kLearner), kServoHeartbeat);
-        force_io_heartbeat.emplace(*this, dpram(BoardId::kLearner), kForceIoHeartbeat);
+        servo_heartbeat.emplace(*this, dpram(BoardId::kLearner), protocol::kServoHeartbeat);
+        force_io_heartbeat.emplace(*this, dpram(BoardId::kLearner), protocol::kForceIoHeartbeat);
     }
 
     // The peers' heartbeats, as a live servo and force/IO board would publish them.
     void beat(std::uint32_t counter) {
-        servo_heartbeat->publish(msg::Heartbeat{BoardId::kServo, counter, msg::kHeartbeatRunning});
+        servo_heartbeat->publish(
+            protocol::Heartbeat{BoardId::kServo, counter, protocol::kHeartbeatRunning});
         force_io_heartbeat->publish(
-            msg::Heartbeat{BoardId::kForceIo, counter, msg::kHeartbeatRunning});
+            protocol::Heartbeat{BoardId::kForceIo, counter, protocol::kHeartbeatRunning});
     }
     // Runs `duration` with the peers beating every 10 ms.
     void run_alive(SimTime duration) {
@@ -71,24 +72,24 @@ TEST(LearnerImage, StartAnnouncesTheAssemblyAndAsksForAnOffsetReset) {
     const std::string reply = cell.type("start 1");
     EXPECT_NE(reply.find("learner> "), std::string::npos) << reply;
 
-    const auto records = of_type<msg::AssemblyRecord>(drain(cell.log));
+    const auto records = of_type<protocol::AssemblyRecord>(drain(cell.log));
     ASSERT_EQ(records.size(), 1u);
-    EXPECT_EQ(records[0].outcome, msg::AssemblyOutcome::kStarted);
+    EXPECT_EQ(records[0].outcome, protocol::AssemblyOutcome::kStarted);
     EXPECT_EQ(records[0].number, 1u);
-    const auto commands = of_type<msg::ForceCommand>(drain(cell.force_commands));
+    const auto commands = of_type<protocol::ForceCommand>(drain(cell.force_commands));
     ASSERT_EQ(commands.size(), 1u);
-    EXPECT_EQ(commands[0].op, msg::ForceOp::kOffsetReset);
+    EXPECT_EQ(commands[0].op, protocol::ForceOp::kOffsetReset);
     EXPECT_EQ(commands[0].assembly, 1u);
 
     // Zeroed: the first move of the assembly goes to the servo.
-    ASSERT_EQ(push(cell.force_events, msg::OffsetResetDone{1, msg::OffsetResult::kOk}),
+    ASSERT_EQ(push(cell.force_events, protocol::OffsetResetDone{1, protocol::OffsetResult::kOk}),
               hal::Status::kOk);
     cell.run_alive(20 * kMillisecond);
-    const auto moves = of_type<msg::SetPoint>(drain(cell.set_points));
+    const auto moves = of_type<protocol::SetPoint>(drain(cell.set_points));
     ASSERT_EQ(moves.size(), 1u);
     EXPECT_NE(moves[0].move_id, 0u);
-    msg::Heartbeat beat;
-    ASSERT_TRUE(read_topic(cell, cell.dpram(BoardId::kServo), kLearnerHeartbeat, beat));
+    protocol::Heartbeat beat;
+    ASSERT_TRUE(read_topic(cell, cell.dpram(BoardId::kServo), protocol::kLearnerHeartbeat, beat));
     EXPECT_EQ(beat.board, BoardId::kLearner);
 }
 
@@ -100,14 +101,14 @@ TEST(LearnerImage, ASilentForceIoBoardEndsTheSeries) {
     // Only the servo keeps beating: force/IO stalls.
     for (int i = 0; i < 40; ++i) {
         cell.servo_heartbeat->publish(
-            msg::Heartbeat{BoardId::kServo, ++cell.beats, msg::kHeartbeatRunning});
+            protocol::Heartbeat{BoardId::kServo, ++cell.beats, protocol::kHeartbeatRunning});
         cell.scheduler.run_until(cell.scheduler.now() + 10 * kMillisecond);
     }
     EXPECT_FALSE(cell.image->service().running());
     EXPECT_EQ(cell.image->counters().peers_lost, 1u);
-    const auto records = of_type<msg::AssemblyRecord>(drain(cell.log));
+    const auto records = of_type<protocol::AssemblyRecord>(drain(cell.log));
     ASSERT_FALSE(records.empty());
-    EXPECT_EQ(records.back().outcome, msg::AssemblyOutcome::kAborted);
+    EXPECT_EQ(records.back().outcome, protocol::AssemblyOutcome::kAborted);
 }
 
 TEST(LearnerImage, ConsoleAnswersStatusAndRefusesBadInput) {

@@ -24,21 +24,22 @@ constexpr SimTime kHeartbeatTimeout = 50 * kMillisecond;
 struct ServoCell : CellRig {
     explicit ServoCell(const servo::ServoImageConfig& config = {})
         : image(cage.servo(), config), runner(engine::make_runner("servo", image, cage.servo())) {
-        format_as(BoardId::kLearner, kLearnerDpram);
-        format_as(BoardId::kForceIo, kForceIoDpram);
+        format_as(BoardId::kLearner, protocol::kLearnerDpram);
+        format_as(BoardId::kForceIo, protocol::kForceIoDpram);
         scheduler.attach(BoardId::kServo, runner);
         scheduler.run_until(kMillisecond / 2);  // start(): the servo formats its block
-        set_points = producer(dpram(BoardId::kServo), kSetPoints);
-        aborts = producer(dpram(BoardId::kServo), kServoAborts);
-        learner_events = consumer(dpram(BoardId::kLearner), kServoEvents);
-        move_events = consumer(dpram(BoardId::kForceIo), kMoveEvents);
-        heartbeat.emplace(*this, dpram(BoardId::kServo), kLearnerHeartbeat);
+        set_points = producer(dpram(BoardId::kServo), protocol::kSetPoints);
+        aborts = producer(dpram(BoardId::kServo), protocol::kServoAborts);
+        learner_events = consumer(dpram(BoardId::kLearner), protocol::kServoEvents);
+        move_events = consumer(dpram(BoardId::kForceIo), protocol::kMoveEvents);
+        heartbeat.emplace(*this, dpram(BoardId::kServo), protocol::kLearnerHeartbeat);
     }
 
     // The learner's heartbeat every 10 ms (5 per servo timeout) until `until`.
     void run_with_heartbeat(SimTime until) {
         while (scheduler.now() < until) {
-            heartbeat->publish(msg::Heartbeat{BoardId::kLearner, ++beats, msg::kHeartbeatRunning});
+            heartbeat->publish(
+                protocol::Heartbeat{BoardId::kLearner, ++beats, protocol::kHeartbeatRunning});
             last_beat = scheduler.now();
             scheduler.run_until(std::min(until, scheduler.now() + 10 * kMillisecond));
         }
@@ -50,10 +51,10 @@ struct ServoCell : CellRig {
         return run_until(limit, off);
     }
 
-    msg::SetPoint grip_move(std::uint32_t id, float x, float z, float theta) {
-        msg::SetPoint sp;
+    protocol::SetPoint grip_move(std::uint32_t id, float x, float z, float theta) {
+        protocol::SetPoint sp;
         sp.move_id = id;
-        sp.frame = msg::SetPointFrame::kGrip;
+        sp.frame = protocol::SetPointFrame::kGrip;
         sp.grip_x_in = x;
         sp.grip_z_in = z;
         sp.grip_theta_rad = theta;
@@ -86,8 +87,8 @@ TEST(ServoImage, AttachesToAPeerFormattedAfterItStarted) {
     rig.scheduler.attach(BoardId::kServo, runner);
     rig.scheduler.run_until(30 * kMillisecond);
     EXPECT_FALSE(image.peers_attached());  // kNotReady at boot is normal
-    rig.format_as(BoardId::kLearner, kLearnerDpram);
-    rig.format_as(BoardId::kForceIo, kForceIoDpram);
+    rig.format_as(BoardId::kLearner, protocol::kLearnerDpram);
+    rig.format_as(BoardId::kForceIo, protocol::kForceIoDpram);
     rig.scheduler.run_until(50 * kMillisecond);
     EXPECT_TRUE(image.peers_attached());
 }
@@ -103,8 +104,8 @@ TEST(ServoImage, SetPointMovesThePlantAndReportsTheMoveDone) {
     EXPECT_NEAR(cell.cage.plant().axis(plant::AxisId::kZ).position(), -0.05, 0.002);
     EXPECT_EQ(cell.image.counters().set_points, 1u);
 
-    const auto to_force_io = of_type<msg::MoveDone>(drain(cell.move_events));
-    const auto to_learner = of_type<msg::MoveDone>(drain(cell.learner_events));
+    const auto to_force_io = of_type<protocol::MoveDone>(drain(cell.move_events));
+    const auto to_learner = of_type<protocol::MoveDone>(drain(cell.learner_events));
     ASSERT_EQ(to_force_io.size(), 1u);
     ASSERT_EQ(to_learner.size(), 1u);
     EXPECT_EQ(to_force_io[0], to_learner[0]);
@@ -115,15 +116,16 @@ TEST(ServoImage, SetPointMovesThePlantAndReportsTheMoveDone) {
     EXPECT_NEAR(to_force_io[0].grip_z_in, cell.cage.plant().axis(plant::AxisId::kZ).position(),
                 0.001);
 
-    msg::ServoStatus status;
-    ASSERT_TRUE(read_topic(cell, cell.dpram(BoardId::kLearner), kServoStatus, status));
+    protocol::ServoStatus status;
+    ASSERT_TRUE(read_topic(cell, cell.dpram(BoardId::kLearner), protocol::kServoStatus, status));
     EXPECT_EQ(status.move_id, 7u);
     // A later status: the axis may have crept within the 3-count band that ended the move.
     EXPECT_NEAR(status.position[0], to_learner[0].grip_x_in, 0.001);
     EXPECT_EQ(status.amplifiers_enabled, 0x3Fu);
     EXPECT_EQ(status.faults, 0u);
-    msg::Heartbeat servo_beat;
-    ASSERT_TRUE(read_topic(cell, cell.dpram(BoardId::kLearner), kServoHeartbeat, servo_beat));
+    protocol::Heartbeat servo_beat;
+    ASSERT_TRUE(
+        read_topic(cell, cell.dpram(BoardId::kLearner), protocol::kServoHeartbeat, servo_beat));
     EXPECT_EQ(servo_beat.board, BoardId::kServo);
     EXPECT_GT(servo_beat.counter, 30u);
 }
@@ -143,10 +145,10 @@ TEST(ServoImage, CorrectiveStepsArriveWithinTheServoErrorSpec) {
         EXPECT_NEAR(p.axis(plant::AxisId::kX).position(), s[0], 0.002) << "move " << id;
         EXPECT_NEAR(p.axis(plant::AxisId::kZ).position(), s[1], 0.002) << "move " << id;
         EXPECT_NEAR(p.axis(plant::AxisId::kTilt).position(), s[2], 0.0005) << "move " << id;
-        const auto done = of_type<msg::MoveDone>(drain(cell.learner_events));
+        const auto done = of_type<protocol::MoveDone>(drain(cell.learner_events));
         ASSERT_EQ(done.size(), 1u) << "move " << id;
         EXPECT_EQ(done[0].move_id, id);
-        EXPECT_EQ(done[0].flags & msg::kMoveTimedOut, 0u);
+        EXPECT_EQ(done[0].flags & protocol::kMoveTimedOut, 0u);
     }
     EXPECT_EQ(cell.image.counters().moves_timed_out, 0u);
 }
@@ -163,12 +165,12 @@ TEST(ServoImage, AMoveThatNeverComesToRestIsDoneAtTheTimeoutAndFlagged) {
     cell.run_with_heartbeat(20 * kMillisecond);
     ASSERT_EQ(push(cell.set_points, cell.grip_move(9, 0.01f, 0.0f, 0.0f)), hal::Status::kOk);
     cell.run_with_heartbeat(cell.scheduler.now() + 400 * kMillisecond);
-    EXPECT_TRUE(of_type<msg::MoveDone>(drain(cell.learner_events)).empty());
+    EXPECT_TRUE(of_type<protocol::MoveDone>(drain(cell.learner_events)).empty());
     cell.run_with_heartbeat(cell.scheduler.now() + 300 * kMillisecond);
-    const auto done = of_type<msg::MoveDone>(drain(cell.learner_events));
+    const auto done = of_type<protocol::MoveDone>(drain(cell.learner_events));
     ASSERT_EQ(done.size(), 1u);
     EXPECT_EQ(done[0].move_id, 9u);
-    EXPECT_EQ(done[0].flags, msg::kMoveTimedOut);
+    EXPECT_EQ(done[0].flags, protocol::kMoveTimedOut);
     EXPECT_EQ(cell.image.counters().moves_timed_out, 1u);
 }
 
@@ -179,16 +181,16 @@ TEST(ServoImage, SetPointOutsideTravelIsRejectedAndFlagged) {
     cell.run_with_heartbeat(60 * kMillisecond);
     EXPECT_EQ(cell.image.counters().set_points_rejected, 1u);
     EXPECT_NEAR(cell.cage.plant().axis(plant::AxisId::kX).position(), 0.0, 0.003);
-    msg::ServoStatus status;
-    ASSERT_TRUE(read_topic(cell, cell.dpram(BoardId::kLearner), kServoStatus, status));
-    EXPECT_NE(status.faults & msg::kFaultSetPointRejected, 0u);
+    protocol::ServoStatus status;
+    ASSERT_TRUE(read_topic(cell, cell.dpram(BoardId::kLearner), protocol::kServoStatus, status));
+    EXPECT_NE(status.faults & protocol::kFaultSetPointRejected, 0u);
     // The learner hears at once that move 3 will never be done, and why.
-    const auto refused = of_type<msg::Abort>(drain(cell.learner_events));
+    const auto refused = of_type<protocol::Abort>(drain(cell.learner_events));
     ASSERT_EQ(refused.size(), 1u);
-    EXPECT_EQ(refused[0].reason, msg::AbortReason::kMoveRejected);
+    EXPECT_EQ(refused[0].reason, protocol::AbortReason::kMoveRejected);
     EXPECT_EQ(refused[0].source, BoardId::kServo);
     EXPECT_EQ(refused[0].move_id, 3u);
-    EXPECT_EQ(refused[0].component, msg::Component::kAxisX);
+    EXPECT_EQ(refused[0].component, protocol::Component::kAxisX);
     EXPECT_FLOAT_EQ(refused[0].value, 50.0f);
     EXPECT_FLOAT_EQ(refused[0].limit, 6.0f);
 }
@@ -206,19 +208,23 @@ TEST(ServoImage, LearnerHeartbeatStoppedTurnsTheAmplifiersOffWithinTwoTicks) {
     EXPECT_EQ(cell.image.controller().trip().cause, TripCause::kHeartbeatLost);
 
     cell.scheduler.run_for(5 * kMillisecond);
-    const auto aborts = of_type<msg::Abort>(drain(cell.learner_events));
+    const auto aborts = of_type<protocol::Abort>(drain(cell.learner_events));
     ASSERT_EQ(aborts.size(), 1u);
-    EXPECT_EQ(aborts[0].reason, msg::AbortReason::kHeartbeatLost);
+    EXPECT_EQ(aborts[0].reason, protocol::AbortReason::kHeartbeatLost);
     EXPECT_EQ(aborts[0].source, BoardId::kServo);
-    EXPECT_EQ(aborts[0].component, msg::Component::kLink);
+    EXPECT_EQ(aborts[0].component, protocol::Component::kLink);
 }
 
 TEST(ServoImage, ForceOverloadAbortTurnsTheAmplifiersOffWithinTwoTicks) {
     ServoCell cell;
     cell.run_with_heartbeat(60 * kMillisecond);
     ASSERT_TRUE(cell.amplifiers_on());
-    msg::Abort overload{
-        msg::AbortReason::kForceOverload, BoardId::kForceIo, msg::Component::kFz, 61.0f, 50.0f, 0};
+    protocol::Abort overload{protocol::AbortReason::kForceOverload,
+                             BoardId::kForceIo,
+                             protocol::Component::kFz,
+                             61.0f,
+                             50.0f,
+                             0};
     const SimTime sent = cell.scheduler.now();
     ASSERT_EQ(push(cell.aborts, overload), hal::Status::kOk);
     const SimTime off = cell.run_until_amplifiers_off(sent + 20 * kTick);
@@ -237,7 +243,7 @@ TEST(ServoImage, FrozenEncoderTurnsTheAmplifiersOffWithinTwoTicksOfDetection) {
     // heartbeat going so that nothing else trips.
     SimTime tripped = 0;
     while (cell.scheduler.now() < 300 * kMillisecond && tripped == 0) {
-        cell.heartbeat->publish(msg::Heartbeat{BoardId::kLearner, ++cell.beats, 1});
+        cell.heartbeat->publish(protocol::Heartbeat{BoardId::kLearner, ++cell.beats, 1});
         auto is_tripped = [&] { return cell.image.controller().state() == ServoState::kTripped; };
         const SimTime t = cell.run_until(cell.scheduler.now() + 10 * kMillisecond, is_tripped);
         tripped = is_tripped() ? t : 0;
@@ -249,10 +255,10 @@ TEST(ServoImage, FrozenEncoderTurnsTheAmplifiersOffWithinTwoTicksOfDetection) {
     EXPECT_LE(off, tripped + 2 * kTick);
 
     cell.scheduler.run_for(3 * kMillisecond);
-    const auto aborts = of_type<msg::Abort>(drain(cell.learner_events));
+    const auto aborts = of_type<protocol::Abort>(drain(cell.learner_events));
     ASSERT_EQ(aborts.size(), 1u);
-    EXPECT_EQ(aborts[0].reason, msg::AbortReason::kServoFault);
-    EXPECT_EQ(aborts[0].component, msg::Component::kAxisX);
+    EXPECT_EQ(aborts[0].reason, protocol::AbortReason::kServoFault);
+    EXPECT_EQ(aborts[0].component, protocol::Component::kAxisX);
     EXPECT_EQ(aborts[0].move_id, 9u);
 }
 

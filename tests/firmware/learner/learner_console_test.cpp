@@ -14,7 +14,6 @@ namespace mitpar::firmware::learner {
 namespace {
 
 namespace lrn = mitpar::learner;
-namespace msg = hal::messaging;
 using fixture::Rig;
 using fixture::TestTable;
 using ::testing::HasSubstr;

@@ -11,7 +11,6 @@ namespace mitpar::firmware::learner {
 namespace {
 
 namespace lrn = mitpar::learner;
-namespace msg = hal::messaging;
 using fixture::count_outcome;
 using fixture::Rig;
 
@@ -24,7 +23,9 @@ struct ProbeRig : Rig {
         out.on_probe_started = [this](std::uint32_t) { goal = kGoal; };
     }
     // What force_io answered to set point `i` (the rig's pump feeds exactly this).
-    msg::Settled fed(std::size_t i) const { return fixture::toy_settled(out.set_points[i], goal); }
+    protocol::Settled fed(std::size_t i) const {
+        return fixture::toy_settled(out.set_points[i], goal);
+    }
 };
 
 TEST(LearnerProbe, EachApproachStartsLikeAnAssemblyAndEndsAtTheForceLimit) {
@@ -36,7 +37,7 @@ TEST(LearnerProbe, EachApproachStartsLikeAnAssemblyAndEndsAtTheForceLimit) {
     EXPECT_TRUE(rig.service.running());
     EXPECT_EQ(rig.service.status().kind, RunKind::kProbe);
     ASSERT_EQ(rig.out.probes.size(), 1u);
-    EXPECT_EQ(rig.out.probes[0].outcome, msg::ProbeOutcome::kStarted);
+    EXPECT_EQ(rig.out.probes[0].outcome, protocol::ProbeOutcome::kStarted);
     EXPECT_EQ(rig.out.offset_requests.size(), 1u);
     EXPECT_TRUE(rig.out.set_points.empty());  // nothing moves before the sensor is zeroed
     rig.pump();
@@ -44,7 +45,7 @@ TEST(LearnerProbe, EachApproachStartsLikeAnAssemblyAndEndsAtTheForceLimit) {
     EXPECT_TRUE(rig.out.records.empty());  // no assembly, nothing learned
     EXPECT_EQ(rig.table->size(), 0u);
     EXPECT_EQ(rig.out.offset_requests.size(), 3u);
-    EXPECT_EQ(count_outcome(rig.out.probes, msg::ProbeOutcome::kStarted), 3u);
+    EXPECT_EQ(count_outcome(rig.out.probes, protocol::ProbeOutcome::kStarted), 3u);
 
     const auto results = rig.out.probe_results();
     ASSERT_EQ(results.size(), 3u);
@@ -52,10 +53,10 @@ TEST(LearnerProbe, EachApproachStartsLikeAnAssemblyAndEndsAtTheForceLimit) {
     const double inc = fixture::toy_config().increment_z;
     std::size_t at = 0;  // the approach's start move in set_points
     for (std::size_t k = 0; k < results.size(); ++k) {
-        const msg::ProbeRecord& r = results[k];
+        const protocol::ProbeRecord& r = results[k];
         EXPECT_EQ(r.number, k + 1);
-        EXPECT_EQ(r.outcome, msg::ProbeOutcome::kReachedLimit);
-        EXPECT_EQ(r.reason, msg::AssemblyReason::kNone);
+        EXPECT_EQ(r.outcome, protocol::ProbeOutcome::kReachedLimit);
+        EXPECT_EQ(r.reason, protocol::AssemblyReason::kNone);
         EXPECT_EQ(rig.service.probe_result(k), r);
         // The start pose, then one increment_z at a time down the NAP from it, then the
         // withdraw straight up.
@@ -64,13 +65,13 @@ TEST(LearnerProbe, EachApproachStartsLikeAnAssemblyAndEndsAtTheForceLimit) {
             EXPECT_NEAR(rig.out.set_points[at + s].grip_z_in, 1.0 - s * inc, 1e-6);
         }
         const std::size_t last = at + r.step;
-        const msg::SetPoint& retract = rig.out.set_points[last + 1];
+        const protocol::SetPoint& retract = rig.out.set_points[last + 1];
         EXPECT_FLOAT_EQ(retract.grip_z_in, 1.5F);
         EXPECT_FLOAT_EQ(retract.grip_x_in, rig.out.set_points[last].grip_x_in);
 
         // The record is the last Settled and its change over the last increment.
-        const msg::Settled now = rig.fed(last);
-        const msg::Settled before = rig.fed(last - 1);
+        const protocol::Settled now = rig.fed(last);
+        const protocol::Settled before = rig.fed(last - 1);
         const double dz = static_cast<double>(rig.out.set_points[last].grip_z_in) -
                           rig.out.set_points[last - 1].grip_z_in;
         EXPECT_FLOAT_EQ(r.fx, now.mean.fx);
@@ -92,8 +93,8 @@ TEST(LearnerProbe, EachApproachStartsLikeAnAssemblyAndEndsAtTheForceLimit) {
     }
     EXPECT_EQ(at, rig.out.set_points.size());
     // One kStep per increment that settled under the limit, numbered as it went.
-    EXPECT_EQ(count_outcome(rig.out.probes, msg::ProbeOutcome::kStep), 3u * results[0].step);
-    EXPECT_EQ(rig.out.probes[1].outcome, msg::ProbeOutcome::kStep);
+    EXPECT_EQ(count_outcome(rig.out.probes, protocol::ProbeOutcome::kStep), 3u * results[0].step);
+    EXPECT_EQ(rig.out.probes[1].outcome, protocol::ProbeOutcome::kStep);
     EXPECT_EQ(rig.out.probes[1].step, 0u);
     EXPECT_FLOAT_EQ(rig.out.probes[1].z_in, 1.0F);
 }
@@ -102,16 +103,16 @@ TEST(LearnerProbe, TheServosReportedPoseIsTheMeasurement) {
     ProbeRig rig;
     ASSERT_EQ(rig.service.probe(1), hal::Status::kOk);
     rig.pump(1);  // offsets: the start move is out
-    const msg::SetPoint start = rig.out.set_points.back();
+    const protocol::SetPoint start = rig.out.set_points.back();
     rig.service.on_servo_status(fixture::servo_report(start.move_id, 0.03F, 0.996F, 0.002F));
     rig.pump(1);
-    const msg::ProbeRecord first = rig.out.probes.back();
-    EXPECT_EQ(first.outcome, msg::ProbeOutcome::kStep);
+    const protocol::ProbeRecord first = rig.out.probes.back();
+    EXPECT_EQ(first.outcome, protocol::ProbeOutcome::kStep);
     EXPECT_FLOAT_EQ(first.x_in, 0.03F);
     EXPECT_FLOAT_EQ(first.z_in, 0.996F);
     EXPECT_FLOAT_EQ(first.theta_rad, 0.002F);
     // The NAP runs from where the servo put the peg, like an assembly's.
-    const msg::SetPoint next = rig.out.set_points.back();
+    const protocol::SetPoint next = rig.out.set_points.back();
     EXPECT_FLOAT_EQ(next.grip_x_in, 0.03F);
     EXPECT_FLOAT_EQ(next.grip_theta_rad, 0.002F);
     EXPECT_NEAR(next.grip_z_in, 0.996 - fixture::toy_config().increment_z, 1e-6);
@@ -133,7 +134,7 @@ TEST(LearnerProbe, GivesUpAfterTheTravelAndWithdraws) {
     rig.pump();
     const auto results = rig.out.probe_results();
     ASSERT_EQ(results.size(), 1u);
-    EXPECT_EQ(results[0].outcome, msg::ProbeOutcome::kGaveUp);
+    EXPECT_EQ(results[0].outcome, protocol::ProbeOutcome::kGaveUp);
     EXPECT_EQ(results[0].step, 3u);
     EXPECT_NEAR(results[0].z_in, 0.7, 1e-6);
     ASSERT_EQ(rig.out.set_points.size(), 5u);  // start, three increments, the withdraw
@@ -165,20 +166,20 @@ TEST(LearnerProbe, OverloadAbortsTheApproachAndTheProbeGoesOnAfterTheServoReset)
     ProbeRig rig;
     ASSERT_EQ(rig.service.probe(2), hal::Status::kOk);
     rig.pump(4);
-    const msg::ProbeRecord last_step = rig.out.probes.back();
+    const protocol::ProbeRecord last_step = rig.out.probes.back();
     rig.out.pending.clear();  // force_io aborted instead of settling
-    msg::Abort abort;
-    abort.reason = msg::AbortReason::kForceOverload;
+    protocol::Abort abort;
+    abort.reason = protocol::AbortReason::kForceOverload;
     rig.service.on_abort(abort);
     auto results = rig.out.probe_results();
     ASSERT_EQ(results.size(), 1u);
-    EXPECT_EQ(results[0].outcome, msg::ProbeOutcome::kAborted);
-    EXPECT_EQ(results[0].reason, msg::AssemblyReason::kForceOverload);
+    EXPECT_EQ(results[0].outcome, protocol::ProbeOutcome::kAborted);
+    EXPECT_EQ(results[0].reason, protocol::AssemblyReason::kForceOverload);
     EXPECT_EQ(results[0].step, last_step.step);  // the values are the last settled step's
     EXPECT_FLOAT_EQ(results[0].z_in, last_step.z_in);
     EXPECT_EQ(rig.service.status().state, SeriesState::kAwaitingServo);
 
-    msg::ServoStatus reset;
+    protocol::ServoStatus reset;
     reset.trip_resets = 1;
     reset.amplifiers_enabled = 0x3F;
     const std::size_t sent = rig.out.set_points.size();
@@ -189,7 +190,7 @@ TEST(LearnerProbe, OverloadAbortsTheApproachAndTheProbeGoesOnAfterTheServoReset)
     results = rig.out.probe_results();
     ASSERT_EQ(results.size(), 2u);
     EXPECT_EQ(results[1].number, 2u);
-    EXPECT_EQ(results[1].outcome, msg::ProbeOutcome::kReachedLimit);
+    EXPECT_EQ(results[1].outcome, protocol::ProbeOutcome::kReachedLimit);
     EXPECT_FALSE(rig.service.running());
 }
 
@@ -199,16 +200,16 @@ TEST(LearnerProbe, FaultsStopAndTimeoutsEndTheProbe) {
         ASSERT_EQ(rig.service.probe(5), hal::Status::kOk);
         rig.pump(3);
         rig.out.pending.clear();
-        msg::Abort abort;
-        abort.reason = msg::AbortReason::kSensorFault;
+        protocol::Abort abort;
+        abort.reason = protocol::AbortReason::kSensorFault;
         rig.service.on_abort(abort);
         EXPECT_FALSE(rig.service.running());
         const auto results = rig.out.probe_results();
         ASSERT_EQ(results.size(), 1u);
-        EXPECT_EQ(results[0].reason, msg::AssemblyReason::kSensorFault);
+        EXPECT_EQ(results[0].reason, protocol::AssemblyReason::kSensorFault);
         EXPECT_FLOAT_EQ(rig.out.set_points.back().grip_z_in, 1.0F);  // withdrawn
         rig.service.tick(0);
-        EXPECT_EQ(rig.out.heartbeats.back().flags, msg::kHeartbeatFaulted);
+        EXPECT_EQ(rig.out.heartbeats.back().flags, protocol::kHeartbeatFaulted);
     }
     {
         ProbeRig rig;
@@ -217,8 +218,8 @@ TEST(LearnerProbe, FaultsStopAndTimeoutsEndTheProbe) {
         EXPECT_TRUE(rig.service.stop());
         const auto results = rig.out.probe_results();
         ASSERT_EQ(results.size(), 1u);
-        EXPECT_EQ(results[0].outcome, msg::ProbeOutcome::kAborted);
-        EXPECT_EQ(results[0].reason, msg::AssemblyReason::kOperator);
+        EXPECT_EQ(results[0].outcome, protocol::ProbeOutcome::kAborted);
+        EXPECT_EQ(results[0].reason, protocol::AssemblyReason::kOperator);
         EXPECT_FALSE(rig.service.running());
     }
     {
@@ -230,7 +231,7 @@ TEST(LearnerProbe, FaultsStopAndTimeoutsEndTheProbe) {
         rig.service.tick(rig.service.settings().answer_timeout);
         const auto results = rig.out.probe_results();
         ASSERT_EQ(results.size(), 1u);
-        EXPECT_EQ(results[0].reason, msg::AssemblyReason::kNoAnswer);
+        EXPECT_EQ(results[0].reason, protocol::AssemblyReason::kNoAnswer);
         EXPECT_FALSE(rig.service.running());
     }
 }
@@ -242,14 +243,14 @@ TEST(LearnerProbe, AFailedOffsetResetAbortsOnlyThatApproach) {
     rig.service.on_offsets_reset(false);
     auto results = rig.out.probe_results();
     ASSERT_EQ(results.size(), 1u);
-    EXPECT_EQ(results[0].outcome, msg::ProbeOutcome::kAborted);
-    EXPECT_EQ(results[0].reason, msg::AssemblyReason::kOffsetResetFailed);
+    EXPECT_EQ(results[0].outcome, protocol::ProbeOutcome::kAborted);
+    EXPECT_EQ(results[0].reason, protocol::AssemblyReason::kOffsetResetFailed);
     EXPECT_TRUE(rig.out.set_points.empty());
     EXPECT_EQ(rig.out.offset_requests.size(), 2u);  // the next approach asks again
     rig.pump();
     results = rig.out.probe_results();
     ASSERT_EQ(results.size(), 2u);
-    EXPECT_EQ(results[1].outcome, msg::ProbeOutcome::kReachedLimit);
+    EXPECT_EQ(results[1].outcome, protocol::ProbeOutcome::kReachedLimit);
 }
 
 }  // namespace

@@ -21,17 +21,16 @@
 namespace mitpar::firmware::learner::fixture {
 
 namespace lrn = mitpar::learner;
-namespace msg = hal::messaging;
 
 using TestTable = lrn::FixedStateTable<256>;
 
 // The hole is centred at X = goal, its mouth at Z = 0.5, its bottom at Z = 0.
-inline msg::Settled toy_settled(const msg::SetPoint& sp, double goal) {
+inline protocol::Settled toy_settled(const protocol::SetPoint& sp, double goal) {
     const double x = sp.grip_x_in;
     const double z = sp.grip_z_in;
     const double depth = z < 0.5 ? 0.5 - z : 0.0;
     const double fx = 200.0 * (x - goal) * depth;
-    msg::Settled s;
+    protocol::Settled s;
     s.move_id = sp.move_id;
     s.mean.fx = static_cast<float>(fx);
     s.mean.fz = z < 0.001 ? 20.0F : 0.0F;
@@ -58,12 +57,12 @@ inline double draw_goal(lrn::Random& errors) {
 }
 
 // The servo's report that move `move_id` put the grip at (x, z, theta).
-inline msg::ServoStatus servo_report(std::uint32_t move_id, float x, float z, float theta) {
-    msg::ServoStatus report;
+inline protocol::ServoStatus servo_report(std::uint32_t move_id, float x, float z, float theta) {
+    protocol::ServoStatus report;
     report.move_id = move_id;
-    report.position[static_cast<std::size_t>(msg::Axis::kX)] = x;
-    report.position[static_cast<std::size_t>(msg::Axis::kZ)] = z;
-    report.position[static_cast<std::size_t>(msg::Axis::kTilt)] = theta;
+    report.position[static_cast<std::size_t>(protocol::Axis::kX)] = x;
+    report.position[static_cast<std::size_t>(protocol::Axis::kZ)] = z;
+    report.position[static_cast<std::size_t>(protocol::Axis::kTilt)] = theta;
     return report;
 }
 
@@ -79,12 +78,12 @@ std::size_t count_outcome(const std::vector<Record>& records, Outcome outcome) {
 
 struct Pending {
     enum Kind { kOffsetReset, kSetPoint } kind;
-    msg::SetPoint set_point;
+    protocol::SetPoint set_point;
 };
 
 class CaptureOutputs final : public LearnerOutputs {
   public:
-    hal::Status send_set_point(const msg::SetPoint& sp) override {
+    hal::Status send_set_point(const protocol::SetPoint& sp) override {
         set_points.push_back(sp);
         pending.push_back({Pending::kSetPoint, sp});
         return set_point_status;
@@ -94,33 +93,33 @@ class CaptureOutputs final : public LearnerOutputs {
         pending.push_back({Pending::kOffsetReset, {}});
         return hal::Status::kOk;
     }
-    hal::Status send_assembly_record(const msg::AssemblyRecord& r) override {
+    hal::Status send_assembly_record(const protocol::AssemblyRecord& r) override {
         records.push_back(r);
-        if (r.outcome == msg::AssemblyOutcome::kStarted && on_started) {
+        if (r.outcome == protocol::AssemblyOutcome::kStarted && on_started) {
             on_started(r.number);
         }
         return hal::Status::kOk;
     }
-    hal::Status send_branch_point(const msg::BranchPointRecord& p) override {
+    hal::Status send_branch_point(const protocol::BranchPointRecord& p) override {
         branch_points.push_back(p);
         return hal::Status::kOk;
     }
-    hal::Status send_probe_record(const msg::ProbeRecord& r) override {
+    hal::Status send_probe_record(const protocol::ProbeRecord& r) override {
         probes.push_back(r);
-        if (r.outcome == msg::ProbeOutcome::kStarted && on_probe_started) {
+        if (r.outcome == protocol::ProbeOutcome::kStarted && on_probe_started) {
             on_probe_started(r.number);
         }
         return hal::Status::kOk;
     }
-    hal::Status send_heartbeat(const msg::Heartbeat& h) override {
+    hal::Status send_heartbeat(const protocol::Heartbeat& h) override {
         heartbeats.push_back(h);
         return hal::Status::kOk;
     }
 
-    std::vector<msg::AssemblyRecord> results() const {
-        std::vector<msg::AssemblyRecord> out;
+    std::vector<protocol::AssemblyRecord> results() const {
+        std::vector<protocol::AssemblyRecord> out;
         for (const auto& r : records) {
-            if (r.outcome != msg::AssemblyOutcome::kStarted) {
+            if (r.outcome != protocol::AssemblyOutcome::kStarted) {
                 out.push_back(r);
             }
         }
@@ -128,22 +127,23 @@ class CaptureOutputs final : public LearnerOutputs {
     }
 
     // The probe's result records (neither kStarted nor kStep).
-    std::vector<msg::ProbeRecord> probe_results() const {
-        std::vector<msg::ProbeRecord> out;
+    std::vector<protocol::ProbeRecord> probe_results() const {
+        std::vector<protocol::ProbeRecord> out;
         for (const auto& r : probes) {
-            if (r.outcome != msg::ProbeOutcome::kStarted && r.outcome != msg::ProbeOutcome::kStep) {
+            if (r.outcome != protocol::ProbeOutcome::kStarted &&
+                r.outcome != protocol::ProbeOutcome::kStep) {
                 out.push_back(r);
             }
         }
         return out;
     }
 
-    std::vector<msg::SetPoint> set_points;
+    std::vector<protocol::SetPoint> set_points;
     std::vector<std::uint32_t> offset_requests;
-    std::vector<msg::AssemblyRecord> records;
-    std::vector<msg::BranchPointRecord> branch_points;
-    std::vector<msg::ProbeRecord> probes;
-    std::vector<msg::Heartbeat> heartbeats;
+    std::vector<protocol::AssemblyRecord> records;
+    std::vector<protocol::BranchPointRecord> branch_points;
+    std::vector<protocol::ProbeRecord> probes;
+    std::vector<protocol::Heartbeat> heartbeats;
     std::deque<Pending> pending;
     std::function<void(std::uint32_t)> on_started;
     std::function<void(std::uint32_t)> on_probe_started;
@@ -182,9 +182,9 @@ struct Rig {
 
     // What force_io or the servo sends instead of the last move's Settled (the caller sets
     // the source or component when they matter).
-    hal::messaging::Abort abort_instead_of_settling(hal::messaging::AbortReason reason) {
+    protocol::Abort abort_instead_of_settling(protocol::AbortReason reason) {
         out.pending.clear();
-        hal::messaging::Abort abort;
+        protocol::Abort abort;
         abort.reason = reason;
         abort.move_id = out.set_points.back().move_id;
         return abort;
@@ -193,7 +193,7 @@ struct Rig {
     // The operator's `reset` as the learner sees it: the servo running again, its trip
     // resets one more.
     void reset_servo() {
-        hal::messaging::ServoStatus reset;
+        protocol::ServoStatus reset;
         reset.amplifiers_enabled = 0x3F;
         reset.trip_resets = ++servo_resets;
         service.on_servo_status(reset);

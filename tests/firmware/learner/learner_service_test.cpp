@@ -10,7 +10,6 @@ namespace mitpar::firmware::learner {
 namespace {
 
 namespace lrn = mitpar::learner;
-namespace msg = hal::messaging;
 using fixture::count_outcome;
 using fixture::Rig;
 using fixture::TestTable;
@@ -34,7 +33,7 @@ TEST(LearnerService, SeriesRunsToCompletionAndTheTableGrows) {
         EXPECT_EQ(results[i].number, i + 1);
         branch_points += results[i].branch_points;
     }
-    EXPECT_GE(count_outcome(results, msg::AssemblyOutcome::kInserted), 36u);
+    EXPECT_GE(count_outcome(results, protocol::AssemblyOutcome::kInserted), 36u);
     EXPECT_EQ(rig.out.branch_points.size(), branch_points);
     // Learning only adds states; it had something to learn.
     for (std::size_t i = 1; i < table_sizes.size(); ++i) {
@@ -74,11 +73,11 @@ TEST(LearnerService, LearnsExactlyWhatTheLibraryLearns) {
         lrn::MoveDriver driver(fixture::toy_config(), reference, seed_for(5, k));
         lrn::GripCommand c{settings.start_x, settings.start_z, settings.start_theta};
         for (int step = 0; step < 5000 && !driver.done(); ++step) {
-            msg::SetPoint sp;
+            protocol::SetPoint sp;
             sp.grip_x_in = static_cast<float>(c.x);
             sp.grip_z_in = static_cast<float>(c.z);
             sp.grip_theta_rad = static_cast<float>(c.theta);
-            const msg::Settled s = fixture::toy_settled(sp, goal);
+            const protocol::Settled s = fixture::toy_settled(sp, goal);
             lrn::Measurement m{s.mean.fx, s.mean.fz, s.mean.my, c.x, c.z, c.theta};
             c = driver.step(m).command;
         }
@@ -100,7 +99,7 @@ TEST(LearnerService, BranchPointRecordsCarryTheStoredDistances) {
     for (const auto& r : rig.out.results()) {
         std::int32_t net = 0;
         for (std::uint32_t i = 0; i < r.branch_points; ++i) {
-            const msg::BranchPointRecord& p = rig.out.branch_points[at + i];
+            const protocol::BranchPointRecord& p = rig.out.branch_points[at + i];
             EXPECT_EQ(p.assembly, r.number);
             EXPECT_EQ(p.index, i);
             net += p.net_x;
@@ -108,13 +107,13 @@ TEST(LearnerService, BranchPointRecordsCarryTheStoredDistances) {
         // Backtracking: point i's distance is the net X from it to the end.
         std::int32_t remaining = net;
         for (std::uint32_t i = 0; i < r.branch_points; ++i) {
-            const msg::BranchPointRecord& p = rig.out.branch_points[at + i];
-            if (r.outcome == msg::AssemblyOutcome::kInserted) {
+            const protocol::BranchPointRecord& p = rig.out.branch_points[at + i];
+            if (r.outcome == protocol::AssemblyOutcome::kInserted) {
                 saw_inserted_with_points = true;
                 EXPECT_EQ(p.distance, remaining);
                 lrn::StateKey key;
                 key.count = static_cast<std::uint8_t>(p.key_count);
-                for (std::size_t k = 0; k < msg::kBranchKeySlots; ++k) {
+                for (std::size_t k = 0; k < protocol::kBranchKeySlots; ++k) {
                     key.index[k] = static_cast<std::int16_t>(p.key[k]);
                 }
                 EXPECT_NE(rig.table->find(key), nullptr);
@@ -135,7 +134,7 @@ TEST(LearnerService, EachAssemblyIsAnnouncedThenResetThenStartsAtTheStartPose) {
     rig.service.set_settings(settings);
     ASSERT_EQ(rig.service.start(2), hal::Status::kOk);
     ASSERT_EQ(rig.out.records.size(), 1u);
-    EXPECT_EQ(rig.out.records[0].outcome, msg::AssemblyOutcome::kStarted);
+    EXPECT_EQ(rig.out.records[0].outcome, protocol::AssemblyOutcome::kStarted);
     EXPECT_EQ(rig.out.records[0].number, 1u);
     EXPECT_EQ(rig.out.offset_requests, std::vector<std::uint32_t>{1});
     EXPECT_TRUE(rig.out.set_points.empty());  // nothing moves before the sensor is zeroed
@@ -145,7 +144,7 @@ TEST(LearnerService, EachAssemblyIsAnnouncedThenResetThenStartsAtTheStartPose) {
     ASSERT_EQ(rig.out.set_points.size(), 1u);
     EXPECT_FLOAT_EQ(rig.out.set_points[0].grip_x_in, 0.01F);
     EXPECT_FLOAT_EQ(rig.out.set_points[0].grip_z_in, 0.9F);
-    EXPECT_EQ(rig.out.set_points[0].frame, msg::SetPointFrame::kGrip);
+    EXPECT_EQ(rig.out.set_points[0].frame, protocol::SetPointFrame::kGrip);
     EXPECT_EQ(rig.service.status().state, SeriesState::kMoving);
 }
 
@@ -155,11 +154,11 @@ TEST(LearnerService, SettledForAStaleMoveIdIsCountedAndIgnored) {
     rig.pump(3);  // offsets, start move, first NAP step
     const std::size_t sent = rig.out.set_points.size();
     ASSERT_GE(sent, 2u);
-    const msg::SetPoint old = rig.out.set_points[sent - 2];
-    const msg::SetPoint current = rig.out.set_points[sent - 1];
+    const protocol::SetPoint old = rig.out.set_points[sent - 2];
+    const protocol::SetPoint current = rig.out.set_points[sent - 1];
 
     rig.service.on_settled(fixture::toy_settled(old, rig.goal));
-    msg::SetPoint future = current;
+    protocol::SetPoint future = current;
     future.move_id = current.move_id + 5;
     rig.service.on_settled(fixture::toy_settled(future, rig.goal));
     EXPECT_EQ(rig.out.set_points.size(), sent);  // no step was taken
@@ -191,32 +190,32 @@ TEST(LearnerService, OverloadAbortWithdrawsOnceTheServoIsResetAndTheSeriesGoesOn
     rig.service.set_settings(settings);
     ASSERT_EQ(rig.service.start(3), hal::Status::kOk);
     rig.pump(6);
-    const msg::SetPoint last = rig.out.set_points.back();
+    const protocol::SetPoint last = rig.out.set_points.back();
     const std::size_t sent = rig.out.set_points.size();
     rig.out.pending.clear();  // force_io aborted instead of settling
 
-    msg::Abort abort;
-    abort.reason = msg::AbortReason::kForceOverload;
-    abort.component = msg::Component::kFz;
+    protocol::Abort abort;
+    abort.reason = protocol::AbortReason::kForceOverload;
+    abort.component = protocol::Component::kFz;
     abort.move_id = last.move_id;
     rig.service.on_abort(abort);
     const auto results = rig.out.results();
     ASSERT_EQ(results.size(), 1u);
-    EXPECT_EQ(results[0].outcome, msg::AssemblyOutcome::kAborted);
-    EXPECT_EQ(results[0].reason, msg::AssemblyReason::kForceOverload);
+    EXPECT_EQ(results[0].outcome, protocol::AssemblyOutcome::kAborted);
+    EXPECT_EQ(results[0].reason, protocol::AssemblyReason::kForceOverload);
     EXPECT_TRUE(rig.service.running());
     EXPECT_EQ(rig.service.status().state, SeriesState::kAwaitingServo);
 
-    msg::ServoStatus up;
+    protocol::ServoStatus up;
     up.amplifiers_enabled = 0x3F;
     rig.service.on_servo_status(up);  // from before the trip: not yet a reset servo
-    msg::ServoStatus down;
+    protocol::ServoStatus down;
     down.amplifiers_enabled = 0;  // tripped: amplifiers off
     rig.service.on_servo_status(down);
     rig.service.on_abort(abort);  // the overload seen again meanwhile: still waiting
     EXPECT_EQ(rig.out.set_points.size(), sent);
     EXPECT_EQ(rig.service.status().state, SeriesState::kAwaitingServo);
-    msg::ServoStatus reset = up;
+    protocol::ServoStatus reset = up;
     reset.trip_resets = 1;
     reset.amplifiers_enabled = 0;  // reset, but not yet enabled by the next heartbeat
     rig.service.on_servo_status(reset);
@@ -225,7 +224,7 @@ TEST(LearnerService, OverloadAbortWithdrawsOnceTheServoIsResetAndTheSeriesGoesOn
     reset.amplifiers_enabled = 0x3F;
     rig.service.on_servo_status(reset);  // reset and enabled: withdraw now
     ASSERT_EQ(rig.out.set_points.size(), sent + 1);
-    const msg::SetPoint retract = rig.out.set_points.back();
+    const protocol::SetPoint retract = rig.out.set_points.back();
     EXPECT_GT(retract.move_id, last.move_id);
     EXPECT_FLOAT_EQ(retract.grip_z_in, 1.5F);
     EXPECT_FLOAT_EQ(retract.grip_x_in, last.grip_x_in);
@@ -233,7 +232,7 @@ TEST(LearnerService, OverloadAbortWithdrawsOnceTheServoIsResetAndTheSeriesGoesOn
     EXPECT_EQ(rig.service.status().state, SeriesState::kWithdrawing);
 
     rig.pump(1);  // the retract's Settled
-    EXPECT_EQ(rig.out.records.back().outcome, msg::AssemblyOutcome::kStarted);
+    EXPECT_EQ(rig.out.records.back().outcome, protocol::AssemblyOutcome::kStarted);
     EXPECT_EQ(rig.out.records.back().number, 2u);
     rig.pump();
     EXPECT_EQ(rig.out.results().size(), 3u);
@@ -245,19 +244,19 @@ TEST(LearnerService, AWithdrawThatKeepsOverloadingStopsTheSeriesThere) {
     Rig rig;
     ASSERT_EQ(rig.service.start(3), hal::Status::kOk);
     rig.pump(6);
-    msg::Abort overload = rig.abort_instead_of_settling(msg::AbortReason::kForceOverload);
+    protocol::Abort overload = rig.abort_instead_of_settling(protocol::AbortReason::kForceOverload);
     rig.service.on_abort(overload);  // the assembly's own overload: not a withdraw's
     for (std::uint32_t withdraw = 1; withdraw <= kMaxWithdrawOverloads; ++withdraw) {
         ASSERT_EQ(rig.service.status().state, SeriesState::kAwaitingServo);
         rig.service.on_abort(overload);  // seen again while waiting: counts nothing
         rig.reset_servo();
         ASSERT_EQ(rig.service.status().state, SeriesState::kWithdrawing) << withdraw;
-        overload = rig.abort_instead_of_settling(msg::AbortReason::kForceOverload);
+        overload = rig.abort_instead_of_settling(protocol::AbortReason::kForceOverload);
         rig.service.on_abort(overload);  // the retract's
     }
     const LearnerStatus s = rig.service.status();
     EXPECT_EQ(s.state, SeriesState::kIdle);
-    EXPECT_EQ(s.stopped_between, msg::AssemblyReason::kForceOverload);
+    EXPECT_EQ(s.stopped_between, protocol::AssemblyReason::kForceOverload);
     const std::size_t sent = rig.out.set_points.size();
     rig.reset_servo();
     EXPECT_EQ(rig.out.set_points.size(), sent);  // no more withdraws
@@ -270,19 +269,19 @@ TEST(LearnerService, ASettledWithdrawForgetsItsOverloads) {
     ASSERT_EQ(rig.service.start(3), hal::Status::kOk);
     for (int assembly = 1; assembly <= 3; ++assembly) {
         rig.pump(6);
-        rig.service.on_abort(rig.abort_instead_of_settling(msg::AbortReason::kForceOverload));
+        rig.service.on_abort(rig.abort_instead_of_settling(protocol::AbortReason::kForceOverload));
         for (std::uint32_t withdraw = 1; withdraw <= kMaxWithdrawOverloads; ++withdraw) {
             rig.reset_servo();
             ASSERT_EQ(rig.service.status().state, SeriesState::kWithdrawing);
             if (withdraw < kMaxWithdrawOverloads) {
                 rig.service.on_abort(
-                    rig.abort_instead_of_settling(msg::AbortReason::kForceOverload));
+                    rig.abort_instead_of_settling(protocol::AbortReason::kForceOverload));
             }
         }
         rig.pump(1);  // the last withdraw settles
     }
     EXPECT_EQ(rig.out.results().size(), 3u);
-    EXPECT_EQ(rig.service.status().stopped_between, msg::AssemblyReason::kNone);
+    EXPECT_EQ(rig.service.status().stopped_between, protocol::AssemblyReason::kNone);
 }
 
 // The servo refused a search move (outside an axis's travel): the assembly fails, the
@@ -292,14 +291,14 @@ TEST(LearnerService, ARefusedMoveFailsTheAssemblyAndRetractsFromTheLastAcceptedP
     ASSERT_EQ(rig.service.start(2), hal::Status::kOk);
     rig.pump(6);
     ASSERT_GE(rig.out.set_points.size(), 2u);
-    const msg::SetPoint accepted = rig.out.set_points[rig.out.set_points.size() - 2];
-    const msg::SetPoint refused = rig.out.set_points.back();
+    const protocol::SetPoint accepted = rig.out.set_points[rig.out.set_points.size() - 2];
+    const protocol::SetPoint refused = rig.out.set_points.back();
     rig.out.pending.clear();  // the servo never moves to it
 
-    msg::Abort abort;
-    abort.reason = msg::AbortReason::kMoveRejected;
+    protocol::Abort abort;
+    abort.reason = protocol::AbortReason::kMoveRejected;
     abort.source = hal::BoardId::kServo;
-    abort.component = msg::Component::kAxisTilt;
+    abort.component = protocol::Component::kAxisTilt;
     abort.move_id = refused.move_id + 1;  // not the move in flight: stale
     rig.service.on_abort(abort);
     EXPECT_TRUE(rig.out.results().empty());
@@ -309,9 +308,9 @@ TEST(LearnerService, ARefusedMoveFailsTheAssemblyAndRetractsFromTheLastAcceptedP
     rig.service.on_abort(abort);
     const auto results = rig.out.results();
     ASSERT_EQ(results.size(), 1u);
-    EXPECT_EQ(results[0].outcome, msg::AssemblyOutcome::kFailed);
-    EXPECT_EQ(results[0].reason, msg::AssemblyReason::kMoveRejected);
-    const msg::SetPoint retract = rig.out.set_points.back();
+    EXPECT_EQ(results[0].outcome, protocol::AssemblyOutcome::kFailed);
+    EXPECT_EQ(results[0].reason, protocol::AssemblyReason::kMoveRejected);
+    const protocol::SetPoint retract = rig.out.set_points.back();
     EXPECT_FLOAT_EQ(retract.grip_x_in, accepted.grip_x_in);
     EXPECT_FLOAT_EQ(retract.grip_theta_rad, accepted.grip_theta_rad);
     EXPECT_EQ(rig.service.status().state, SeriesState::kWithdrawing);
@@ -325,50 +324,50 @@ TEST(LearnerService, AFaultDuringTheWithdrawStopsTheSeriesAndSaysWhy) {
     Rig rig;
     ASSERT_EQ(rig.service.start(3), hal::Status::kOk);
     rig.pump(6);
-    msg::Abort abort = rig.abort_instead_of_settling(msg::AbortReason::kMoveRejected);
+    protocol::Abort abort = rig.abort_instead_of_settling(protocol::AbortReason::kMoveRejected);
     abort.source = hal::BoardId::kServo;
     rig.service.on_abort(abort);  // the assembly fails; the retract is on its way
     ASSERT_EQ(rig.service.status().state, SeriesState::kWithdrawing);
-    EXPECT_EQ(rig.service.status().stopped_between, msg::AssemblyReason::kNone);
+    EXPECT_EQ(rig.service.status().stopped_between, protocol::AssemblyReason::kNone);
 
-    abort.reason = msg::AbortReason::kSensorFault;
+    abort.reason = protocol::AbortReason::kSensorFault;
     abort.source = hal::BoardId::kForceIo;
     rig.service.on_abort(abort);
     const LearnerStatus s = rig.service.status();
     EXPECT_EQ(s.state, SeriesState::kIdle);
-    EXPECT_EQ(s.stopped_between, msg::AssemblyReason::kSensorFault);
+    EXPECT_EQ(s.stopped_between, protocol::AssemblyReason::kSensorFault);
     EXPECT_EQ(rig.out.results().size(), 1u);
 }
 
 TEST(LearnerService, FaultAbortsEndTheSeriesAndFlagTheHeartbeat) {
-    const std::pair<msg::AbortReason, msg::AssemblyReason> cases[] = {
-        {msg::AbortReason::kSensorFault, msg::AssemblyReason::kSensorFault},
-        {msg::AbortReason::kServoFault, msg::AssemblyReason::kServoFault},
-        {msg::AbortReason::kHeartbeatLost, msg::AssemblyReason::kLinkLost},
-        {msg::AbortReason::kOperator, msg::AssemblyReason::kOperator},
+    const std::pair<protocol::AbortReason, protocol::AssemblyReason> cases[] = {
+        {protocol::AbortReason::kSensorFault, protocol::AssemblyReason::kSensorFault},
+        {protocol::AbortReason::kServoFault, protocol::AssemblyReason::kServoFault},
+        {protocol::AbortReason::kHeartbeatLost, protocol::AssemblyReason::kLinkLost},
+        {protocol::AbortReason::kOperator, protocol::AssemblyReason::kOperator},
     };
     for (const auto& [abort_reason, expected] : cases) {
         Rig rig;
         ASSERT_EQ(rig.service.start(5), hal::Status::kOk);
         rig.pump(4);
         rig.out.pending.clear();
-        msg::Abort abort;
+        protocol::Abort abort;
         abort.reason = abort_reason;
         rig.service.on_abort(abort);
         EXPECT_FALSE(rig.service.running());
         const auto results = rig.out.results();
         ASSERT_EQ(results.size(), 1u);
         EXPECT_EQ(results[0].reason, expected);
-        EXPECT_EQ(rig.out.records.back().outcome, msg::AssemblyOutcome::kAborted);
+        EXPECT_EQ(rig.out.records.back().outcome, protocol::AssemblyOutcome::kAborted);
         EXPECT_FLOAT_EQ(rig.out.set_points.back().grip_z_in, 1.0F);  // withdrawn
         rig.service.tick(0);
-        EXPECT_EQ(rig.out.heartbeats.back().flags, msg::kHeartbeatFaulted);
+        EXPECT_EQ(rig.out.heartbeats.back().flags, protocol::kHeartbeatFaulted);
     }
 }
 
 TEST(LearnerService, AbortWhileIdleIsCountedAndChangesNothing) {
     Rig rig;
-    rig.service.on_abort(msg::Abort{});
+    rig.service.on_abort(protocol::Abort{});
     EXPECT_EQ(rig.service.status().ignored_aborts, 1u);
     EXPECT_TRUE(rig.out.records.empty());
     EXPECT_TRUE(rig.out.set_points.empty());
@@ -389,8 +388,8 @@ TEST(LearnerService, StopMidSeriesWithdrawsRecordsAndGoesIdle) {
     const auto results = rig.out.results();
     ASSERT_EQ(results.size(), done + 1);
     EXPECT_EQ(results.back().number, assembly);
-    EXPECT_EQ(results.back().outcome, msg::AssemblyOutcome::kAborted);
-    EXPECT_EQ(results.back().reason, msg::AssemblyReason::kOperator);
+    EXPECT_EQ(results.back().outcome, protocol::AssemblyOutcome::kAborted);
+    EXPECT_EQ(results.back().reason, protocol::AssemblyReason::kOperator);
     EXPECT_EQ(rig.out.set_points.size(), sent + (moving ? 1 : 0));
 
     // Whatever force_io still answers is stale; nothing restarts.
@@ -418,8 +417,8 @@ TEST(LearnerService, FailedOffsetResetFailsTheAssemblyWithoutMoving) {
     rig.service.on_offsets_reset(false);
     const auto results = rig.out.results();
     ASSERT_EQ(results.size(), 1u);
-    EXPECT_EQ(results[0].outcome, msg::AssemblyOutcome::kFailed);
-    EXPECT_EQ(results[0].reason, msg::AssemblyReason::kOffsetResetFailed);
+    EXPECT_EQ(results[0].outcome, protocol::AssemblyOutcome::kFailed);
+    EXPECT_EQ(results[0].reason, protocol::AssemblyReason::kOffsetResetFailed);
     EXPECT_TRUE(rig.out.set_points.empty());
     EXPECT_EQ(rig.out.offset_requests.size(), 2u);  // the next assembly asks again
 }
@@ -432,7 +431,7 @@ TEST(LearnerService, ARejectedSetPointStopsTheSeries) {
     EXPECT_FALSE(rig.service.running());
     const auto results = rig.out.results();
     ASSERT_EQ(results.size(), 1u);
-    EXPECT_EQ(results[0].reason, msg::AssemblyReason::kLinkLost);
+    EXPECT_EQ(results[0].reason, protocol::AssemblyReason::kLinkLost);
     EXPECT_GE(rig.service.status().send_failures, 1u);
 }
 
@@ -440,17 +439,17 @@ TEST(LearnerService, TheServosReportedGripIsTheMeasurement) {
     Rig rig;
     ASSERT_EQ(rig.service.start(1), hal::Status::kOk);
     rig.pump(1);  // offsets: the start move is out
-    const msg::SetPoint start = rig.out.set_points.back();
-    const msg::ServoStatus report =
+    const protocol::SetPoint start = rig.out.set_points.back();
+    const protocol::ServoStatus report =
         fixture::servo_report(start.move_id, 0.03F, start.grip_z_in, 0.002F);
     rig.service.on_servo_status(report);
-    msg::ServoStatus other = report;  // a report for another move changes nothing
+    protocol::ServoStatus other = report;  // a report for another move changes nothing
     other.move_id = start.move_id + 1;
     other.position[0] = 0.5F;
     rig.service.on_servo_status(other);
     rig.pump(1);
     // The driver starts from where the servo says the peg is, and steps down the NAP.
-    const msg::SetPoint next = rig.out.set_points.back();
+    const protocol::SetPoint next = rig.out.set_points.back();
     EXPECT_FLOAT_EQ(next.grip_x_in, 0.03F);
     EXPECT_FLOAT_EQ(next.grip_theta_rad, 0.002F);
     EXPECT_LT(next.grip_z_in, start.grip_z_in);
@@ -472,7 +471,7 @@ TEST(LearnerService, HeartbeatsComeEveryPeriodAndSayWhetherASeriesRuns) {
     }
     ASSERT_EQ(rig.service.start(1), hal::Status::kOk);
     rig.service.tick(360000);
-    EXPECT_EQ(rig.out.heartbeats.back().flags, msg::kHeartbeatRunning);
+    EXPECT_EQ(rig.out.heartbeats.back().flags, protocol::kHeartbeatRunning);
     EXPECT_EQ(rig.service.status().heartbeats, 4u);
 }
 

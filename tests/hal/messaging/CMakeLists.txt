@@ -8,7 +8,6 @@ mitpar_add_gtest(hal_messaging_test
     topic_test.cpp
     shared_block_test.cpp
     channel_test.cpp
-    messages_test.cpp
   LIBS mitpar_messaging)
 
 mitpar_add_benchmark(messaging_ring_bench SOURCES messaging_ring_bench.cpp LIBS mitpar_messaging)

@@ -12,12 +12,12 @@ constexpr std::uint32_t kCapacity = 4;
 
 // A ring holding one delivered message and one queued message of `length` words.
 test::WordBuffer ring_with_queued_message(std::uint16_t length) {
-    test::WordBuffer buffer(ring_words(kCapacity, kMaxPayloadWords));
-    EXPECT_EQ(format_ring(buffer.window(), kCapacity, kMaxPayloadWords), Status::kOk);
+    test::WordBuffer buffer(ring_words(kCapacity, kEnvelopeMaxPayloadWords));
+    EXPECT_EQ(format_ring(buffer.window(), kCapacity, kEnvelopeMaxPayloadWords), Status::kOk);
     RingProducer producer;
     EXPECT_EQ(producer.attach(buffer.window()), Status::kOk);
-    std::uint32_t payload[kMaxPayloadWords];
-    for (std::uint32_t i = 0; i < kMaxPayloadWords; ++i) {
+    std::uint32_t payload[kEnvelopeMaxPayloadWords];
+    for (std::uint32_t i = 0; i < kEnvelopeMaxPayloadWords; ++i) {
         payload[i] = 0xA5A50000u + i * 0x01010101u;
     }
     EXPECT_EQ(producer.push(0x0101, payload, 1), Status::kOk);
@@ -30,7 +30,7 @@ class EveryBitFlip : public ::testing::TestWithParam<std::uint16_t> {};
 TEST_P(EveryBitFlip, IsRejectedAndCounted) {
     const std::uint16_t length = GetParam();
     const test::WordBuffer pristine = ring_with_queued_message(length);
-    const std::size_t slot_words = envelope_words(kMaxPayloadWords);
+    const std::size_t slot_words = envelope_words(kEnvelopeMaxPayloadWords);
     const std::size_t second_slot = kRingControlWords + slot_words;
     unsigned cases = 0;
     for (std::size_t word = 0; word < envelope_words(length); ++word) {
@@ -63,7 +63,7 @@ TEST_P(EveryBitFlip, UntouchedCopyIsDelivered) {
 }
 
 INSTANTIATE_TEST_SUITE_P(PayloadLengths, EveryBitFlip,
-                         ::testing::Values<std::uint16_t>(0, 1, 7, kMaxPayloadWords));
+                         ::testing::Values<std::uint16_t>(0, 1, 7, kEnvelopeMaxPayloadWords));
 
 // A consumer on a ring into which the test writes well-formed envelopes with any
 // sequence, as a producer that lost messages (or repeats one) would.

@@ -18,7 +18,7 @@ TEST(Envelope, HeaderRoundTripsAndGuardsLength) {
         EXPECT_FALSE(decode_header(encode_header(0x0202, 15) ^ (1u << bit), type, length))
             << "bit " << bit;
     }
-    EXPECT_FALSE(decode_header(encode_header(1, kMaxPayloadWords + 1), type, length));
+    EXPECT_FALSE(decode_header(encode_header(1, kEnvelopeMaxPayloadWords + 1), type, length));
     EXPECT_FALSE(decode_header(0, type, length));  // a zeroed slot is never a message
 }
 

@@ -15,14 +15,14 @@ constexpr std::uint32_t kCapacity = 64;
 
 void BM_RingPushPop(benchmark::State& state) {
     const auto words = static_cast<std::uint16_t>(state.range(0));
-    std::vector<std::uint32_t> memory(ring_words(kCapacity, kMaxPayloadWords));
+    std::vector<std::uint32_t> memory(ring_words(kCapacity, kEnvelopeMaxPayloadWords));
     const SharedWindow window{memory.data(), memory.size()};
-    format_ring(window, kCapacity, kMaxPayloadWords);
+    format_ring(window, kCapacity, kEnvelopeMaxPayloadWords);
     RingProducer producer;
     RingConsumer consumer;
     producer.attach(window);
     consumer.attach(window);
-    std::uint32_t payload[kMaxPayloadWords] = {};
+    std::uint32_t payload[kEnvelopeMaxPayloadWords] = {};
     Message out;
     for (auto _ : state) {
         payload[0] += 1;
@@ -36,14 +36,14 @@ BENCHMARK(BM_RingPushPop)->Arg(0)->Arg(4)->Arg(16)->Arg(32);
 
 void BM_TopicPublishRead(benchmark::State& state) {
     const auto words = static_cast<std::uint16_t>(state.range(0));
-    std::vector<std::uint32_t> memory(topic_words(kMaxPayloadWords));
+    std::vector<std::uint32_t> memory(topic_words(kEnvelopeMaxPayloadWords));
     const SharedWindow window{memory.data(), memory.size()};
-    format_topic(window, kMaxPayloadWords);
+    format_topic(window, kEnvelopeMaxPayloadWords);
     TopicWriter writer;
     TopicReader reader;
     writer.attach(window);
     reader.attach(window);
-    std::uint32_t payload[kMaxPayloadWords] = {};
+    std::uint32_t payload[kEnvelopeMaxPayloadWords] = {};
     Message out;
     TopicUpdate update;
     for (auto _ : state) {

@@ -161,7 +161,8 @@ TEST(Ring, FormatRefusesBadGeometry) {
     test::WordBuffer buffer(ring_words(8, 4));
     EXPECT_EQ(format_ring(buffer.window(), 6, 4), Status::kInvalidArgument);
     EXPECT_EQ(format_ring(buffer.window(), 0, 4), Status::kInvalidArgument);
-    EXPECT_EQ(format_ring(buffer.window(), 8, kMaxPayloadWords + 1), Status::kInvalidArgument);
+    EXPECT_EQ(format_ring(buffer.window(), 8, kEnvelopeMaxPayloadWords + 1),
+              Status::kInvalidArgument);
     EXPECT_EQ(format_ring(buffer.window(), 16, 4), Status::kOverflow);
     EXPECT_EQ(format_ring(buffer.window(), 8, 4), Status::kOk);
 }

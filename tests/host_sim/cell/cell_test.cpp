@@ -12,16 +12,15 @@
 namespace mitpar::cell {
 namespace {
 
-namespace msg = hal::messaging;
 using engine::kMillisecond;
 using engine::kSecond;
 
 struct Recorder final : AssemblyLogListener {
-    void on_assembly(const msg::AssemblyRecord& record) override { records.push_back(record); }
-    void on_branch_point(const msg::BranchPointRecord&) override { ++points; }
-    void on_probe(const msg::ProbeRecord& record) override { probes.push_back(record); }
-    std::vector<msg::AssemblyRecord> records;
-    std::vector<msg::ProbeRecord> probes;
+    void on_assembly(const protocol::AssemblyRecord& record) override { records.push_back(record); }
+    void on_branch_point(const protocol::BranchPointRecord&) override { ++points; }
+    void on_probe(const protocol::ProbeRecord& record) override { probes.push_back(record); }
+    std::vector<protocol::AssemblyRecord> records;
+    std::vector<protocol::ProbeRecord> probes;
     unsigned points = 0;
 };
 
@@ -64,8 +63,8 @@ TEST(Cell, LogRecordsReachTheListenerInOrder) {
     ASSERT_EQ(result.reason, engine::StopReason::kCondition) << result.message;
     for (std::size_t i = 0; i < 6; ++i) {
         EXPECT_EQ(recorder.records[i].number, i / 2 + 1);
-        EXPECT_EQ(recorder.records[i].outcome,
-                  i % 2 == 0 ? msg::AssemblyOutcome::kStarted : msg::AssemblyOutcome::kInserted);
+        EXPECT_EQ(recorder.records[i].outcome, i % 2 == 0 ? protocol::AssemblyOutcome::kStarted
+                                                          : protocol::AssemblyOutcome::kInserted);
     }
     EXPECT_EQ(cell.parts().assemblies(), 3u);
     EXPECT_EQ(cell.log().ring_stats().lost, 0u);
@@ -131,9 +130,9 @@ TEST(Cell, EveryProbeApproachGetsTheProbeHoleOnceThePegIsClear) {
     }
     cell.run_until(cell.now() + kSecond, [&] { return recorder.probes.size() == 4; });
     ASSERT_EQ(recorder.probes.size(), 4u);
-    EXPECT_EQ(recorder.probes[0].outcome, msg::ProbeOutcome::kStarted);
+    EXPECT_EQ(recorder.probes[0].outcome, protocol::ProbeOutcome::kStarted);
     EXPECT_EQ(recorder.probes[3].number, 2u);
-    EXPECT_EQ(recorder.probes[3].outcome, msg::ProbeOutcome::kReachedLimit);
+    EXPECT_EQ(recorder.probes[3].outcome, protocol::ProbeOutcome::kReachedLimit);
     EXPECT_TRUE(recorder.records.empty());
     EXPECT_EQ(cell.parts().assemblies(), 0u);
     EXPECT_EQ(cell.log().stats().probe_records, 4u);

@@ -9,9 +9,9 @@
 #include <cstring>
 #include <memory>
 
-#include "firmware/common/cell_channels.hpp"
+#include "firmware/protocol/cell_channels.hpp"
+#include "firmware/protocol/messages.hpp"
 #include "hal/messaging/channel.hpp"
-#include "hal/messaging/messages.hpp"
 #include "hal/messaging/shared_block.hpp"
 #include "hal/platform.hpp"
 #include "host_sim/cell/cell_images.hpp"
@@ -23,16 +23,16 @@ class ScriptLearner {
     explicit ScriptLearner(hal::LearnerPlatform& p) : p_(p) {}
 
     hal::Status start() {
-        namespace fc = firmware::cell;
-        if (!hal::messaging::format_block(p_.memory_board, hal::BoardId::kLearner, fc::kMemoryBoard,
-                                          fc::count_of(fc::kMemoryBoard))
+        if (!hal::messaging::format_block(p_.memory_board, hal::BoardId::kLearner,
+                                          protocol::kMemoryBoard,
+                                          protocol::count_of(protocol::kMemoryBoard))
                  .ok()) {
             return hal::Status::kCorrupt;
         }
         hal::messaging::SharedBlock block;
         hal::SharedWindow ring;
         if (!block.attach(p_.memory_board).ok() ||
-            !block.channel(fc::kAssemblyLog, hal::messaging::ChannelKind::kRing, ring).ok()) {
+            !block.channel(protocol::kAssemblyLog, hal::messaging::ChannelKind::kRing, ring).ok()) {
             return hal::Status::kCorrupt;
         }
         p_.console.write("learner> ", 9);
@@ -55,14 +55,13 @@ class ScriptLearner {
         }
         const hal::Microseconds now = p_.clock.now();
         if (in_assembly_ && now >= ends_at_) {
-            send(hal::messaging::AssemblyOutcome::kInserted,
-                 hal::messaging::ProbeOutcome::kReachedLimit);
+            send(protocol::AssemblyOutcome::kInserted, protocol::ProbeOutcome::kReachedLimit);
             in_assembly_ = false;
         }
         if (!in_assembly_ && remaining_ > 0) {
             --remaining_;
             ++number_;
-            send(hal::messaging::AssemblyOutcome::kStarted, hal::messaging::ProbeOutcome::kStarted);
+            send(protocol::AssemblyOutcome::kStarted, protocol::ProbeOutcome::kStarted);
             in_assembly_ = true;
             ends_at_ = now + 50000;
         }
@@ -93,18 +92,18 @@ class ScriptLearner {
         const int n = std::snprintf(text, sizeof text, "%s%u%s", before, value, after);
         p_.console.write(text, static_cast<std::size_t>(n));
     }
-    void send(hal::messaging::AssemblyOutcome outcome, hal::messaging::ProbeOutcome probe) {
+    void send(protocol::AssemblyOutcome outcome, protocol::ProbeOutcome probe) {
         hal::messaging::Message m;
         if (probing_) {
-            hal::messaging::ProbeRecord record;
+            protocol::ProbeRecord record;
             record.number = number_;
             record.outcome = probe;
-            hal::messaging::encode(record, m);
+            protocol::encode(record, m);
         } else {
-            hal::messaging::AssemblyRecord record;
+            protocol::AssemblyRecord record;
             record.number = number_;
             record.outcome = outcome;
-            hal::messaging::encode(record, m);
+            protocol::encode(record, m);
         }
         log_.send(m);
     }

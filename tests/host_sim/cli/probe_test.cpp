@@ -14,7 +14,6 @@
 namespace mitpar::sim {
 namespace {
 
-namespace msg = hal::messaging;
 using cell::ProbeOptions;
 using cell::ProbeResult;
 using cell::ProbeSample;
@@ -43,7 +42,7 @@ ProbeRun probe(const ProbeOptions& o) {
     ProbeRun run;
     Approach current;
     run.result = cell::run_cell_probe(plant::preset("coke_can"), o, [&](const ProbeSample& s) {
-        if (s.outcome == msg::ProbeOutcome::kStep) {
+        if (s.outcome == protocol::ProbeOutcome::kStep) {
             current.steps.push_back(s);
             return;
         }
@@ -193,17 +192,17 @@ TEST(Probe, TheTableNamesApproachesWithoutAResultAndLeavesThemOutOfItsStatistics
     reached.fx = -0.6;
     reached.ft = 2.1;
     reached.mode = plant::ContactMode::kOnePoint;
-    reached.outcome = msg::ProbeOutcome::kReachedLimit;
+    reached.outcome = protocol::ProbeOutcome::kReachedLimit;
     ProbeSample aborted = reached;
     aborted.repeat = 1;
     aborted.fx = -5.0;
-    aborted.outcome = msg::ProbeOutcome::kAborted;
-    aborted.reason = msg::AssemblyReason::kForceOverload;
+    aborted.outcome = protocol::ProbeOutcome::kAborted;
+    aborted.reason = protocol::AssemblyReason::kForceOverload;
     ProbeSample gave_up = reached;
     gave_up.repeat = 2;
     gave_up.fx = 0.0;
     gave_up.mode = plant::ContactMode::kNone;
-    gave_up.outcome = msg::ProbeOutcome::kGaveUp;
+    gave_up.outcome = protocol::ProbeOutcome::kGaveUp;
     r.results = {reached, aborted, gave_up};
     std::ostringstream table;
     print_probe_table(r, ProbeOptions{}, table);

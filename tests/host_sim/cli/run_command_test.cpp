@@ -17,7 +17,6 @@ namespace mitpar::sim {
 namespace {
 
 namespace fs = std::filesystem;
-namespace msg = hal::messaging;
 
 // Replays three assemblies and records the plan it was given.
 class ScriptedRunner : public series::SeriesRunner {
@@ -27,15 +26,15 @@ class ScriptedRunner : public series::SeriesRunner {
                               series::SeriesObserver& observer) override {
         *seen_ = plan;
         for (std::uint32_t n = 1; n <= 3; ++n) {
-            msg::AssemblyRecord r;
+            protocol::AssemblyRecord r;
             r.number = n;
-            r.outcome = msg::AssemblyOutcome::kStarted;
+            r.outcome = protocol::AssemblyOutcome::kStarted;
             observer.on_assembly(r, n * 1'000'000);
-            r.outcome = msg::AssemblyOutcome::kInserted;
+            r.outcome = protocol::AssemblyOutcome::kInserted;
             r.necessary_x_moves = r.total_x_moves = 2;
             r.states_visited = r.branch_points = r.new_states = 1;
             observer.on_assembly(r, n * 1'000'000 + 500'000);
-            msg::BranchPointRecord b;
+            protocol::BranchPointRecord b;
             b.assembly = n;
             b.key_count = 5;
             b.key[0] = static_cast<std::int32_t>(n);
@@ -139,7 +138,7 @@ TEST(RunCommand, ProgressLinesEveryTenOffATerminal) {
     std::ostringstream err;
     series::ProgressObserver progress(log, 25, err, false);
     for (std::uint32_t n = 1; n <= 25; ++n) {
-        msg::AssemblyRecord r;
+        protocol::AssemblyRecord r;
         r.number = n;
         r.necessary_x_moves = r.total_x_moves = r.branch_points = 1;
         progress.on_assembly(r, n * 2'000'000);

@@ -5,15 +5,15 @@
 #include <cstdint>
 #include <initializer_list>
 
-#include "hal/messaging/messages.hpp"
+#include "firmware/protocol/messages.hpp"
 #include "host_sim/series/series_log.hpp"
 
 namespace mitpar::series::testing {
 
-using hal::messaging::AssemblyOutcome;
-using hal::messaging::AssemblyReason;
-using hal::messaging::AssemblyRecord;
-using hal::messaging::BranchPointRecord;
+using protocol::AssemblyOutcome;
+using protocol::AssemblyReason;
+using protocol::AssemblyRecord;
+using protocol::BranchPointRecord;
 
 inline AssemblyRecord finished(std::uint32_t number, std::uint32_t necessary, std::uint32_t total,
                                std::uint32_t fresh, std::uint32_t branch_points,

@@ -1,11 +1,16 @@
-#include "hal/messaging/messages.hpp"
+#include "firmware/protocol/messages.hpp"
 
 #include <bit>
 #include <type_traits>
 
+#include "firmware/protocol/cell_channels.hpp"
 #include "hal/messaging/crc32.hpp"
 
-namespace mitpar::hal::messaging {
+namespace mitpar::protocol {
+
+using hal::Status;
+using hal::messaging::Message;
+
 namespace {
 
 // One field list per message (fields() below) drives both directions: WordWriter takes
@@ -86,7 +91,7 @@ void wrench(Io& io, W& w) {
 
 template <typename Io, typename B>
 void board(Io& io, B& id) {
-    io.enumeration(id, 0, kBoardCount - 1);
+    io.enumeration(id, 0, hal::kBoardCount - 1);
 }
 
 template <typename Io, typename M>
@@ -233,7 +238,7 @@ void fields(Io& io, M& m) requires std::is_same_v<std::remove_const_t<M>, Branch
 
 template <typename M>
 void encode_fields(const M& in, Message& out) {
-    static_assert(M::kWords <= kMaxPayloadWords);
+    static_assert(M::kWords <= kChannelPayloadWords);
     WordWriter writer(out);
     fields(writer, in);
     out.type = static_cast<std::uint16_t>(M::kType);
@@ -258,7 +263,7 @@ bool carries_data(TableOp op) {
 
 std::uint32_t chunk_data_crc(const TableChunk& chunk) {
     const std::size_t bytes = chunk.bytes < kTableChunkBytes ? chunk.bytes : kTableChunkBytes;
-    return crc32_bytes(chunk.data, bytes);
+    return hal::messaging::crc32_bytes(chunk.data, bytes);
 }
 
 void encode(const SetPoint& in, Message& out) {
@@ -352,4 +357,4 @@ Status decode(const Message& in, TableChunk& out) {
     return Status::kOk;
 }
 
-}  // namespace mitpar::hal::messaging
+}  // namespace mitpar::protocol

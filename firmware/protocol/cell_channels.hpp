@@ -1,15 +1,17 @@
 // The cell's message plan: which channels live in which shared window, who writes and
 // who reads each, and their sizes. Each window's owner formats its block at boot from
 // these tables (hal/messaging/shared_block.hpp); peers attach and look channels up by id.
+// What travels on each channel is the catalogue's (messages.hpp).
 // The memory board has no processor: the learner formats it, the host reads from it.
 #pragma once
 
 #include <cstddef>
 #include <cstdint>
 
+#include "hal/messaging/envelope.hpp"
 #include "hal/messaging/shared_block.hpp"
 
-namespace mitpar::firmware::cell {
+namespace mitpar::protocol {
 
 // Channel ids, unique across the cell so a trace names a channel unambiguously.
 enum ChannelId : std::uint16_t {
@@ -30,8 +32,10 @@ enum ChannelId : std::uint16_t {
     kAssemblyLog = 0x0401,  // ring  learner -> host: Assembly-, BranchPoint-, ProbeRecord
 };
 
-// Payload room for the largest message in the catalogue, in words.
-inline constexpr std::uint32_t kMaxPayloadWords = 24;
+// The payload room of every channel of the plan, in words: every message of the catalogue
+// fits (messages.cpp checks each), and no more than an envelope carries.
+inline constexpr std::uint32_t kChannelPayloadWords = 24;
+static_assert(kChannelPayloadWords <= hal::messaging::kEnvelopeMaxPayloadWords);
 
 using hal::messaging::ChannelKind;
 using hal::messaging::ChannelSpec;
@@ -39,25 +43,25 @@ using hal::messaging::Party;
 
 // clang-format off
 inline constexpr ChannelSpec kServoDpram[] = {
-    {kSetPoints,        ChannelKind::kRing,  Party::kLearner, Party::kServo,   16, kMaxPayloadWords},
-    {kServoAborts,      ChannelKind::kRing,  Party::kForceIo, Party::kServo,    8, kMaxPayloadWords},
-    {kLearnerHeartbeat, ChannelKind::kTopic, Party::kLearner, Party::kServo,    0, kMaxPayloadWords},
+    {kSetPoints,        ChannelKind::kRing,  Party::kLearner, Party::kServo,   16, kChannelPayloadWords},
+    {kServoAborts,      ChannelKind::kRing,  Party::kForceIo, Party::kServo,    8, kChannelPayloadWords},
+    {kLearnerHeartbeat, ChannelKind::kTopic, Party::kLearner, Party::kServo,    0, kChannelPayloadWords},
 };
 inline constexpr ChannelSpec kForceIoDpram[] = {
-    {kForceCommands,    ChannelKind::kRing,  Party::kLearner, Party::kForceIo,  8, kMaxPayloadWords},
-    {kMoveEvents,       ChannelKind::kRing,  Party::kServo,   Party::kForceIo, 16, kMaxPayloadWords},
+    {kForceCommands,    ChannelKind::kRing,  Party::kLearner, Party::kForceIo,  8, kChannelPayloadWords},
+    {kMoveEvents,       ChannelKind::kRing,  Party::kServo,   Party::kForceIo, 16, kChannelPayloadWords},
 };
 inline constexpr ChannelSpec kLearnerDpram[] = {
-    {kForceEvents,      ChannelKind::kRing,  Party::kForceIo, Party::kLearner, 16, kMaxPayloadWords},
-    {kServoEvents,      ChannelKind::kRing,  Party::kServo,   Party::kLearner, 16, kMaxPayloadWords},
-    {kServoStatus,      ChannelKind::kTopic, Party::kServo,   Party::kLearner,  0, kMaxPayloadWords},
-    {kServoHeartbeat,   ChannelKind::kTopic, Party::kServo,   Party::kLearner,  0, kMaxPayloadWords},
-    {kForceIoHeartbeat, ChannelKind::kTopic, Party::kForceIo, Party::kLearner,  0, kMaxPayloadWords},
+    {kForceEvents,      ChannelKind::kRing,  Party::kForceIo, Party::kLearner, 16, kChannelPayloadWords},
+    {kServoEvents,      ChannelKind::kRing,  Party::kServo,   Party::kLearner, 16, kChannelPayloadWords},
+    {kServoStatus,      ChannelKind::kTopic, Party::kServo,   Party::kLearner,  0, kChannelPayloadWords},
+    {kServoHeartbeat,   ChannelKind::kTopic, Party::kServo,   Party::kLearner,  0, kChannelPayloadWords},
+    {kForceIoHeartbeat, ChannelKind::kTopic, Party::kForceIo, Party::kLearner,  0, kChannelPayloadWords},
 };
 // 256 slots: the host may drain the log only every few simulated milliseconds, and one
 // assembly writes its record plus up to 64 branch points.
 inline constexpr ChannelSpec kMemoryBoard[] = {
-    {kAssemblyLog,      ChannelKind::kRing,  Party::kLearner, Party::kHost,   256, kMaxPayloadWords},
+    {kAssemblyLog,      ChannelKind::kRing,  Party::kLearner, Party::kHost,   256, kChannelPayloadWords},
 };
 // clang-format on
 
@@ -66,4 +70,4 @@ constexpr std::size_t count_of(const ChannelSpec (&)[N]) {
     return N;
 }
 
-}  // namespace mitpar::firmware::cell
+}  // namespace mitpar::protocol

@@ -12,7 +12,7 @@
 #include "hal/messaging/envelope.hpp"
 #include "hal/status.hpp"
 
-namespace mitpar::hal::messaging {
+namespace mitpar::protocol {
 
 enum class MessageType : std::uint16_t {
     kSetPoint = 0x0101,           // learner -> servo (ring)
@@ -29,8 +29,6 @@ enum class MessageType : std::uint16_t {
     kBranchPointRecord = 0x0403,  // learner -> memory board, for the host (ring)
     kProbeRecord = 0x0404,        // learner -> memory board, for the host (ring)
 };
-// kProbeRecord left kLayoutVersion (shared_block.hpp) alone: no layout changed, and only the
-// host reads the assembly log, where an older reader counts it undecodable and goes on.
 
 inline constexpr std::size_t kAxisCount = 6;
 enum class Axis : std::uint8_t { kX, kY, kZ, kSpin, kPan, kTilt };
@@ -61,6 +59,8 @@ inline constexpr std::uint32_t kFaultFollowingError = 1u << 1;
 inline constexpr std::uint32_t kFaultAmplifier = 1u << 2;
 inline constexpr std::uint32_t kFaultWatchdog = 1u << 3;
 inline constexpr std::uint32_t kFaultSetPointRejected = 1u << 4;
+inline constexpr std::uint32_t kFaultEncoder = 1u << 5;   // an axis's encoder froze
+inline constexpr std::uint32_t kFaultOverload = 1u << 6;  // force_io's overload Abort
 
 struct ServoStatus {
     static constexpr MessageType kType = MessageType::kServoStatus;
@@ -169,7 +169,7 @@ struct Abort {
     static constexpr MessageType kType = MessageType::kAbort;
     static constexpr std::uint16_t kWords = 6;
     AbortReason reason = AbortReason::kForceOverload;
-    BoardId source = BoardId::kForceIo;
+    hal::BoardId source = hal::BoardId::kForceIo;
     Component component = Component::kNone;
     float value = 0;  // what was measured
     float limit = 0;  // what it was compared against
@@ -184,7 +184,7 @@ inline constexpr std::uint32_t kHeartbeatFaulted = 1u << 1;
 struct Heartbeat {
     static constexpr MessageType kType = MessageType::kHeartbeat;
     static constexpr std::uint16_t kWords = 3;
-    BoardId board = BoardId::kServo;
+    hal::BoardId board = hal::BoardId::kServo;
     std::uint32_t counter = 0;
     std::uint32_t flags = 0;
     bool operator==(const Heartbeat&) const = default;
@@ -306,31 +306,31 @@ std::uint32_t chunk_data_crc(const TableChunk& chunk);
 // encode: fills type, length and payload (sequence is the channel's business).
 // decode: kCorrupt if the type, length or any enum is wrong, or a chunk's data fails
 // its own CRC; `out` is then unspecified.
-void encode(const SetPoint& in, Message& out);
-void encode(const ServoStatus& in, Message& out);
-void encode(const ForceSample& in, Message& out);
-void encode(const Settled& in, Message& out);
-void encode(const Abort& in, Message& out);
-void encode(const Heartbeat& in, Message& out);
-void encode(const AssemblyRecord& in, Message& out);
-void encode(const TableChunk& in, Message& out);
-void encode(const BranchPointRecord& in, Message& out);
-void encode(const OffsetResetDone& in, Message& out);
-void encode(const ForceCommand& in, Message& out);
-void encode(const MoveDone& in, Message& out);
-void encode(const ProbeRecord& in, Message& out);
-Status decode(const Message& in, SetPoint& out);
-Status decode(const Message& in, ServoStatus& out);
-Status decode(const Message& in, ForceSample& out);
-Status decode(const Message& in, Settled& out);
-Status decode(const Message& in, Abort& out);
-Status decode(const Message& in, Heartbeat& out);
-Status decode(const Message& in, AssemblyRecord& out);
-Status decode(const Message& in, TableChunk& out);
-Status decode(const Message& in, BranchPointRecord& out);
-Status decode(const Message& in, OffsetResetDone& out);
-Status decode(const Message& in, ForceCommand& out);
-Status decode(const Message& in, MoveDone& out);
-Status decode(const Message& in, ProbeRecord& out);
+void encode(const SetPoint& in, hal::messaging::Message& out);
+void encode(const ServoStatus& in, hal::messaging::Message& out);
+void encode(const ForceSample& in, hal::messaging::Message& out);
+void encode(const Settled& in, hal::messaging::Message& out);
+void encode(const Abort& in, hal::messaging::Message& out);
+void encode(const Heartbeat& in, hal::messaging::Message& out);
+void encode(const AssemblyRecord& in, hal::messaging::Message& out);
+void encode(const TableChunk& in, hal::messaging::Message& out);
+void encode(const BranchPointRecord& in, hal::messaging::Message& out);
+void encode(const OffsetResetDone& in, hal::messaging::Message& out);
+void encode(const ForceCommand& in, hal::messaging::Message& out);
+void encode(const MoveDone& in, hal::messaging::Message& out);
+void encode(const ProbeRecord& in, hal::messaging::Message& out);
+hal::Status decode(const hal::messaging::Message& in, SetPoint& out);
+hal::Status decode(const hal::messaging::Message& in, ServoStatus& out);
+hal::Status decode(const hal::messaging::Message& in, ForceSample& out);
+hal::Status decode(const hal::messaging::Message& in, Settled& out);
+hal::Status decode(const hal::messaging::Message& in, Abort& out);
+hal::Status decode(const hal::messaging::Message& in, Heartbeat& out);
+hal::Status decode(const hal::messaging::Message& in, AssemblyRecord& out);
+hal::Status decode(const hal::messaging::Message& in, TableChunk& out);
+hal::Status decode(const hal::messaging::Message& in, BranchPointRecord& out);
+hal::Status decode(const hal::messaging::Message& in, OffsetResetDone& out);
+hal::Status decode(const hal::messaging::Message& in, ForceCommand& out);
+hal::Status decode(const hal::messaging::Message& in, MoveDone& out);
+hal::Status decode(const hal::messaging::Message& in, ProbeRecord& out);
 
-}  // namespace mitpar::hal::messaging
+}  // namespace mitpar::protocol

@@ -1,10 +1,15 @@
-#include "hal/messaging/messages.hpp"
+#include "firmware/protocol/messages.hpp"
 
 #include <gtest/gtest.h>
 
 #include <bit>
 
-namespace mitpar::hal::messaging {
+namespace mitpar::protocol {
+
+using hal::BoardId;
+using hal::Status;
+using hal::messaging::Message;
+
 namespace {
 
 template <typename T>
@@ -192,7 +197,7 @@ TEST(Messages, DecodeRefusesWrongTypeLengthOrEnums) {
     EXPECT_EQ(decode(shortened, heartbeat), Status::kCorrupt);
 
     Message bad_board = wire;
-    bad_board.payload[0] = kBoardCount;
+    bad_board.payload[0] = hal::kBoardCount;
     EXPECT_EQ(decode(bad_board, heartbeat), Status::kCorrupt);
 
     Abort abort;
@@ -236,4 +241,4 @@ TEST(Messages, TableChunkCarriesItsOwnCheck) {
 }
 
 }  // namespace
-}  // namespace mitpar::hal::messaging
+}  // namespace mitpar::protocol

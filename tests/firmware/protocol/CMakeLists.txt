@@ -1,0 +1,1 @@
+mitpar_add_gtest(firmware_protocol_test SOURCES messages_test.cpp LIBS mitpar_protocol)
