@@ -2,12 +2,8 @@
 // (hal/boot_info.hpp): the banner, the platform the board built
 // (hal/board_platforms.hpp), the image on it in static storage, then its start, its
 // tick and doorbell handlers and its background loop until the console's `exit`.
-// host_sim/engine/image_runner.hpp is the same contract run by the host's scheduler.
-//
-// The image contract of image_runner.hpp, and for the board:
-//   bool exit_requested() const    the console asked to leave for the monitor
-//   void stop()                    (optional) after the loop, interrupts masked and the
-//                                  tick stopped: the image's own safe state
+// The image meets image_contract.hpp's BoardImage; host_sim/engine/image_runner.hpp runs
+// the same contract on the host's scheduler.
 // The image returns to the monitor masked: its board's safe-state hook runs on the way
 // (board start-up), so nothing of the board interrupts the monitor.
 #pragma once
@@ -16,6 +12,7 @@
 #include <new>
 
 #include "firmware/common/banner.hpp"
+#include "firmware/common/image_contract.hpp"
 #include "hal/boot_info.hpp"
 #include "hal/platform.hpp"
 #include "hal/status.hpp"
@@ -33,7 +30,7 @@ inline hal::PeriodicTick* tick_of(hal::LearnerPlatform&) {
 }
 
 // 0 after `exit`; 1 when the image could not start (it says why on the console).
-template <typename Image>
+template <BoardImage Image>
 int run_on_board(const char* name, Image& image, hal::ProcessorPlatform& platform,
                  hal::PeriodicTick* tick) {
     platform.mailbox.on_doorbell([](void* i) { static_cast<Image*>(i)->on_doorbell(); }, &image);
@@ -64,7 +61,7 @@ int run_on_board(const char* name, Image& image, hal::ProcessorPlatform& platfor
 
 // The whole of an image's firmware_main: build_platform is its board's
 // hal::board_*_platform.
-template <typename Image, typename Platform>
+template <BoardImage Image, typename Platform>
 int run_board_image(const char* name, const hal::BootInfo& boot, Platform* (*build_platform)()) {
     print_banner(name, boot);
     Platform* platform = build_platform();

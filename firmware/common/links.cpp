@@ -52,6 +52,13 @@ hal::Status TopicIn::attach(hal::SharedWindow block, std::uint16_t id) {
     return status;
 }
 
+hal::Status PeerLink::attach(const hal::SharedWindow (&peer_dpram)[hal::kBoardCount],
+                             hal::Mailbox& mailbox) {
+    const hal::SharedWindow block = peer_dpram[hal::index_of(peer_)];
+    return ring_ != nullptr ? ring_->attach(block, id_, &mailbox, peer_)
+                            : topic_->attach(block, id_);
+}
+
 bool HeartbeatWatch::alive(bool have_counter, std::uint32_t counter, hal::Microseconds now,
                            hal::Microseconds timeout) {
     if (!started_) {

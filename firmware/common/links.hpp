@@ -4,6 +4,8 @@
 // (normal at boot: the images call it again on later passes) and sends fail kNotReady.
 #pragma once
 
+#include <array>
+#include <cstddef>
 #include <cstdint>
 
 #include "firmware/protocol/messages.hpp"
@@ -96,6 +98,64 @@ class TopicIn {
     hal::messaging::TopicReader reader_{};
     hal::messaging::Message wire_{};  // kept, not rebuilt (zeroed) on every read
     bool attached_ = false;
+};
+
+// One link of an image into a peer's block: a ring this board produces into (the peer,
+// the block's owner, consumes it and is rung) or a topic it writes there.
+class PeerLink {
+  public:
+    static PeerLink ring(RingLink& link, hal::BoardId peer, std::uint16_t id) {
+        return PeerLink(&link, nullptr, peer, id);
+    }
+    static PeerLink topic(TopicOut& link, hal::BoardId peer, std::uint16_t id) {
+        return PeerLink(nullptr, &link, peer, id);
+    }
+    bool attached() const { return ring_ != nullptr ? ring_->attached() : topic_->attached(); }
+    hal::Status attach(const hal::SharedWindow (&peer_dpram)[hal::kBoardCount],
+                       hal::Mailbox& mailbox);
+
+  private:
+    PeerLink(RingLink* ring, TopicOut* topic, hal::BoardId peer, std::uint16_t id)
+        : ring_(ring), topic_(topic), peer_(peer), id_(id) {}
+
+    RingLink* ring_;  // one of ring_ and topic_
+    TopicOut* topic_;
+    hal::BoardId peer_;
+    std::uint16_t id_;
+};
+
+// An image's links into its peers' blocks. A peer formats its block when it starts, so an
+// image attaches what it can at its own start and tries the rest again on later passes.
+// peer_dpram is each board's DPRAM as this board sees it (hal/platform.hpp), read at
+// each try; mailbox rings a ring's consumer.
+template <std::size_t N>
+class PeerLinks {
+  public:
+    PeerLinks(const hal::SharedWindow (&peer_dpram)[hal::kBoardCount], hal::Mailbox& mailbox,
+              const std::array<PeerLink, N>& links)
+        : peer_dpram_(peer_dpram), mailbox_(mailbox), links_(links) {}
+
+    // Tries each link not attached yet, in order.
+    void try_attach() {
+        for (PeerLink& link : links_) {
+            if (!link.attached()) {
+                link.attach(peer_dpram_, mailbox_);
+            }
+        }
+    }
+    bool attached() const {
+        for (const PeerLink& link : links_) {
+            if (!link.attached()) {
+                return false;
+            }
+        }
+        return true;
+    }
+
+  private:
+    const hal::SharedWindow (&peer_dpram_)[hal::kBoardCount];
+    hal::Mailbox& mailbox_;
+    std::array<PeerLink, N> links_;
 };
 
 // A heartbeat topic's liveness as a reader sees it: the counter must change within

@@ -22,6 +22,10 @@ ForceIoImage::ForceIoImage(hal::ForceIoPlatform& platform, const ForceIoImageCon
     : platform_(platform),
       config_(config),
       capture_(platform.jr3_port),
+      peers_(platform.peer_dpram, platform.mailbox,
+             {PeerLink::ring(to_learner_, BoardId::kLearner, protocol::kForceEvents),
+              PeerLink::topic(heartbeat_topic_, BoardId::kLearner, protocol::kForceIoHeartbeat),
+              PeerLink::ring(to_servo_, BoardId::kServo, protocol::kServoAborts)}),
       console_(platform.console, "force_io> ", &ForceIoImage::on_command, this) {}
 
 Status ForceIoImage::start() {
@@ -44,27 +48,9 @@ Status ForceIoImage::start() {
     const hal::Microseconds now = platform_.clock.now();
     service_.start(now);
     last_attach_ = now;
-    try_attach();
+    peers_.try_attach();
     console_.begin();
     return capture_.attach();
-}
-
-bool ForceIoImage::peers_attached() const {
-    return to_learner_.attached() && to_servo_.attached() && heartbeat_topic_.attached();
-}
-
-void ForceIoImage::try_attach() {
-    const hal::SharedWindow learner = platform_.peer_dpram[hal::index_of(BoardId::kLearner)];
-    if (!to_learner_.attached()) {
-        to_learner_.attach(learner, protocol::kForceEvents, &platform_.mailbox, BoardId::kLearner);
-    }
-    if (!heartbeat_topic_.attached()) {
-        heartbeat_topic_.attach(learner, protocol::kForceIoHeartbeat);
-    }
-    if (!to_servo_.attached()) {
-        to_servo_.attach(platform_.peer_dpram[hal::index_of(BoardId::kServo)],
-                         protocol::kServoAborts, &platform_.mailbox, BoardId::kServo);
-    }
 }
 
 void ForceIoImage::run_background_once() {
@@ -72,14 +58,14 @@ void ForceIoImage::run_background_once() {
     const hal::Microseconds now = platform_.clock.now();
     if (!peers_attached() && now - last_attach_ >= config_.attach_period) {
         last_attach_ = now;
-        try_attach();
+        peers_.try_attach();
     }
     handle(capture_.drain(service_, now, config_.words_per_pass));
     endpoint_.on_tick(config_.drain_budget);
     if (now - last_heartbeat_ >= config_.heartbeat_period) {
         last_heartbeat_ = now;
         const bool faulted = static_cast<bool>(service_.latched_abort());
-        count(heartbeat_topic_.publish(protocol::Heartbeat{
+        counters_.send_failures.count(heartbeat_topic_.publish(protocol::Heartbeat{
             BoardId::kForceIo, ++heartbeat_counter_,
             protocol::kHeartbeatRunning | (faulted ? protocol::kHeartbeatFaulted : 0u)}));
     }
@@ -144,7 +130,7 @@ void ForceIoImage::handle(const StepResult& result) {
                                                      result.event == ForceEvent::kOffsetsReset
                                                          ? protocol::OffsetResult::kOk
                                                          : protocol::OffsetResult::kFailed};
-                count(to_learner_.send(done));
+                counters_.send_failures.count(to_learner_.send(done));
             }
             break;
         case ForceEvent::kSettleTimeout:
@@ -170,7 +156,7 @@ void ForceIoImage::handle(const StepResult& result) {
                 out.grip_x_in = move_.grip_x_in;
                 out.grip_z_in = move_.grip_z_in;
                 out.grip_theta_rad = move_.grip_theta_rad;
-                count(to_learner_.send(out));
+                counters_.send_failures.count(to_learner_.send(out));
             }
             break;
     }
@@ -201,14 +187,8 @@ void ForceIoImage::send_abort(const AbortEvent& event) {
             break;
     }
     // The servo trips on any Abort from this board (its one abort channel).
-    count(to_servo_.send(abort));
-    count(to_learner_.send(abort));
-}
-
-void ForceIoImage::count(Status status) {
-    if (status != Status::kOk) {
-        ++counters_.send_failures;
-    }
+    counters_.send_failures.count(to_servo_.send(abort));
+    counters_.send_failures.count(to_learner_.send(abort));
 }
 
 void ForceIoImage::on_command(void* context, const char* line, std::size_t length) {

@@ -23,7 +23,9 @@
 #include <cstdint>
 
 #include "firmware/common/command_console.hpp"
+#include "firmware/common/image_contract.hpp"
 #include "firmware/common/links.hpp"
+#include "firmware/common/send_failures.hpp"
 #include "firmware/force_io/force_io_service.hpp"
 #include "firmware/force_io/jr3_port_capture.hpp"
 #include "firmware/protocol/messages.hpp"
@@ -51,7 +53,7 @@ struct ForceIoImageCounters {
     std::uint32_t settle_timeouts = 0;
     std::uint32_t aborts = 0;  // raised by the service
     std::uint32_t bad_messages = 0;
-    std::uint32_t send_failures = 0;
+    SendFailures send_failures{};
     std::uint32_t ticks = 0;
     std::uint32_t doorbells = 0;
 };
@@ -73,7 +75,7 @@ class ForceIoImage {
     const ForceIoService& service() const { return service_; }
     const ForceIoImageCounters& counters() const { return counters_; }
     // The three links into the servo's and learner's blocks are attached.
-    bool peers_attached() const;
+    bool peers_attached() const { return peers_.attached(); }
 
   private:
     static void on_message(void* context, const hal::messaging::Message& message);
@@ -81,8 +83,6 @@ class ForceIoImage {
     void on_move_done(const protocol::MoveDone& done);
     void handle(const StepResult& result);
     void send_abort(const AbortEvent& event);
-    void try_attach();
-    void count(hal::Status status);
 
     hal::ForceIoPlatform& platform_;
     ForceIoImageConfig config_;
@@ -92,6 +92,7 @@ class ForceIoImage {
     RingLink to_learner_{};  // kForceEvents
     RingLink to_servo_{};    // kServoAborts
     TopicOut heartbeat_topic_{};
+    PeerLinks<3> peers_;  // the three above
     CommandConsole console_;
 
     hal::Microseconds last_heartbeat_ = 0;
@@ -108,5 +109,6 @@ class ForceIoImage {
     ForceIoImageCounters counters_{};
     char text_[1024] = {};
 };
+static_assert(BoardImage<ForceIoImage>);
 
 }  // namespace mitpar::firmware::force_io

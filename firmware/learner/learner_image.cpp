@@ -51,6 +51,10 @@ LearnerImage::LearnerImage(hal::LearnerPlatform& platform, const LearnerImageCon
       config_(config),
       memory_(table_window(platform.memory_board)),
       store_(memory_, scratch_),
+      peers_(platform.peer_dpram, platform.mailbox,
+             {PeerLink::ring(links_.to_servo, BoardId::kServo, protocol::kSetPoints),
+              PeerLink::topic(links_.heartbeat, BoardId::kServo, protocol::kLearnerHeartbeat),
+              PeerLink::ring(links_.to_force_io, BoardId::kForceIo, protocol::kForceCommands)}),
       service_(table_, memory_.word_count() > 0 ? &store_ : nullptr, links_),
       console_(platform.console, service_, staging_) {}
 
@@ -93,28 +97,9 @@ Status LearnerImage::start() {
     last_attach_ = now;
     servo_watch_.start(now);
     force_io_watch_.start(now);
-    try_attach();
+    peers_.try_attach();
     console_.begin();
     return Status::kOk;
-}
-
-bool LearnerImage::peers_attached() const {
-    return links_.to_servo.attached() && links_.to_force_io.attached() &&
-           links_.heartbeat.attached();
-}
-
-void LearnerImage::try_attach() {
-    const hal::SharedWindow servo = platform_.peer_dpram[hal::index_of(BoardId::kServo)];
-    if (!links_.to_servo.attached()) {
-        links_.to_servo.attach(servo, protocol::kSetPoints, &platform_.mailbox, BoardId::kServo);
-    }
-    if (!links_.heartbeat.attached()) {
-        links_.heartbeat.attach(servo, protocol::kLearnerHeartbeat);
-    }
-    if (!links_.to_force_io.attached()) {
-        links_.to_force_io.attach(platform_.peer_dpram[hal::index_of(BoardId::kForceIo)],
-                                  protocol::kForceCommands, &platform_.mailbox, BoardId::kForceIo);
-    }
 }
 
 void LearnerImage::run_background_once() {
@@ -122,7 +107,7 @@ void LearnerImage::run_background_once() {
     const hal::Microseconds now = platform_.clock.now();
     if (!peers_attached() && now - last_attach_ >= config_.attach_period) {
         last_attach_ = now;
-        try_attach();
+        peers_.try_attach();
     }
     read_servo_status();
     endpoint_.on_tick(config_.drain_budget);

@@ -17,6 +17,7 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "firmware/common/image_contract.hpp"
 #include "firmware/common/links.hpp"
 #include "firmware/learner/learner_console.hpp"
 #include "firmware/learner/learner_outputs.hpp"
@@ -63,7 +64,7 @@ class LearnerImage {
 
     const LearnerService& service() const { return service_; }
     const LearnerImageCounters& counters() const { return counters_; }
-    bool peers_attached() const;
+    bool peers_attached() const { return peers_.attached(); }
 
   private:
     // LearnerOutputs on the cell's rings and topics.
@@ -83,7 +84,6 @@ class LearnerImage {
     };
 
     static void on_message(void* context, const hal::messaging::Message& message);
-    void try_attach();
     void read_servo_status();
     void watch_peers(hal::Microseconds now);
 
@@ -95,6 +95,7 @@ class LearnerImage {
     SharedWindowStore memory_;
     TableStore store_;
     Links links_{};
+    PeerLinks<3> peers_;  // to_servo, heartbeat, to_force_io of links_
     LearnerService service_;
     LearnerConsole console_;
     hal::messaging::ReceiveEndpoint endpoint_{};
@@ -108,5 +109,6 @@ class LearnerImage {
     std::uint64_t progress_ = 0;
     LearnerImageCounters counters_{};
 };
+static_assert(BoardImage<LearnerImage>);
 
 }  // namespace mitpar::firmware::learner

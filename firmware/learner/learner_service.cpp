@@ -127,12 +127,6 @@ bool LearnerService::stop() {
     return true;
 }
 
-void LearnerService::count(hal::Status status) {
-    if (status != hal::Status::kOk) {
-        ++send_failures_;
-    }
-}
-
 void LearnerService::begin_assembly() {
     ++assembly_;
     branch_ = lrn::SearchBranch::kNone;
@@ -146,12 +140,11 @@ void LearnerService::begin_assembly() {
         protocol::AssemblyRecord started;
         started.number = assembly_;
         started.outcome = protocol::AssemblyOutcome::kStarted;
-        count(out_.send_assembly_record(started));
+        send_failures_.count(out_.send_assembly_record(started));
     }
     state_ = SeriesState::kResetting;
     waiting_since_ = now_;
-    if (out_.request_offset_reset(assembly_) != hal::Status::kOk) {
-        ++send_failures_;
+    if (!send_failures_.went(out_.request_offset_reset(assembly_))) {
         end_assembly(protocol::AssemblyOutcome::kAborted, protocol::AssemblyReason::kLinkLost,
                      false, true);
     }
@@ -171,9 +164,8 @@ void LearnerService::send_move(const lrn::GripCommand& command) {
     before_ = commanded_;
     commanded_ = command;
     reported_fresh_ = false;
-    if (out_.send_set_point(grip_set_point(move_id_, command)) != hal::Status::kOk) {
+    if (!send_failures_.went(out_.send_set_point(grip_set_point(move_id_, command)))) {
         // The servo will never settle a move it did not get: stop rather than wait.
-        ++send_failures_;
         end_assembly(protocol::AssemblyOutcome::kAborted, protocol::AssemblyReason::kLinkLost,
                      false, true);
     }
@@ -306,7 +298,7 @@ void LearnerService::tick(hal::Microseconds now) {
     heartbeat.counter = ++heartbeat_counter_;
     heartbeat.flags = (running() ? protocol::kHeartbeatRunning : 0u) |
                       (faulted_ ? protocol::kHeartbeatFaulted : 0u);
-    count(out_.send_heartbeat(heartbeat));
+    send_failures_.count(out_.send_heartbeat(heartbeat));
 }
 
 void LearnerService::learn() {
@@ -330,7 +322,7 @@ void LearnerService::report(protocol::AssemblyOutcome outcome, protocol::Assembl
     out.states_visited = metrics.states_visited;
     out.branch_points = metrics.branch_points;
     out.sim_duration_us = now_ - assembly_started_;
-    count(out_.send_assembly_record(out));
+    send_failures_.count(out_.send_assembly_record(out));
 
     // The distance backtracking stored for each point (learner/backtracking.cpp).
     std::int32_t remaining = record.total_net_x;
@@ -352,7 +344,7 @@ void LearnerService::report(protocol::AssemblyOutcome outcome, protocol::Assembl
         point.theta_direction_second_x = p.theta_direction_second_x;
         point.flags =
             (p.known ? protocol::kBranchKnown : 0u) | (p.bold ? protocol::kBranchBold : 0u);
-        count(out_.send_branch_point(point));
+        send_failures_.count(out_.send_branch_point(point));
         remaining -= p.net_x;
     }
 }
@@ -413,7 +405,7 @@ void LearnerService::report_probe(protocol::ProbeOutcome outcome, protocol::Asse
     record.number = assembly_;
     record.outcome = outcome;
     record.reason = reason;
-    count(out_.send_probe_record(record));
+    send_failures_.count(out_.send_probe_record(record));
     const bool result =
         outcome != protocol::ProbeOutcome::kStarted && outcome != protocol::ProbeOutcome::kStep;
     if (result && probe_result_count_ < kMaxProbeApproaches) {
@@ -424,8 +416,7 @@ void LearnerService::report_probe(protocol::ProbeOutcome outcome, protocol::Asse
 std::uint32_t LearnerService::send_retract() {
     const std::uint32_t id = take_move_id();
     const lrn::GripCommand up{commanded_.x, settings_.retract_z, commanded_.theta};
-    if (out_.send_set_point(grip_set_point(id, up)) != hal::Status::kOk) {
-        ++send_failures_;
+    if (!send_failures_.went(out_.send_set_point(grip_set_point(id, up)))) {
         return 0;
     }
     return id;
@@ -521,7 +512,7 @@ LearnerStatus LearnerService::status() const {
     s.probe_results = probe_result_count_;
     s.stale_messages = stale_;
     s.ignored_aborts = ignored_aborts_;
-    s.send_failures = send_failures_;
+    s.send_failures = send_failures_.total();
     s.save_failures = save_failures_;
     s.states_rejected = states_rejected_;
     s.heartbeats = heartbeat_counter_;

@@ -33,6 +33,7 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "firmware/common/send_failures.hpp"
 #include "firmware/learner/learner_outputs.hpp"
 #include "firmware/learner/names.hpp"
 #include "firmware/learner/probe_driver.hpp"
@@ -155,7 +156,6 @@ class LearnerService {
     void report_probe(protocol::ProbeOutcome outcome, protocol::AssemblyReason reason);
     void learn();
     void report(protocol::AssemblyOutcome outcome, protocol::AssemblyReason reason);
-    void count(hal::Status status);
 
     mitpar::learner::StateTable& table_;
     TableStore* store_;
@@ -201,7 +201,7 @@ class LearnerService {
 
     std::uint32_t stale_ = 0;
     std::uint32_t ignored_aborts_ = 0;
-    std::uint32_t send_failures_ = 0;
+    SendFailures send_failures_{};
     std::uint32_t save_failures_ = 0;
     std::uint32_t states_rejected_ = 0;
 };

@@ -100,6 +100,11 @@ ServoImage::ServoImage(hal::ServoPlatform& platform, const ServoImageConfig& con
                   HalServoDevices{encoders_, platform.amplifier_io,
                                   bind_dacs<hal::AnalogOutput>(config_.servo, platform.aux_dacs,
                                                                platform.axis_dacs)}),
+      peers_(platform.peer_dpram, platform.mailbox,
+             {PeerLink::ring(to_learner_, BoardId::kLearner, protocol::kServoEvents),
+              PeerLink::topic(status_topic_, BoardId::kLearner, protocol::kServoStatus),
+              PeerLink::topic(heartbeat_topic_, BoardId::kLearner, protocol::kServoHeartbeat),
+              PeerLink::ring(to_force_io_, BoardId::kForceIo, protocol::kMoveEvents)}),
       console_(platform.console, "servo> ", &ServoImage::on_command, this) {
     for (unsigned i = 0; i < 3; ++i) {
         still_[i].configure(config_.move_done.still_band_counts /
@@ -129,31 +134,9 @@ Status ServoImage::start() {
         status != Status::kOk) {
         return status;
     }
-    try_attach();  // the peers may not be formatted yet: retried from the tick
+    peers_.try_attach();  // the peers may not be formatted yet: retried from the tick
     console_.begin();
     return Status::kOk;
-}
-
-bool ServoImage::peers_attached() const {
-    return to_learner_.attached() && to_force_io_.attached() && status_topic_.attached() &&
-           heartbeat_topic_.attached();
-}
-
-void ServoImage::try_attach() {
-    const hal::SharedWindow learner = platform_.peer_dpram[hal::index_of(BoardId::kLearner)];
-    const hal::SharedWindow force_io = platform_.peer_dpram[hal::index_of(BoardId::kForceIo)];
-    if (!to_learner_.attached()) {
-        to_learner_.attach(learner, protocol::kServoEvents, &platform_.mailbox, BoardId::kLearner);
-    }
-    if (!status_topic_.attached()) {
-        status_topic_.attach(learner, protocol::kServoStatus);
-    }
-    if (!heartbeat_topic_.attached()) {
-        heartbeat_topic_.attach(learner, protocol::kServoHeartbeat);
-    }
-    if (!to_force_io_.attached()) {
-        to_force_io_.attach(force_io, protocol::kMoveEvents, &platform_.mailbox, BoardId::kForceIo);
-    }
 }
 
 void ServoImage::on_tick() {
@@ -161,7 +144,7 @@ void ServoImage::on_tick() {
     ++ticks_;
     ++progress_;
     if (!peers_attached() && ticks_ % config_.attach_every == 0) {
-        try_attach();
+        peers_.try_attach();
     }
     if (reset_requested_) {
         reset_requested_ = false;
@@ -173,7 +156,7 @@ void ServoImage::on_tick() {
     endpoint_.on_tick(config_.drain_budget);
     read_heartbeat(now);
     if (controller_.state() == ServoState::kDisabled && heartbeat_fresh_) {
-        count(controller_.enable(now));
+        counters_.send_failures.count(controller_.enable(now));
     }
     controller_.tick(now);
 
@@ -250,7 +233,7 @@ void ServoImage::refuse(std::uint32_t move_id, const AxisPositions& target) {
         abort.value = target[i];
         abort.limit = target[i] < l.travel_min ? l.travel_min : l.travel_max;
     }
-    count(to_learner_.send(abort));
+    counters_.send_failures.count(to_learner_.send(abort));
 }
 
 void ServoImage::apply(const protocol::SetPoint& set_point) {
@@ -332,8 +315,8 @@ void ServoImage::track_move(const ServoStatus& status) {
     // The learner takes the measured pose from the ServoStatus of this move id: publish
     // it before the Settled that the move-done starts can reach the learner.
     publish(status);
-    count(to_force_io_.send(done));
-    count(to_learner_.send(done));
+    counters_.send_failures.count(to_force_io_.send(done));
+    counters_.send_failures.count(to_learner_.send(done));
 }
 
 void ServoImage::report_trip(const ServoStatus& status) {
@@ -382,18 +365,12 @@ void ServoImage::publish(const ServoStatus& status) {
     out.amplifiers_enabled = status.amplifiers == AmplifierState::kOn ? (1u << kAxisCount) - 1 : 0;
     out.faults = fault_bits(status.trip.cause) | extra_faults_;
     out.trip_resets = trip_resets_;
-    count(status_topic_.publish(out));
+    counters_.send_failures.count(status_topic_.publish(out));
 
     std::uint32_t flags = status.state == ServoState::kRunning ? protocol::kHeartbeatRunning : 0;
     flags |= status.state == ServoState::kTripped ? protocol::kHeartbeatFaulted : 0;
-    count(heartbeat_topic_.publish(
+    counters_.send_failures.count(heartbeat_topic_.publish(
         protocol::Heartbeat{BoardId::kServo, ++heartbeat_counter_, flags}));
-}
-
-void ServoImage::count(Status status) {
-    if (status != Status::kOk) {
-        ++counters_.send_failures;
-    }
 }
 
 void ServoImage::run_background_once() {

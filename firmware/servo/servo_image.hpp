@@ -33,7 +33,9 @@
 #include <cstdint>
 
 #include "firmware/common/command_console.hpp"
+#include "firmware/common/image_contract.hpp"
 #include "firmware/common/links.hpp"
+#include "firmware/common/send_failures.hpp"
 #include "firmware/protocol/messages.hpp"
 #include "firmware/servo/axis_config.hpp"
 #include "firmware/servo/servo_controller.hpp"
@@ -96,7 +98,7 @@ struct ServoImageCounters {
     std::uint32_t overloads = 0;        // Abort messages from force_io
     std::uint32_t aborts_sent = 0;
     std::uint32_t bad_messages = 0;  // wrong type or failing decode
-    std::uint32_t send_failures = 0;
+    SendFailures send_failures{};
     std::uint32_t heartbeats_heard = 0;  // new learner heartbeat values
     std::uint32_t doorbells = 0;
 };
@@ -107,7 +109,7 @@ class ServoImage {
     ServoImage(const ServoImage&) = delete;
     ServoImage& operator=(const ServoImage&) = delete;
 
-    // The image contract (host_sim/engine/image_runner.hpp).
+    // The image contract (firmware/common/image_contract.hpp).
     hal::Status start();
     hal::Microseconds tick_period() const { return config_.servo.tick_period_us; }
     void on_tick();
@@ -121,13 +123,12 @@ class ServoImage {
     const ServoController& controller() const { return controller_; }
     const ServoImageCounters& counters() const { return counters_; }
     // All four links into the learner's and force_io's blocks are attached.
-    bool peers_attached() const;
+    bool peers_attached() const { return peers_.attached(); }
 
   private:
     static void on_message(void* context, const hal::messaging::Message& message);
     static void on_command(void* context, const char* line, std::size_t length);
     void apply(const protocol::SetPoint& set_point);
-    void try_attach();
     void read_heartbeat(hal::Microseconds now);
     // What a tick's status is read for (on_tick builds one only then): a pending move to
     // follow while running, a trip not yet reported.
@@ -142,7 +143,6 @@ class ServoImage {
     void report_trip(const ServoStatus& status);
     void publish(const ServoStatus& status);
     void print_status();
-    void count(hal::Status status);
 
     hal::ServoPlatform& platform_;
     ServoImageConfig config_;
@@ -154,6 +154,7 @@ class ServoImage {
     RingLink to_force_io_{};  // kMoveEvents
     TopicOut status_topic_{};
     TopicOut heartbeat_topic_{};
+    PeerLinks<4> peers_;  // the four above
     CommandConsole console_;
 
     std::uint32_t ticks_ = 0;
@@ -174,5 +175,6 @@ class ServoImage {
     ServoImageCounters counters_{};
     char text_[2048] = {};
 };
+static_assert(BoardImage<ServoImage>);
 
 }  // namespace mitpar::firmware::servo

@@ -1,19 +1,12 @@
-// How the scheduler runs an image: the contract a firmware image class meets, seen from
-// the host. An image is a class built on its hal/platform.hpp bundle with
-//   hal::Status start();            its initialisation, once, before time runs
-//   hal::Microseconds tick_period() 0: the image takes no tick
-//   void on_tick();                 the PeriodicTick handler (interrupt context)
-//   void on_doorbell();             the mailbox handler (interrupt context)
-//   void run_background_once();     one pass of its background loop; must return
-// and optionally std::uint64_t progress() (anything that grows while the image does
-// useful work; without it, the adapter counts the calls it made).
+// How the scheduler runs an image: a class that meets the image contract
+// (firmware/common/image_contract.hpp, RunnableImage), started before time runs.
 // ImageAdapter wires those to the platform's tick and mailbox drivers, so a tick is the
 // MC68230 model's interrupt through the real Mc68230Tick driver into on_tick().
 #pragma once
 
-#include <concepts>
 #include <cstdint>
 
+#include "firmware/common/image_contract.hpp"
 #include "hal/platform.hpp"
 #include "hal/status.hpp"
 #include "hal/time.hpp"
@@ -36,16 +29,7 @@ class ImageRunner {
     static void doorbell_handler(void* runner) { static_cast<ImageRunner*>(runner)->on_doorbell(); }
 };
 
-template <typename Image>
-concept HostImage = requires(Image& image) {
-    { image.start() } -> std::same_as<hal::Status>;
-    { image.tick_period() } -> std::convertible_to<hal::Microseconds>;
-    image.on_tick();
-    image.on_doorbell();
-    image.run_background_once();
-};
-
-template <HostImage Image>
+template <firmware::RunnableImage Image>
 class ImageAdapter final : public ImageRunner {
   public:
     // tick may be null for a board without one (the learner).
@@ -100,15 +84,15 @@ class ImageAdapter final : public ImageRunner {
     std::uint64_t calls_ = 0;
 };
 
-template <HostImage Image>
+template <firmware::RunnableImage Image>
 ImageAdapter<Image> make_runner(const char* name, Image& image, hal::ServoPlatform& platform) {
     return {name, image, platform, &platform.tick};
 }
-template <HostImage Image>
+template <firmware::RunnableImage Image>
 ImageAdapter<Image> make_runner(const char* name, Image& image, hal::ForceIoPlatform& platform) {
     return {name, image, platform, &platform.tick};
 }
-template <HostImage Image>
+template <firmware::RunnableImage Image>
 ImageAdapter<Image> make_runner(const char* name, Image& image, hal::LearnerPlatform& platform) {
     return {name, image, platform, nullptr};
 }
