@@ -173,7 +173,7 @@ void LearnerImage::on_message(void* context, const msg::Message& message) {
         case protocol::MessageType::kOffsetResetDone: {
             protocol::OffsetResetDone done;
             if (protocol::decode(message, done) == Status::kOk) {
-                self.service_.on_offsets_reset(done.result == protocol::OffsetResult::kOk);
+                self.service_.on_offsets_reset(done.result);
                 return;
             }
             break;

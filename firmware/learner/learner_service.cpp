@@ -123,7 +123,7 @@ bool LearnerService::stop() {
         return true;
     }
     end_assembly(protocol::AssemblyOutcome::kAborted, protocol::AssemblyReason::kOperator,
-                 state_ == SeriesState::kMoving, true);
+                 state_ == SeriesState::kMoving ? Peg::kWithdraw : Peg::kLeaveInPlace, Then::kHalt);
     return true;
 }
 
@@ -146,7 +146,7 @@ void LearnerService::begin_assembly() {
     waiting_since_ = now_;
     if (!send_failures_.went(out_.request_offset_reset(assembly_))) {
         end_assembly(protocol::AssemblyOutcome::kAborted, protocol::AssemblyReason::kLinkLost,
-                     false, true);
+                     Peg::kLeaveInPlace, Then::kHalt);
     }
 }
 
@@ -167,18 +167,19 @@ void LearnerService::send_move(const lrn::GripCommand& command) {
     if (!send_failures_.went(out_.send_set_point(grip_set_point(move_id_, command)))) {
         // The servo will never settle a move it did not get: stop rather than wait.
         end_assembly(protocol::AssemblyOutcome::kAborted, protocol::AssemblyReason::kLinkLost,
-                     false, true);
+                     Peg::kLeaveInPlace, Then::kHalt);
     }
 }
 
-void LearnerService::on_offsets_reset(bool ok) {
+void LearnerService::on_offsets_reset(protocol::OffsetResult result) {
     if (state_ != SeriesState::kResetting) {
         ++stale_;
         return;
     }
-    if (!ok) {
+    if (result != protocol::OffsetResult::kOk) {
         end_assembly(protocol::AssemblyOutcome::kFailed,
-                     protocol::AssemblyReason::kOffsetResetFailed, false, false);
+                     protocol::AssemblyReason::kOffsetResetFailed, Peg::kLeaveInPlace,
+                     Then::kCarryOn);
         return;
     }
     state_ = SeriesState::kMoving;
@@ -241,10 +242,11 @@ void LearnerService::on_settled(const protocol::Settled& settled) {
         case lrn::Outcome::kSuccess:
             // Withdrawn like any other end: the next offset reset needs the peg out.
             end_assembly(protocol::AssemblyOutcome::kInserted, protocol::AssemblyReason::kNone,
-                         true, false);
+                         Peg::kWithdraw, Then::kCarryOn);
             return;
         case lrn::Outcome::kFailure:
-            end_assembly(protocol::AssemblyOutcome::kFailed, wire_reason(step.reason), true, false);
+            end_assembly(protocol::AssemblyOutcome::kFailed, wire_reason(step.reason),
+                         Peg::kWithdraw, Then::kCarryOn);
             return;
     }
 }
@@ -277,12 +279,13 @@ void LearnerService::on_abort(const protocol::Abort& abort) {
         return;
     }
     if (overload) {
-        end_assembly(protocol::AssemblyOutcome::kAborted, wire_reason(abort.reason), false, true);
+        end_assembly(protocol::AssemblyOutcome::kAborted, wire_reason(abort.reason),
+                     Peg::kLeaveInPlace, Then::kHalt);
         await_servo();
         return;
     }
     end_assembly(protocol::AssemblyOutcome::kAborted, wire_reason(abort.reason),
-                 state_ == SeriesState::kMoving, true);
+                 state_ == SeriesState::kMoving ? Peg::kWithdraw : Peg::kLeaveInPlace, Then::kHalt);
 }
 
 void LearnerService::tick(hal::Microseconds now) {
@@ -350,9 +353,9 @@ void LearnerService::report(protocol::AssemblyOutcome outcome, protocol::Assembl
 }
 
 void LearnerService::end_assembly(protocol::AssemblyOutcome outcome,
-                                  protocol::AssemblyReason reason, bool withdraw, bool end_series) {
+                                  protocol::AssemblyReason reason, Peg peg, Then then) {
     if (kind_ == RunKind::kProbe) {
-        end_approach(protocol::ProbeOutcome::kAborted, reason, withdraw, end_series);
+        end_approach(protocol::ProbeOutcome::kAborted, reason, peg, then);
         return;
     }
     if (!driver_.done()) {
@@ -362,30 +365,30 @@ void LearnerService::end_assembly(protocol::AssemblyOutcome outcome,
         ++inserted_;
         learn();
     }
-    const std::uint32_t retract_id = withdraw ? send_retract() : 0;
+    const std::uint32_t retract_id = peg == Peg::kWithdraw ? send_retract() : 0;
     window_.add(driver_.record().metrics);
     have_last_ = true;
     last_outcome_ = outcome;
     last_reason_ = reason;
     report(outcome, reason);
-    after_end(retract_id, end_series);
+    after_end(retract_id, then);
 }
 
 void LearnerService::end_approach(protocol::ProbeOutcome outcome, protocol::AssemblyReason reason,
-                                  bool withdraw, bool end_series) {
-    const std::uint32_t retract_id = withdraw ? send_retract() : 0;
+                                  Peg peg, Then then) {
+    const std::uint32_t retract_id = peg == Peg::kWithdraw ? send_retract() : 0;
     report_probe(outcome, reason);
-    after_end(retract_id, end_series);
+    after_end(retract_id, then);
 }
 
-void LearnerService::after_end(std::uint32_t retract_id, bool end_series) {
+void LearnerService::after_end(std::uint32_t retract_id, Then then) {
     move_id_ = 0;  // nothing in flight the learner waits for: its Settled is stale
     ++completed_;
     state_ = SeriesState::kIdle;
-    if (!end_series && retract_id != 0) {
+    if (then == Then::kCarryOn && retract_id != 0) {
         state_ = SeriesState::kWithdrawing;
         move_id_ = retract_id;  // its Settled begins the next assembly or ends the series
-    } else if (!end_series && completed_ < series_length_) {
+    } else if (then == Then::kCarryOn && completed_ < series_length_) {
         begin_assembly();
     }
 }
@@ -393,7 +396,7 @@ void LearnerService::after_end(std::uint32_t retract_id, bool end_series) {
 void LearnerService::probe_step(const lrn::Measurement& m) {
     const ProbeStep step = probe_.step(m);
     if (step.outcome != protocol::ProbeOutcome::kStep) {
-        end_approach(step.outcome, step.reason, true, false);
+        end_approach(step.outcome, step.reason, Peg::kWithdraw, Then::kCarryOn);
         return;
     }
     report_probe(protocol::ProbeOutcome::kStep, protocol::AssemblyReason::kNone);
@@ -433,7 +436,7 @@ void LearnerService::on_move_rejected(const protocol::Abort& abort) {
     if (state_ == SeriesState::kMoving) {
         commanded_ = before_;  // where the servo still is: the retract starts there
         end_assembly(protocol::AssemblyOutcome::kFailed, protocol::AssemblyReason::kMoveRejected,
-                     true, false);
+                     Peg::kWithdraw, Then::kCarryOn);
     } else if (state_ == SeriesState::kWithdrawing) {
         stop_between_assemblies(protocol::AssemblyReason::kMoveRejected);
     }
@@ -457,8 +460,8 @@ void LearnerService::check_answer_timeout() {
         return;
     }
     faulted_ = true;
-    end_assembly(protocol::AssemblyOutcome::kAborted, protocol::AssemblyReason::kNoAnswer, false,
-                 true);
+    end_assembly(protocol::AssemblyOutcome::kAborted, protocol::AssemblyReason::kNoAnswer,
+                 Peg::kLeaveInPlace, Then::kHalt);
 }
 
 void LearnerService::await_servo() {

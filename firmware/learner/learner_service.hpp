@@ -3,7 +3,7 @@
 //
 //   idle --start(N)--> per assembly:
 //     AssemblyRecord{kStarted}  (the host simulation presents a new peg and hole now)
-//     request_offset_reset      -> on_offsets_reset(ok)
+//     request_offset_reset      -> on_offsets_reset(result)
 //     SetPoint(start pose)      -> on_settled(move id) -> MoveDriver::step -> SetPoint ...
 //     end: inserted  -> backtrack into the table, save it (TableStore)
 //          every end -> withdraw (SetPoint straight up to retract_z); the next
@@ -118,7 +118,7 @@ class LearnerService {
         return probe_results_[index];
     }
 
-    void on_offsets_reset(bool ok);
+    void on_offsets_reset(protocol::OffsetResult result);
     void on_settled(const protocol::Settled& settled);
     void on_servo_status(const protocol::ServoStatus& status);
     void on_abort(const protocol::Abort& abort);
@@ -145,13 +145,20 @@ class LearnerService {
     void on_move_rejected(const protocol::Abort& abort);
     void stop_between_assemblies(protocol::AssemblyReason reason);
     void send_move(const mitpar::learner::GripCommand& command);
+    // What an end does with the peg: takes it out of the hole (the retract straight up) or
+    // leaves it where it is.
+    enum class Peg : std::uint8_t { kLeaveInPlace, kWithdraw };
+    // What the run does after an end: carries on (waits for the withdraw, else begins the
+    // next assembly or approach, else is done) or halts there, idle (a fault; or an
+    // overload, whose caller then waits for the servo's reset).
+    enum class Then : std::uint8_t { kCarryOn, kHalt };
     // Ends the running assembly, or (a probe) the approach as aborted with `reason`.
-    void end_assembly(protocol::AssemblyOutcome outcome, protocol::AssemblyReason reason,
-                      bool withdraw, bool end_series);
-    void end_approach(protocol::ProbeOutcome outcome, protocol::AssemblyReason reason,
-                      bool withdraw, bool end_series);
+    void end_assembly(protocol::AssemblyOutcome outcome, protocol::AssemblyReason reason, Peg peg,
+                      Then then);
+    void end_approach(protocol::ProbeOutcome outcome, protocol::AssemblyReason reason, Peg peg,
+                      Then then);
     // After either end's record: the withdraw to wait for, the next one, or idle.
-    void after_end(std::uint32_t retract_id, bool end_series);
+    void after_end(std::uint32_t retract_id, Then then);
     void probe_step(const mitpar::learner::Measurement& m);
     void report_probe(protocol::ProbeOutcome outcome, protocol::AssemblyReason reason);
     void learn();

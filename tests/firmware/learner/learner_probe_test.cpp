@@ -240,7 +240,7 @@ TEST(LearnerProbe, AFailedOffsetResetAbortsOnlyThatApproach) {
     ProbeRig rig;
     ASSERT_EQ(rig.service.probe(2), hal::Status::kOk);
     rig.out.pending.clear();
-    rig.service.on_offsets_reset(false);
+    rig.service.on_offsets_reset(protocol::OffsetResult::kFailed);
     auto results = rig.out.probe_results();
     ASSERT_EQ(results.size(), 1u);
     EXPECT_EQ(results[0].outcome, protocol::ProbeOutcome::kAborted);

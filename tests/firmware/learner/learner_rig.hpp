@@ -172,7 +172,7 @@ struct Rig {
             out.pending.pop_front();
             ++n;
             if (p.kind == Pending::kOffsetReset) {
-                service.on_offsets_reset(true);
+                service.on_offsets_reset(protocol::OffsetResult::kOk);
             } else {
                 service.on_settled(toy_settled(p.set_point, goal));
             }

@@ -175,7 +175,7 @@ TEST(LearnerService, SettledForAStaleMoveIdIsCountedAndIgnored) {
 
 TEST(LearnerService, OffsetAnswerOutsideAResetIsStale) {
     Rig rig;
-    rig.service.on_offsets_reset(true);
+    rig.service.on_offsets_reset(protocol::OffsetResult::kOk);
     EXPECT_TRUE(rig.out.set_points.empty());
     EXPECT_EQ(rig.service.status().stale_messages, 1u);
 }
@@ -414,7 +414,7 @@ TEST(LearnerService, FailedOffsetResetFailsTheAssemblyWithoutMoving) {
     Rig rig;
     ASSERT_EQ(rig.service.start(2), hal::Status::kOk);
     rig.out.pending.clear();
-    rig.service.on_offsets_reset(false);
+    rig.service.on_offsets_reset(protocol::OffsetResult::kFailed);
     const auto results = rig.out.results();
     ASSERT_EQ(results.size(), 1u);
     EXPECT_EQ(results[0].outcome, protocol::AssemblyOutcome::kFailed);
