@@ -1,6 +1,7 @@
 # firmware/<image>/: composition roots. They know hal/ interfaces, never a board:
-# mitpar_add_image comes from the board selected for this build, and the platform each
-# image runs on from the board's builders (hal/board_platforms.hpp, board/cage).
+# mitpar_add_image comes from the processor board (board/ironics_iv3201a), and the
+# platform each image runs on from the board's builders (hal/board_platforms.hpp,
+# board/cage).
 add_subdirectory(protocol)
 
 mitpar_firmware_library(mitpar_firmware_common common/banner.cpp common/line_reader.cpp common/command_console.cpp common/links.cpp)
