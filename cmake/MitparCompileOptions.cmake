@@ -12,6 +12,13 @@ target_compile_options(mitpar_freestanding INTERFACE
   $<$<COMPILE_LANGUAGE:CXX>:-fno-exceptions -fno-rtti -fno-threadsafe-statics>)
 target_link_libraries(mitpar_freestanding INTERFACE mitpar_warnings)
 
+# The board images name no folder of this machine: an __FILE__ (assert) or debug
+# information gives its path from the tree's root
+# (toolchain/reproducible_images_check.cmake checks the images).
+if(MITPAR_BOARD_BUILD)
+  add_compile_options(-ffile-prefix-map=${PROJECT_SOURCE_DIR}/=)
+endif()
+
 if(MITPAR_SANITIZE AND NOT MITPAR_BOARD_BUILD)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)

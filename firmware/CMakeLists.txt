@@ -13,8 +13,18 @@ add_subdirectory(servo)
 add_subdirectory(learner)
 
 if(MITPAR_BOARD_BUILD)
-  foreach(image servo force_io learner)
+  set(images servo force_io learner)
+  foreach(image ${images})
     mitpar_add_image(${image} SOURCES ${image}/main.cpp
                      LIBS mitpar_${image}_image mitpar_cage_platforms mitpar_firmware_common)
   endforeach()
+  # The same sources at another path, built in a build folder at another path, give the
+  # same S-records (the check builds the images a second time).
+  add_test(NAME images_reproducible
+           COMMAND ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURCE_DIR} -DBUILD=${PROJECT_BINARY_DIR}
+                   -DWORK=${PROJECT_BINARY_DIR}/reproducible_check
+                   -DPREFIX=${MITPAR_M68K_PREFIX} "-DVERSION=${MITPAR_VERSION_STRING}"
+                   "-DIMAGES=${images}"
+                   -P ${PROJECT_SOURCE_DIR}/toolchain/reproducible_images_check.cmake)
+  set_tests_properties(images_reproducible PROPERTIES TIMEOUT 1800)
 endif()

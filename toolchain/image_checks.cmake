@@ -1,7 +1,8 @@
-# cmake -DELF=... -DSREC=... -DREADELF=... -P image_checks.cmake
-# An image's S-records are accepted by srecord's srec_info, and their start address
-# (S7/S8/S9) is the ELF entry point.
-foreach(var ELF SREC READELF)
+# cmake -DELF=... -DSREC=... -DREADELF=... -DHEADER=... -P image_checks.cmake
+# An image's S-records are accepted by srecord's srec_info, their S0 header is HEADER
+# (the image's name and version), and their start address (S7/S8/S9) is the ELF entry
+# point.
+foreach(var ELF SREC READELF HEADER)
   if(NOT ${var})
     message(FATAL_ERROR "image_checks: ${var} not given")
   endif()
@@ -12,6 +13,12 @@ execute_process(COMMAND ${SREC_INFO} ${SREC} OUTPUT_VARIABLE info ERROR_VARIABLE
                 RESULT_VARIABLE rc)
 if(rc)
   message(FATAL_ERROR "srec_info rejected ${SREC}: ${info_error}")
+endif()
+if(NOT info MATCHES "Header: \"([^\n]*)\"\n")
+  message(FATAL_ERROR "srec_info found no S0 header in ${SREC}:\n${info}")
+endif()
+if(NOT CMAKE_MATCH_1 STREQUAL HEADER)
+  message(FATAL_ERROR "${SREC}: S0 header '${CMAKE_MATCH_1}', expected '${HEADER}'")
 endif()
 if(NOT info MATCHES "Execution Start Address: ([0-9A-Fa-f]+)")
   message(FATAL_ERROR "srec_info found no execution start address in ${SREC}:\n${info}")
@@ -27,4 +34,4 @@ math(EXPR elf_entry "0x${CMAKE_MATCH_1}" OUTPUT_FORMAT HEXADECIMAL)
 if(NOT srec_entry EQUAL elf_entry)
   message(FATAL_ERROR "${SREC}: start address ${srec_entry} is not the ELF entry ${elf_entry}")
 endif()
-message("${SREC}: accepted by srec_info, start address ${srec_entry} = ELF entry")
+message("${SREC}: accepted by srec_info, header '${HEADER}', start address ${srec_entry} = ELF entry")

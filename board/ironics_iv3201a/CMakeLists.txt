@@ -34,13 +34,15 @@ function(mitpar_board_linker_script out)
 endfunction()
 
 # mitpar_add_image(NAME SOURCES src... [LIBS lib...] [RAM_BASE b] [RAM_SIZE s]):
-# <name>.elf, <name>.srec and <name>.map, with a size report that fails an image over
-# its RAM budget.
+# <name>.elf, <name>.srec (its S0 header "<name> <version>") and <name>.map, with a size
+# report that fails an image over its RAM budget.
 function(mitpar_add_image name)
   cmake_parse_arguments(arg "" "RAM_BASE;RAM_SIZE" "SOURCES;LIBS" ${ARGN})
   set(script ${CMAKE_CURRENT_BINARY_DIR}/${name}.ld)
   mitpar_board_linker_script(${script} RAM_BASE ${arg_RAM_BASE} RAM_SIZE ${arg_RAM_SIZE})
   add_custom_target(${name}_linker_script DEPENDS ${script})
+
+  set(header "${name} ${MITPAR_VERSION_STRING}")
 
   add_executable(${name} ${arg_SOURCES} $<TARGET_OBJECTS:mitpar_iv3201a_startup>)
   set_target_properties(${name} PROPERTIES OUTPUT_NAME ${name} SUFFIX .elf LINK_DEPENDS ${script})
@@ -51,8 +53,9 @@ function(mitpar_add_image name)
   target_link_options(${name} PRIVATE -T${script} -Wl,--orphan-handling=error -Wl,--no-warn-rwx-segments
                       -Wl,-Map=$<TARGET_FILE_DIR:${name}>/${name}.map)
   add_custom_command(TARGET ${name} POST_BUILD
-    COMMAND ${CMAKE_OBJCOPY} -O srec --srec-len=32 $<TARGET_FILE:${name}>
-            $<TARGET_FILE_DIR:${name}>/${name}.srec
+    COMMAND ${CMAKE_COMMAND} -DOBJCOPY=${CMAKE_OBJCOPY} -DELF=$<TARGET_FILE:${name}>
+            -DSREC=$<TARGET_FILE_DIR:${name}>/${name}.srec "-DHEADER=${header}"
+            -P ${PROJECT_SOURCE_DIR}/toolchain/image_srec.cmake
     COMMAND ${CMAKE_COMMAND} -DELF=$<TARGET_FILE:${name}> -DSIZE=${CMAKE_SIZE} -DNM=${CMAKE_NM}
             -P ${PROJECT_SOURCE_DIR}/toolchain/image_report.cmake
     VERBATIM)
@@ -64,6 +67,7 @@ function(mitpar_add_image name)
   add_test(NAME image_${name}_srecord_and_entry
            COMMAND ${CMAKE_COMMAND} -DELF=$<TARGET_FILE:${name}>
                    -DSREC=$<TARGET_FILE_DIR:${name}>/${name}.srec -DREADELF=${CMAKE_READELF}
+                   "-DHEADER=${header}"
                    -P ${PROJECT_SOURCE_DIR}/toolchain/image_checks.cmake)
 endfunction()
 
