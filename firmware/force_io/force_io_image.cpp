@@ -1,7 +1,7 @@
 #include "firmware/force_io/force_io_image.hpp"
 
-#include "firmware/common/cell_channels.hpp"
 #include "firmware/force_io/status_text.hpp"
+#include "firmware/protocol/cell_channels.hpp"
 
 namespace mitpar::firmware::force_io {
 
@@ -11,9 +11,9 @@ using hal::Status;
 
 namespace {
 
-msg::Component component_of(WrenchComponent component) {
-    return static_cast<msg::Component>(static_cast<std::uint32_t>(msg::Component::kFx) +
-                                       static_cast<std::uint32_t>(component));
+protocol::Component component_of(WrenchComponent component) {
+    return static_cast<protocol::Component>(static_cast<std::uint32_t>(protocol::Component::kFx) +
+                                            static_cast<std::uint32_t>(component));
 }
 
 }  // namespace
@@ -22,6 +22,10 @@ ForceIoImage::ForceIoImage(hal::ForceIoPlatform& platform, const ForceIoImageCon
     : platform_(platform),
       config_(config),
       capture_(platform.jr3_port),
+      peers_(platform.peer_dpram, platform.mailbox,
+             {PeerLink::ring(to_learner_, BoardId::kLearner, protocol::kForceEvents),
+              PeerLink::topic(heartbeat_topic_, BoardId::kLearner, protocol::kForceIoHeartbeat),
+              PeerLink::ring(to_servo_, BoardId::kServo, protocol::kServoAborts)}),
       console_(platform.console, "force_io> ", &ForceIoImage::on_command, this) {}
 
 Status ForceIoImage::start() {
@@ -29,12 +33,12 @@ Status ForceIoImage::start() {
         return status;
     }
     const msg::BlockResult formatted =
-        msg::format_block(platform_.own_dpram, BoardId::kForceIo, cell::kForceIoDpram,
-                          cell::count_of(cell::kForceIoDpram));
+        msg::format_block(platform_.own_dpram, BoardId::kForceIo, protocol::kForceIoDpram,
+                          protocol::count_of(protocol::kForceIoDpram));
     if (!formatted.ok()) {
         return formatted.status;
     }
-    for (const std::uint16_t id : {cell::kForceCommands, cell::kMoveEvents}) {
+    for (const std::uint16_t id : {protocol::kForceCommands, protocol::kMoveEvents}) {
         const Status status =
             receive_channel(endpoint_, platform_.own_dpram, id, &ForceIoImage::on_message, this);
         if (status != Status::kOk) {
@@ -44,27 +48,9 @@ Status ForceIoImage::start() {
     const hal::Microseconds now = platform_.clock.now();
     service_.start(now);
     last_attach_ = now;
-    try_attach();
+    peers_.try_attach();
     console_.begin();
     return capture_.attach();
-}
-
-bool ForceIoImage::peers_attached() const {
-    return to_learner_.attached() && to_servo_.attached() && heartbeat_topic_.attached();
-}
-
-void ForceIoImage::try_attach() {
-    const hal::SharedWindow learner = platform_.peer_dpram[hal::index_of(BoardId::kLearner)];
-    if (!to_learner_.attached()) {
-        to_learner_.attach(learner, cell::kForceEvents, &platform_.mailbox, BoardId::kLearner);
-    }
-    if (!heartbeat_topic_.attached()) {
-        heartbeat_topic_.attach(learner, cell::kForceIoHeartbeat);
-    }
-    if (!to_servo_.attached()) {
-        to_servo_.attach(platform_.peer_dpram[hal::index_of(BoardId::kServo)], cell::kServoAborts,
-                         &platform_.mailbox, BoardId::kServo);
-    }
 }
 
 void ForceIoImage::run_background_once() {
@@ -72,26 +58,26 @@ void ForceIoImage::run_background_once() {
     const hal::Microseconds now = platform_.clock.now();
     if (!peers_attached() && now - last_attach_ >= config_.attach_period) {
         last_attach_ = now;
-        try_attach();
+        peers_.try_attach();
     }
     handle(capture_.drain(service_, now, config_.words_per_pass));
     endpoint_.on_tick(config_.drain_budget);
     if (now - last_heartbeat_ >= config_.heartbeat_period) {
         last_heartbeat_ = now;
         const bool faulted = static_cast<bool>(service_.latched_abort());
-        count(heartbeat_topic_.publish(
-            msg::Heartbeat{BoardId::kForceIo, ++heartbeat_counter_,
-                           msg::kHeartbeatRunning | (faulted ? msg::kHeartbeatFaulted : 0u)}));
+        counters_.send_failures.count(heartbeat_topic_.publish(protocol::Heartbeat{
+            BoardId::kForceIo, ++heartbeat_counter_,
+            protocol::kHeartbeatRunning | (faulted ? protocol::kHeartbeatFaulted : 0u)}));
     }
     console_.poll();
 }
 
 void ForceIoImage::on_message(void* context, const msg::Message& message) {
     auto& self = *static_cast<ForceIoImage*>(context);
-    switch (static_cast<msg::MessageType>(message.type)) {
-        case msg::MessageType::kForceCommand: {
-            msg::ForceCommand command;
-            if (msg::decode(message, command) == Status::kOk) {
+    switch (static_cast<protocol::MessageType>(message.type)) {
+        case protocol::MessageType::kForceCommand: {
+            protocol::ForceCommand command;
+            if (protocol::decode(message, command) == Status::kOk) {
                 ++self.counters_.offset_requests;
                 self.offset_assembly_ = command.assembly;
                 self.offset_pending_ = true;
@@ -102,9 +88,9 @@ void ForceIoImage::on_message(void* context, const msg::Message& message) {
             }
             break;
         }
-        case msg::MessageType::kMoveDone: {
-            msg::MoveDone done;
-            if (msg::decode(message, done) == Status::kOk) {
+        case protocol::MessageType::kMoveDone: {
+            protocol::MoveDone done;
+            if (protocol::decode(message, done) == Status::kOk) {
                 self.on_move_done(done);
                 return;
             }
@@ -116,7 +102,7 @@ void ForceIoImage::on_message(void* context, const msg::Message& message) {
     ++self.counters_.bad_messages;
 }
 
-void ForceIoImage::on_move_done(const msg::MoveDone& done) {
+void ForceIoImage::on_move_done(const protocol::MoveDone& done) {
     ++counters_.moves;
     const float dz = have_last_z_ ? done.commanded_z_in - last_z_ : 0.0F;
     last_z_ = done.commanded_z_in;
@@ -140,11 +126,11 @@ void ForceIoImage::handle(const StepResult& result) {
             if (offset_pending_) {
                 offset_pending_ = false;
                 ++counters_.offset_replies;
-                const msg::OffsetResetDone done{offset_assembly_,
-                                                result.event == ForceEvent::kOffsetsReset
-                                                    ? msg::OffsetResult::kOk
-                                                    : msg::OffsetResult::kFailed};
-                count(to_learner_.send(done));
+                const protocol::OffsetResetDone done{offset_assembly_,
+                                                     result.event == ForceEvent::kOffsetsReset
+                                                         ? protocol::OffsetResult::kOk
+                                                         : protocol::OffsetResult::kFailed};
+                counters_.send_failures.count(to_learner_.send(done));
             }
             break;
         case ForceEvent::kSettleTimeout:
@@ -155,7 +141,7 @@ void ForceIoImage::handle(const StepResult& result) {
                 settle_pending_ = false;
                 ++counters_.settled;
                 const SettledForces& s = result.settled;
-                msg::Settled out;
+                protocol::Settled out;
                 out.move_id = move_.move_id;
                 out.mean = {s.task.fx,     s.wrench[index(WrenchComponent::kFy)],
                             s.task.fz,     s.wrench[index(WrenchComponent::kMx)],
@@ -170,45 +156,39 @@ void ForceIoImage::handle(const StepResult& result) {
                 out.grip_x_in = move_.grip_x_in;
                 out.grip_z_in = move_.grip_z_in;
                 out.grip_theta_rad = move_.grip_theta_rad;
-                count(to_learner_.send(out));
+                counters_.send_failures.count(to_learner_.send(out));
             }
             break;
     }
 }
 
 void ForceIoImage::send_abort(const AbortEvent& event) {
-    msg::Abort abort;
+    protocol::Abort abort;
     abort.source = BoardId::kForceIo;
     abort.move_id = move_.move_id;
     abort.value = event.value;
     switch (event.reason) {
         case AbortReason::kOverload:
-            abort.reason = msg::AbortReason::kForceOverload;
+            abort.reason = protocol::AbortReason::kForceOverload;
             abort.component = component_of(event.component);
             abort.limit = config_.service.overload.limits[index(event.component)];
             break;
         case AbortReason::kSaturation:
             // A channel at the converter's end reads at least full scale: an overload whose
             // size is unknown, not a broken sensor (a disconnect is that).
-            abort.reason = msg::AbortReason::kForceOverload;
+            abort.reason = protocol::AbortReason::kForceOverload;
             abort.component = component_of(event.component);
             abort.limit = config_.service.overload.saturation_counts;
             break;
         case AbortReason::kDisconnected:
         case AbortReason::kNone:
-            abort.reason = msg::AbortReason::kSensorFault;
-            abort.component = msg::Component::kLink;
+            abort.reason = protocol::AbortReason::kSensorFault;
+            abort.component = protocol::Component::kLink;
             break;
     }
     // The servo trips on any Abort from this board (its one abort channel).
-    count(to_servo_.send(abort));
-    count(to_learner_.send(abort));
-}
-
-void ForceIoImage::count(Status status) {
-    if (status != Status::kOk) {
-        ++counters_.send_failures;
-    }
+    counters_.send_failures.count(to_servo_.send(abort));
+    counters_.send_failures.count(to_learner_.send(abort));
 }
 
 void ForceIoImage::on_command(void* context, const char* line, std::size_t length) {

@@ -1,6 +1,6 @@
 // The force/IO image: the JR3 service on the force/IO board's port, answering the
 // learner's offset-reset requests, settling after each move the servo reports done, and
-// raising overload and sensor aborts to servo and learner (cell_channels.hpp).
+// raising overload and sensor aborts to servo and learner (firmware/protocol/cell_channels.hpp).
 //
 // Contexts (host_sim/engine/image_runner.hpp):
 //   JR3 port interrupt   Jr3PortCapture::on_word: words into the capture ring only.
@@ -23,11 +23,13 @@
 #include <cstdint>
 
 #include "firmware/common/command_console.hpp"
+#include "firmware/common/image_contract.hpp"
 #include "firmware/common/links.hpp"
+#include "firmware/common/send_failures.hpp"
 #include "firmware/force_io/force_io_service.hpp"
 #include "firmware/force_io/jr3_port_capture.hpp"
+#include "firmware/protocol/messages.hpp"
 #include "hal/messaging/channel.hpp"
-#include "hal/messaging/messages.hpp"
 #include "hal/platform.hpp"
 #include "hal/status.hpp"
 #include "hal/time.hpp"
@@ -51,7 +53,7 @@ struct ForceIoImageCounters {
     std::uint32_t settle_timeouts = 0;
     std::uint32_t aborts = 0;  // raised by the service
     std::uint32_t bad_messages = 0;
-    std::uint32_t send_failures = 0;
+    SendFailures send_failures{};
     std::uint32_t ticks = 0;
     std::uint32_t doorbells = 0;
 };
@@ -73,16 +75,14 @@ class ForceIoImage {
     const ForceIoService& service() const { return service_; }
     const ForceIoImageCounters& counters() const { return counters_; }
     // The three links into the servo's and learner's blocks are attached.
-    bool peers_attached() const;
+    bool peers_attached() const { return peers_.attached(); }
 
   private:
     static void on_message(void* context, const hal::messaging::Message& message);
     static void on_command(void* context, const char* line, std::size_t length);
-    void on_move_done(const hal::messaging::MoveDone& done);
+    void on_move_done(const protocol::MoveDone& done);
     void handle(const StepResult& result);
     void send_abort(const AbortEvent& event);
-    void try_attach();
-    void count(hal::Status status);
 
     hal::ForceIoPlatform& platform_;
     ForceIoImageConfig config_;
@@ -92,6 +92,7 @@ class ForceIoImage {
     RingLink to_learner_{};  // kForceEvents
     RingLink to_servo_{};    // kServoAborts
     TopicOut heartbeat_topic_{};
+    PeerLinks<3> peers_;  // the three above
     CommandConsole console_;
 
     hal::Microseconds last_heartbeat_ = 0;
@@ -101,12 +102,13 @@ class ForceIoImage {
     bool offset_pending_ = false;
     bool settle_pending_ = false;
     bool exit_requested_ = false;
-    hal::messaging::MoveDone move_{};
+    protocol::MoveDone move_{};
     bool have_last_z_ = false;
     float last_z_ = 0.0F;
     std::uint64_t progress_ = 0;
     ForceIoImageCounters counters_{};
     char text_[1024] = {};
 };
+static_assert(BoardImage<ForceIoImage>);
 
 }  // namespace mitpar::firmware::force_io

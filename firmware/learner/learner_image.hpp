@@ -1,6 +1,6 @@
 // The learner image: the series service (learner_service.hpp) on the learner board's
-// platform and the cell's channels (cell_channels.hpp), the table kept on the memory
-// board, and the operator console.
+// platform and the cell's channels (firmware/protocol/cell_channels.hpp), the table kept on the
+// memory board, and the operator console.
 //
 // Memory board layout (words): the shared block with the assembly log (kMemoryBoard),
 // formatted by this image at boot, then the TableStore's A/B copies, which formatting
@@ -17,14 +17,15 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "firmware/common/image_contract.hpp"
 #include "firmware/common/links.hpp"
 #include "firmware/learner/learner_console.hpp"
 #include "firmware/learner/learner_outputs.hpp"
 #include "firmware/learner/learner_service.hpp"
 #include "firmware/learner/table_store.hpp"
 #include "firmware/learner/word_store.hpp"
+#include "firmware/protocol/messages.hpp"
 #include "hal/messaging/channel.hpp"
-#include "hal/messaging/messages.hpp"
 #include "hal/platform.hpp"
 #include "hal/status.hpp"
 #include "hal/time.hpp"
@@ -63,18 +64,18 @@ class LearnerImage {
 
     const LearnerService& service() const { return service_; }
     const LearnerImageCounters& counters() const { return counters_; }
-    bool peers_attached() const;
+    bool peers_attached() const { return peers_.attached(); }
 
   private:
     // LearnerOutputs on the cell's rings and topics.
     class Links final : public LearnerOutputs {
       public:
-        hal::Status send_set_point(const hal::messaging::SetPoint& set_point) override;
+        hal::Status send_set_point(const protocol::SetPoint& set_point) override;
         hal::Status request_offset_reset(std::uint32_t assembly) override;
-        hal::Status send_assembly_record(const hal::messaging::AssemblyRecord& record) override;
-        hal::Status send_branch_point(const hal::messaging::BranchPointRecord& point) override;
-        hal::Status send_probe_record(const hal::messaging::ProbeRecord& record) override;
-        hal::Status send_heartbeat(const hal::messaging::Heartbeat& heartbeat) override;
+        hal::Status send_assembly_record(const protocol::AssemblyRecord& record) override;
+        hal::Status send_branch_point(const protocol::BranchPointRecord& point) override;
+        hal::Status send_probe_record(const protocol::ProbeRecord& record) override;
+        hal::Status send_heartbeat(const protocol::Heartbeat& heartbeat) override;
 
         RingLink to_servo;     // kSetPoints
         RingLink to_force_io;  // kForceCommands
@@ -83,7 +84,6 @@ class LearnerImage {
     };
 
     static void on_message(void* context, const hal::messaging::Message& message);
-    void try_attach();
     void read_servo_status();
     void watch_peers(hal::Microseconds now);
 
@@ -95,6 +95,7 @@ class LearnerImage {
     SharedWindowStore memory_;
     TableStore store_;
     Links links_{};
+    PeerLinks<3> peers_;  // to_servo, heartbeat, to_force_io of links_
     LearnerService service_;
     LearnerConsole console_;
     hal::messaging::ReceiveEndpoint endpoint_{};
@@ -108,5 +109,6 @@ class LearnerImage {
     std::uint64_t progress_ = 0;
     LearnerImageCounters counters_{};
 };
+static_assert(BoardImage<LearnerImage>);
 
 }  // namespace mitpar::firmware::learner

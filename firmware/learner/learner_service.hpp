@@ -3,7 +3,7 @@
 //
 //   idle --start(N)--> per assembly:
 //     AssemblyRecord{kStarted}  (the host simulation presents a new peg and hole now)
-//     request_offset_reset      -> on_offsets_reset(ok)
+//     request_offset_reset      -> on_offsets_reset(result)
 //     SetPoint(start pose)      -> on_settled(move id) -> MoveDriver::step -> SetPoint ...
 //     end: inserted  -> backtrack into the table, save it (TableStore)
 //          every end -> withdraw (SetPoint straight up to retract_z); the next
@@ -33,13 +33,14 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "firmware/common/send_failures.hpp"
 #include "firmware/learner/learner_outputs.hpp"
 #include "firmware/learner/names.hpp"
 #include "firmware/learner/probe_driver.hpp"
 #include "firmware/learner/series_window.hpp"
 #include "firmware/learner/service_settings.hpp"
 #include "firmware/learner/table_store.hpp"
-#include "hal/messaging/messages.hpp"
+#include "firmware/protocol/messages.hpp"
 #include "hal/status.hpp"
 #include "hal/time.hpp"
 #include "learner/config.hpp"
@@ -63,8 +64,8 @@ struct LearnerStatus {
     std::size_t table_capacity = 0;
     std::uint32_t table_generation = 0;  // of the stored copy; 0: never stored
     bool have_last = false;
-    hal::messaging::AssemblyOutcome last_outcome = hal::messaging::AssemblyOutcome::kInserted;
-    hal::messaging::AssemblyReason last_reason = hal::messaging::AssemblyReason::kNone;
+    protocol::AssemblyOutcome last_outcome = protocol::AssemblyOutcome::kInserted;
+    protocol::AssemblyReason last_reason = protocol::AssemblyReason::kNone;
     bool have_window = false;
     mitpar::learner::PerformanceWindow window{};
     std::size_t window_assemblies = 0;
@@ -77,7 +78,7 @@ struct LearnerStatus {
     std::uint32_t heartbeats = 0;
     // Why the last series stopped between assemblies (a refused or unanswered withdraw),
     // kNone if it did not.
-    hal::messaging::AssemblyReason stopped_between = hal::messaging::AssemblyReason::kNone;
+    protocol::AssemblyReason stopped_between = protocol::AssemblyReason::kNone;
 };
 
 // A withdraw that overloads the sensor this many times in a row (the peg wedged in the
@@ -113,14 +114,14 @@ class LearnerService {
     bool running() const { return state_ != SeriesState::kIdle; }
     RunKind kind() const { return kind_; }
     // The result records of the running (or last) probe, in order (status().probe_results).
-    const hal::messaging::ProbeRecord& probe_result(std::size_t index) const {
+    const protocol::ProbeRecord& probe_result(std::size_t index) const {
         return probe_results_[index];
     }
 
-    void on_offsets_reset(bool ok);
-    void on_settled(const hal::messaging::Settled& settled);
-    void on_servo_status(const hal::messaging::ServoStatus& status);
-    void on_abort(const hal::messaging::Abort& abort);
+    void on_offsets_reset(protocol::OffsetResult result);
+    void on_settled(const protocol::Settled& settled);
+    void on_servo_status(const protocol::ServoStatus& status);
+    void on_abort(const protocol::Abort& abort);
     // Heartbeat every settings().heartbeat_period, starting with the first tick.
     void tick(hal::Microseconds now);
 
@@ -141,21 +142,27 @@ class LearnerService {
     void withdraw();
     void await_servo();
     void check_answer_timeout();
-    void on_move_rejected(const hal::messaging::Abort& abort);
-    void stop_between_assemblies(hal::messaging::AssemblyReason reason);
+    void on_move_rejected(const protocol::Abort& abort);
+    void stop_between_assemblies(protocol::AssemblyReason reason);
     void send_move(const mitpar::learner::GripCommand& command);
+    // What an end does with the peg: takes it out of the hole (the retract straight up) or
+    // leaves it where it is.
+    enum class Peg : std::uint8_t { kLeaveInPlace, kWithdraw };
+    // What the run does after an end: carries on (waits for the withdraw, else begins the
+    // next assembly or approach, else is done) or halts there, idle (a fault; or an
+    // overload, whose caller then waits for the servo's reset).
+    enum class Then : std::uint8_t { kCarryOn, kHalt };
     // Ends the running assembly, or (a probe) the approach as aborted with `reason`.
-    void end_assembly(hal::messaging::AssemblyOutcome outcome,
-                      hal::messaging::AssemblyReason reason, bool withdraw, bool end_series);
-    void end_approach(hal::messaging::ProbeOutcome outcome, hal::messaging::AssemblyReason reason,
-                      bool withdraw, bool end_series);
+    void end_assembly(protocol::AssemblyOutcome outcome, protocol::AssemblyReason reason, Peg peg,
+                      Then then);
+    void end_approach(protocol::ProbeOutcome outcome, protocol::AssemblyReason reason, Peg peg,
+                      Then then);
     // After either end's record: the withdraw to wait for, the next one, or idle.
-    void after_end(std::uint32_t retract_id, bool end_series);
+    void after_end(std::uint32_t retract_id, Then then);
     void probe_step(const mitpar::learner::Measurement& m);
-    void report_probe(hal::messaging::ProbeOutcome outcome, hal::messaging::AssemblyReason reason);
+    void report_probe(protocol::ProbeOutcome outcome, protocol::AssemblyReason reason);
     void learn();
-    void report(hal::messaging::AssemblyOutcome outcome, hal::messaging::AssemblyReason reason);
-    void count(hal::Status status);
+    void report(protocol::AssemblyOutcome outcome, protocol::AssemblyReason reason);
 
     mitpar::learner::StateTable& table_;
     TableStore* store_;
@@ -188,20 +195,20 @@ class LearnerService {
     std::uint32_t servo_resets_ = 0;        // the servo's trip_resets before the last trip
     std::uint32_t withdraw_overloads_ = 0;  // overloaded withdraws since the last settled one
     hal::Microseconds waiting_since_ = 0;   // when the awaited Settled was asked for
-    hal::messaging::AssemblyReason stopped_between_ = hal::messaging::AssemblyReason::kNone;
+    protocol::AssemblyReason stopped_between_ = protocol::AssemblyReason::kNone;
 
     bool have_last_ = false;
-    hal::messaging::AssemblyOutcome last_outcome_ = hal::messaging::AssemblyOutcome::kInserted;
-    hal::messaging::AssemblyReason last_reason_ = hal::messaging::AssemblyReason::kNone;
+    protocol::AssemblyOutcome last_outcome_ = protocol::AssemblyOutcome::kInserted;
+    protocol::AssemblyReason last_reason_ = protocol::AssemblyReason::kNone;
     SeriesWindow window_{};
 
     ProbeDriver probe_{};
-    hal::messaging::ProbeRecord probe_results_[kMaxProbeApproaches] = {};
+    protocol::ProbeRecord probe_results_[kMaxProbeApproaches] = {};
     std::size_t probe_result_count_ = 0;
 
     std::uint32_t stale_ = 0;
     std::uint32_t ignored_aborts_ = 0;
-    std::uint32_t send_failures_ = 0;
+    SendFailures send_failures_{};
     std::uint32_t save_failures_ = 0;
     std::uint32_t states_rejected_ = 0;
 };
