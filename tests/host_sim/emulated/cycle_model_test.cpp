@@ -3,12 +3,14 @@
 // added the manual's way, written out next to it as best/cache/worst. The machine code is
 // encoded by hand (the assembly in the comment, Motorola syntax).
 #include "host_sim/emulated/cycle_model.hpp"
+#include "tests/host_sim/emulated/cycle_expectations.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cstddef>
 #include <cstdint>
 #include <span>
+#include <utility>
 #include <vector>
 
 namespace mitpar::emulated {
@@ -18,21 +20,14 @@ class CycleModelTest : public ::testing::Test {
   protected:
     // The cost of the one instruction in `code`, which must be all of it.
     InstructionCost cost_of(std::vector<std::uint8_t> code) {
-        unsigned length = 0;
-        const InstructionCost cost = model_.cost(code, 0x10000, length);
-        EXPECT_EQ(length, code.size()) << "the instruction's length";
+        const InstructionCost cost = testing::whole_instruction_cost(model_, std::move(code));
         return cost;
     }
 
     CycleModel model_;
 };
 
-void expect_cycles(const Cycles& actual, std::uint32_t best, std::uint32_t cache,
-                   std::uint32_t worst) {
-    EXPECT_EQ(actual.best, best);
-    EXPECT_EQ(actual.cache, cache);
-    EXPECT_EQ(actual.worst, worst);
-}
+using testing::expect_cycles;
 
 TEST_F(CycleModelTest, RegisterToRegisterMoveIsTheMoveTablesFirstEntry) {
     // MOVE.L D0,D1: MOVE table, Rn -> Dn: 0/2/3.

@@ -7,9 +7,11 @@
 #include <gtest/gtest.h>
 
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "host_sim/emulated/cycle_model.hpp"
+#include "tests/host_sim/emulated/cycle_expectations.hpp"
 
 namespace mitpar::emulated {
 namespace {
@@ -17,9 +19,7 @@ namespace {
 class FpuCycleModelTest : public ::testing::Test {
   protected:
     InstructionCost cost_of(std::vector<std::uint8_t> code) {
-        unsigned length = 0;
-        const InstructionCost cost = model_.cost(code, 0x10000, length);
-        EXPECT_EQ(length, code.size()) << "the instruction's length";
+        const InstructionCost cost = testing::whole_instruction_cost(model_, std::move(code));
         EXPECT_TRUE(cost.known);
         EXPECT_EQ(cost.provenance, Provenance::kEstimated);
         return cost;
@@ -28,12 +28,7 @@ class FpuCycleModelTest : public ::testing::Test {
     CycleModel model_;
 };
 
-void expect_cycles(const Cycles& actual, std::uint32_t best, std::uint32_t cache,
-                   std::uint32_t worst) {
-    EXPECT_EQ(actual.best, best);
-    EXPECT_EQ(actual.cache, cache);
-    EXPECT_EQ(actual.worst, worst);
-}
+using testing::expect_cycles;
 
 TEST_F(FpuCycleModelTest, RegisterToRegisterOperationsAreTheTablesTimes) {
     // FMOVE.X FP0,FP1: 33; worst 33 + 3 (one long word of instruction) = 36.
