@@ -12,3 +12,7 @@ mitpar_host_library(mitpar_emulated_timing
   cycle_model.cpp
   block_cost_cache.cpp)
 target_link_libraries(mitpar_emulated_timing PUBLIC PkgConfig::CAPSTONE)
+
+# The boards' ROM monitor as the emulated cage models it (the dialogue mitpar-load speaks).
+mitpar_host_library(mitpar_rom_monitor rom_monitor.cpp)
+target_link_libraries(mitpar_rom_monitor PUBLIC mitpar_load_core mitpar_srec)
