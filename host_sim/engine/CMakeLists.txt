@@ -6,6 +6,7 @@ mitpar_host_library(mitpar_engine
   ram_model.cpp
   doorbell_gate.cpp
   jr3_words.cpp
+  interrupt_acknowledge.cpp
   cage_model.cpp
   trace.cpp
   faults.cpp

@@ -1,10 +1,10 @@
 #include "tests/firmware/cage_devices.hpp"
 
-#include <iterator>
 #include <stdexcept>
 
 #include "board/common/vme.hpp"
 #include "board/ironics_iv3201a/board_table.hpp"
+#include "host_sim/engine/interrupt_acknowledge.hpp"
 #include "host_sim/engine/jr3_words.hpp"
 
 namespace mitpar::test {
@@ -74,27 +74,6 @@ void CageDevices::write(std::uint32_t address, unsigned size, std::uint32_t valu
     }
 }
 
-std::uint8_t CageDevices::vector_of(const board::cage::IrqRoute& route) {
-    using board::cage::IrqSource;
-    const auto timer = [&](unsigned pit) {
-        const devices::Mc68230Model& model = cage_.pit(pit);
-        return model.timer_vectored()
-                   ? model.timer_vector()
-                   : static_cast<std::uint8_t>(iv::vector::kAutovectorBase + route.level);
-    };
-    switch (route.source) {
-        case IrqSource::kServoTick:
-            return timer(board::cage::kServoTickPit);
-        case IrqSource::kForceIoTick:
-            return timer(board::cage::kForceIoTickPit);
-        case IrqSource::kJr3Port:
-            return cage_.pit(board::cage::kJr3PortPit).port_vector();  // source H1: low bits 0
-        case IrqSource::kMailbox:
-            break;
-    }
-    return cage_.mailbox(board_).vector();
-}
-
 toolchain::InterruptRequest CageDevices::poll(std::uint64_t instructions) {
     const engine::SimTime now = instructions * ns_per_instruction_;
     if (now > cage_.now()) {
@@ -104,14 +83,8 @@ toolchain::InterruptRequest CageDevices::poll(std::uint64_t instructions) {
         plant_time_ += plant_dt_;
         cage_.step_plant(plant_dt_);
     }
-    const std::uint32_t raised = cage_.raised_routes();
-    for (std::size_t r = 0; r < std::size(board::cage::kIrqRoutes); ++r) {
-        const board::cage::IrqRoute& route = board::cage::kIrqRoutes[r];
-        if (route.board == board_ && (raised >> r & 1U) != 0) {
-            return {route.level, vector_of(route)};  // the table lists levels highest first
-        }
-    }
-    return {};
+    const engine::PendingInterrupt pending = engine::pending_interrupt(cage_, board_);
+    return {pending.level, pending.vector};
 }
 
 }  // namespace mitpar::test

@@ -37,8 +37,6 @@ class CageDevices final : public toolchain::HarnessDevices {
     std::uint64_t bus_errors() { return cage_.bus(board_).bus_error_count(); }
 
   private:
-    std::uint8_t vector_of(const board::cage::IrqRoute& route);
-
     engine::CageModel& cage_;
     hal::BoardId board_;
     std::uint64_t ns_per_instruction_;

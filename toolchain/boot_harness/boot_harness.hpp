@@ -4,30 +4,19 @@
 // proves start-up code, linker script, newlib, interrupt entries and the images' own
 // loops on a real 68020 instruction stream.
 //
-// Unicorn reports exceptions without taking them, so the harness does the 68020's
-// exception processing itself (format-0 frame, vector fetch through VBR), tracking VBR
-// from MOVEC instructions because Unicorn does not expose it, and RTE, which Unicorn
-// hands to its interrupt hook too. Unicorn's SR register has no condition codes (QEMU
-// keeps them as lazy flags), so both run as 68020 code in a stub page of the harness's
-// own: only the CPU can stack the condition codes and take them back. Interrupts
-// likewise: where each translation block starts (QEMU has the condition codes' makings
-// stored only there; a block ends at the next branch) it asks the devices for their
-// request and takes it when its level is above the SR mask (format-0 frame, the mask
-// raised to the level, the vector the devices' acknowledge returns). Level 7's edge is
-// not modelled.
-//
-// Unicorn's 68020 has no FSAVE/FRESTORE (QEMU implements them for the 68040 only): the
-// harness stands in for the 68881's. FSAVE -(An)/(An) writes a null frame until the
-// 68881 has run an instruction, then its 28-byte idle frame (0x1F180000, 20 zero bytes,
-// 0x70000000, as MAME's 68881 model writes it); FRESTORE (An)+/(An) takes a frame by its
-// size byte, a null one putting the 68881 back to null. The registers themselves are
-// Unicorn's (FMOVEM works), so what an interrupt entry saves and restores is real.
+// The 68020's exception processing, the 68881's FSAVE/FRESTORE and the monitor are the
+// ExceptionUnit's (exception_unit.hpp). The harness looks at every instruction (its
+// limit, MOVEC to VBR, the first 68881 instruction, STOP) and, where each translation
+// block starts, asks the devices for their request and offers it to the unit.
 #pragma once
 
 #include <cstdint>
 #include <deque>
+#include <memory>
 #include <span>
 #include <string>
+
+#include "toolchain/boot_harness/exception_unit.hpp"
 
 struct uc_struct;
 
@@ -98,7 +87,7 @@ class BootHarness {
     // What the program has written to the console so far (during a run, for devices).
     const std::string& console() const { return result_.console; }
     // A big-endian long word of memory, after a run (what a program left there).
-    std::uint32_t peek32(std::uint32_t address) { return read_u32(address); }
+    std::uint32_t peek32(std::uint32_t address) { return read_u32(uc_, address); }
     // The text becomes readable once `not_before` instructions have run.
     void queue_console_input(const std::string& text, std::uint64_t not_before = 0);
     // Answers every access in the windows (which must miss RAM, the console and the
@@ -129,27 +118,17 @@ class BootHarness {
     };
 
     bool console_input_ready() const;
-    bool take_interrupt(std::uint32_t pc);
-    void return_from_exception();
-    bool emulate_fpu_state_frame(std::uint32_t pc);
-    std::uint32_t read_u32(std::uint32_t address);
-    std::uint16_t read_u16(std::uint32_t address);
-    void write_u16(std::uint32_t address, std::uint16_t value);
-    void write_u32(std::uint32_t address, std::uint32_t value);
-    std::uint32_t reg(int id);
-    void set_reg(int id, std::uint32_t value);
-    // False (and the run finished) when the CPU was not in supervisor mode. level: an
-    // interrupt's, which becomes the mask; 0 for an exception (the mask stays).
-    bool take_exception(std::uint32_t vector, std::uint32_t stacked_pc, unsigned level = 0);
+    void take_interrupt(std::uint32_t pc);
+    // Ends the run if the unit's event says so.
+    void settle(const ExceptionEvent& event);
     void finish(BootStop stop, unsigned vector = 0);
 
     BootHarnessLayout layout_;
     uc_struct* uc_ = nullptr;
-    std::uint32_t vbr_ = 0;
+    std::unique_ptr<ExceptionUnit> exceptions_;
     std::deque<InputChar> console_input_;
     HarnessDevices* devices_ = nullptr;
     std::deque<DeviceMapping> mappings_;  // stable addresses for Unicorn's callbacks
-    bool fpu_null_ = true;                // no 68881 instruction since the run began
     BootResult result_;
     bool finished_ = false;
     std::uint64_t instruction_limit_ = 0;
