@@ -12,3 +12,9 @@ mitpar_host_library(mitpar_emulated_timing
   cycle_model.cpp
   block_cost_cache.cpp)
 target_link_libraries(mitpar_emulated_timing PUBLIC PkgConfig::CAPSTONE)
+
+# The emulated engine: 68020s on Unicorn (emulated_cpu) sharing DPRAM and the memory board
+# (cage_memory), three of them on one engine::CageModel in lockstep (emulated_cage).
+mitpar_host_library(mitpar_emulated cage_memory.cpp emulated_cpu.cpp emulated_cage.cpp)
+target_link_libraries(mitpar_emulated PUBLIC mitpar_emulated_timing mitpar_m68020_exceptions
+                      mitpar_engine mitpar_srec)

@@ -2,6 +2,12 @@
 
 namespace mitpar::emulated {
 
+namespace {
+// Opcodes 0xF2xx: coprocessor 1's general instructions (FPn arithmetic, FMOVE, FMOVEM,
+// FBcc ...), whose first word's high byte says so.
+constexpr std::uint8_t kFpuOpcodeHighByte = 0xF2;
+}  // namespace
+
 BlockCost BlockCostCache::block(std::uint32_t address, std::span<const std::uint8_t> code) {
     const auto size = static_cast<std::uint32_t>(code.size());
     const auto found = blocks_.find(address);
@@ -47,6 +53,7 @@ BlockCost BlockCostCache::decode(std::uint32_t address, std::span<const std::uin
         block.unknown += cost.known ? 0 : 1;
         block.provenance = weakest(block.provenance, cost.provenance);
         ++block.instructions;
+        block.fpu_instructions += code[offset] == kFpuOpcodeHighByte ? 1 : 0;
         last = cost;
         offset += length;
     }

@@ -23,7 +23,8 @@ struct BlockCost {
     bool ends_in_transfer = false;  // the last instruction can transfer control
     std::uint32_t reads = 0;        // data accesses, as InstructionCost counts them
     std::uint32_t writes = 0;
-    std::uint32_t unknown = 0;  // instructions the model had no rule for
+    std::uint32_t unknown = 0;           // instructions the model had no rule for
+    std::uint32_t fpu_instructions = 0;  // 68881 (coprocessor 1) general instructions
     Provenance provenance = Provenance::kManual;
 };
 

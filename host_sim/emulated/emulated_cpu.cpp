@@ -1,0 +1,415 @@
+#include "host_sim/emulated/emulated_cpu.hpp"
+
+#include <unicorn/unicorn.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <stdexcept>
+#include <utility>
+
+#include "board/cage/cage_table.hpp"
+#include "board/common/vme.hpp"
+#include "board/ironics_iv3201a/board_table.hpp"
+#include "host_sim/emulated/memory_wait_states.hpp"
+#include "host_sim/engine/interrupt_acknowledge.hpp"
+#include "toolchain/srec/image.hpp"
+
+namespace mitpar::emulated {
+
+namespace iv = board::iv3201a;
+namespace cage = board::cage;
+using toolchain::ExceptionEvent;
+using toolchain::ExceptionOutcome;
+
+namespace {
+
+constexpr std::uint32_t kPage = 0x1000;
+constexpr std::uint32_t kRamBytes = iv::kDpramWindowBase - iv::kRamBase;
+constexpr std::size_t kBlockSlots = 1u << 14;  // direct mapped by half-word address
+constexpr std::uint16_t kMovecExtensionVbr = 0x801;
+
+std::string hex(std::uint32_t value) {
+    char text[16];
+    std::snprintf(text, sizeof text, "0x%08X", static_cast<unsigned>(value));
+    return text;
+}
+
+void check(uc_err err, const char* what) {
+    toolchain::check_unicorn(err, "emulated CPU", what);
+}
+
+void block_hook(uc_engine*, std::uint64_t address, std::uint32_t size, void* cpu) {
+    static_cast<EmulatedCpu*>(cpu)->on_block(static_cast<std::uint32_t>(address), size);
+}
+
+void interrupt_hook(uc_engine*, std::uint32_t vector, void* cpu) {
+    static_cast<EmulatedCpu*>(cpu)->on_interrupt(vector);
+}
+
+void movec_hook(uc_engine*, std::uint64_t address, std::uint32_t, void* cpu) {
+    static_cast<EmulatedCpu*>(cpu)->on_movec(static_cast<std::uint32_t>(address));
+}
+
+bool unmapped_hook(uc_engine*, uc_mem_type type, std::uint64_t address, int size, std::int64_t,
+                   void* cpu) {
+    const bool write = type == UC_MEM_WRITE_UNMAPPED;
+    const bool fetch = type == UC_MEM_FETCH_UNMAPPED;
+    static_cast<EmulatedCpu*>(cpu)->on_unmapped(static_cast<std::uint32_t>(address),
+                                                static_cast<unsigned>(size), write, fetch);
+    return false;
+}
+
+using Window = EmulatedCpu::DeviceWindow;
+
+std::uint64_t device_read(uc_engine*, std::uint64_t offset, unsigned size, void* window) {
+    const auto& w = *static_cast<const Window*>(window);
+    return w.cpu->on_device_read(w.base + static_cast<std::uint32_t>(offset), size, w.wait_states);
+}
+
+void device_write(uc_engine*, std::uint64_t offset, unsigned size, std::uint64_t value,
+                  void* window) {
+    const auto& w = *static_cast<const Window*>(window);
+    w.cpu->on_device_write(w.base + static_cast<std::uint32_t>(offset), size,
+                           static_cast<std::uint32_t>(value), w.wait_states);
+}
+
+}  // namespace
+
+const char* to_string(CpuState state) {
+    switch (state) {
+        case CpuState::kIdle:
+            return "idle";
+        case CpuState::kRunning:
+            return "running";
+        case CpuState::kReturnedToMonitor:
+            return "returned to the monitor";
+        case CpuState::kMonitorCaughtVector:
+            return "caught by the monitor";
+        case CpuState::kStopped:
+            return "stopped";
+        case CpuState::kFaulted:
+            return "faulted";
+    }
+    return "?";
+}
+
+EmulatedCpu::EmulatedCpu(hal::BoardId board, engine::CageModel& cage, CageMemory& memory)
+    : board_(board),
+      cage_(cage),
+      memory_(memory),
+      bus_(cage.bus(board)),
+      routes_(engine::routes_of(board)),
+      ram_(kRamBytes),
+      blocks_(kBlockSlots) {
+    check(uc_open(UC_ARCH_M68K, UC_MODE_BIG_ENDIAN, &uc_), "uc_open");
+    check(uc_ctl_set_cpu_model(uc_, UC_CPU_M68K_M68020), "CPU model MC68020");
+    check(uc_mem_map_ptr(uc_, iv::kRamBase, ram_.size(), UC_PROT_ALL, ram_.bytes().data()),
+          "map RAM");
+    HostPages& own = memory_.dpram(board);
+    check(uc_mem_map_ptr(uc_, iv::kDpramWindowBase, own.size(), UC_PROT_ALL, own.bytes().data()),
+          "map the board's DPRAM window");
+    for (unsigned b = 0; b < hal::kBoardCount; ++b) {
+        const auto peer = static_cast<hal::BoardId>(b);
+        HostPages& window = memory_.dpram(peer);
+        check(uc_mem_map_ptr(uc_, cage::peer_dpram_window(peer).base, window.size(), UC_PROT_ALL,
+                             window.bytes().data()),
+              "map a DPRAM window at its VME address");
+    }
+    HostPages& board_memory = memory_.memory_board();
+    check(uc_mem_map_ptr(uc_, cage::kMemoryBoardWindow.base, board_memory.size(), UC_PROT_ALL,
+                         board_memory.bytes().data()),
+          "map the memory board");
+    exceptions_ = std::make_unique<toolchain::ExceptionUnit>(uc_, kMonitorRom, "emulated CPU");
+    map_device_window(iv::kDuartBase, kPage, wait_states::kLocalDuart);
+    map_device_window(iv::mailbox::kLocalBase, kPage, 0);
+    map_device_window(iv::kVmeA16LocalBase, board::vme::kA16Size, wait_states::kVmeA16Device);
+    uc_hook hook;
+    check(uc_hook_add(uc_, &hook, UC_HOOK_BLOCK, reinterpret_cast<void*>(block_hook), this, 1, 0),
+          "block hook");
+    check(
+        uc_hook_add(uc_, &hook, UC_HOOK_INTR, reinterpret_cast<void*>(interrupt_hook), this, 1, 0),
+        "interrupt hook");
+    check(uc_hook_add(uc_, &hook, UC_HOOK_MEM_UNMAPPED, reinterpret_cast<void*>(unmapped_hook),
+                      this, 1, 0),
+          "unmapped-access hook");
+}
+
+EmulatedCpu::~EmulatedCpu() {
+    uc_close(uc_);
+}
+
+void EmulatedCpu::map_device_window(std::uint32_t base, std::uint32_t size,
+                                    std::uint32_t wait_states) {
+    windows_.push_back({this, base, wait_states});
+    check(
+        uc_mmio_map(uc_, base, size, device_read, &windows_.back(), device_write, &windows_.back()),
+        "map a device window");
+}
+
+void EmulatedCpu::load(std::uint32_t address, std::span<const std::uint8_t> bytes) {
+    const std::uint64_t end = std::uint64_t{address} + bytes.size();
+    if (address < iv::kRamBase || end > std::uint64_t{iv::kRamBase} + iv::kRamSize) {
+        throw std::out_of_range(std::string("emulated ") + hal::to_string(board_) +
+                                " CPU: load at " + hex(address) + " of " +
+                                std::to_string(bytes.size()) + " bytes is outside the board's RAM");
+    }
+    check(uc_mem_write(uc_, address, bytes.data(), bytes.size()), "load");
+    costs_.invalidate(address, static_cast<std::uint32_t>(bytes.size()));
+    std::fill(blocks_.begin(), blocks_.end(), CachedBlock{});
+    hook_movec_instructions(address, bytes);
+}
+
+std::uint32_t EmulatedCpu::load(const srec::Image& image) {
+    if (!image.entry()) {
+        throw std::invalid_argument(std::string("emulated ") + hal::to_string(board_) +
+                                    " CPU: the image has no entry address");
+    }
+    image.for_each_chunk(
+        [&](std::uint32_t address, std::span<const std::uint8_t> bytes) { load(address, bytes); });
+    return *image.entry();
+}
+
+// MOVEC Rn, VBR is rare (start-up sets VBR once): a code hook on exactly those
+// addresses costs nothing anywhere else. A match inside data or another instruction's
+// extension words is never executed as an instruction there, so its hook never runs.
+void EmulatedCpu::hook_movec_instructions(std::uint32_t address,
+                                          std::span<const std::uint8_t> bytes) {
+    for (std::size_t i = (address & 1); i + 4 <= bytes.size(); i += 2) {
+        const auto opcode = static_cast<std::uint16_t>(bytes[i] << 8 | bytes[i + 1]);
+        const auto extension = static_cast<std::uint16_t>(bytes[i + 2] << 8 | bytes[i + 3]);
+        if (!toolchain::is_movec_to_vbr(opcode, extension)) {
+            continue;
+        }
+        static_assert(kMovecExtensionVbr == 0x801);
+        const auto at = address + static_cast<std::uint32_t>(i);
+        if (std::find(movec_hooked_.begin(), movec_hooked_.end(), at) != movec_hooked_.end()) {
+            continue;
+        }
+        uc_hook hook;
+        check(uc_hook_add(uc_, &hook, UC_HOOK_CODE, reinterpret_cast<void*>(movec_hook), this, at,
+                          at),
+              "MOVEC-to-VBR hook");
+        movec_hooked_.push_back(at);
+    }
+}
+
+void EmulatedCpu::start(std::uint32_t entry) {
+    exceptions_->reset(iv::kRamBase);  // the monitor's vector table: the bottom of RAM
+    toolchain::write_register(uc_, UC_M68K_REG_SR, 0x2700);
+    toolchain::write_register(uc_, UC_M68K_REG_A7, kMonitorStack);
+    pc_ = entry;
+    pending_end_ = 0;
+    pending_credit_ = 0;
+    fault_.clear();
+    state_ = CpuState::kRunning;
+}
+
+std::uint64_t EmulatedCpu::run(std::uint64_t cycle_budget) {
+    if (!running() || cycle_budget == 0) {
+        return 0;
+    }
+    const std::uint64_t start = stats_.cycles;
+    budget_end_ = start + cycle_budget;
+    uc_err err = UC_ERR_OK;
+    do {
+        resume_ = false;
+        stop_pc_ = kNoStopPc;
+        err = uc_emu_start(uc_, pc_, 0xFFFFFFFFu, 0, 0);
+        pc_ = stop_pc_ != kNoStopPc ? stop_pc_ : toolchain::read_register(uc_, UC_M68K_REG_PC);
+    } while (resume_ && err == UC_ERR_OK && running());
+    if (running()) {
+        if (err != UC_ERR_OK) {
+            end(CpuState::kFaulted, std::string("emulation error: ") + uc_strerror(err));
+        } else if (stats_.cycles < budget_end_) {
+            end(CpuState::kStopped, "the CPU stopped (STOP, or emulation ended)");
+        }
+    }
+    return stats_.cycles - start;
+}
+
+std::uint32_t EmulatedCpu::reg(int id) {
+    return toolchain::read_register(uc_, id);
+}
+
+const CpuStats& EmulatedCpu::stats() {
+    stats_.exceptions = exceptions_->counts();
+    return stats_;
+}
+
+// Unicorn calls the block hook before the block's first instruction and checks for a
+// stop right after it, so a block the hook stops does not run and is not charged. A new
+// PC written there does not take effect until the block has run, so an interrupt is
+// taken by stopping there and starting again from the entry stub. After such a stop the
+// PC register may still hold the start of an earlier block of a chain of translated
+// blocks (QEMU writes it only where a chain is left), so run() starts again from the
+// address the hook noted.
+void EmulatedCpu::on_block(std::uint32_t address, std::uint32_t size) {
+    if (!running()) {
+        uc_emu_stop(uc_);
+        return;
+    }
+    if (pending_end_ != 0 && address == pending_end_) {
+        stats_.cycles -= pending_credit_;  // the last block's branch was not taken
+    }
+    pending_end_ = 0;
+    if (stats_.cycles >= budget_end_) {
+        stop_pc_ = address;
+        uc_emu_stop(uc_);
+        return;
+    }
+    if (exceptions_->in_monitor(address)) {
+        pc_ = address;
+        monitor_vector_ = exceptions_->monitor_vector(address);
+        end(CpuState::kMonitorCaughtVector);
+        return;
+    }
+    if ((cage_.raised_routes() & routes_) != 0 && !exceptions_->in_stubs(address)) {
+        const engine::PendingInterrupt request = engine::pending_interrupt(cage_, board_);
+        ExceptionEvent event;
+        if (exceptions_->offer_interrupt(request.level, request.vector, address, event)) {
+            if (event.outcome == ExceptionOutcome::kContinue) {
+                resume_ = true;  // at the entry stub, which run() starts again from
+                stop_pc_ = toolchain::read_register(uc_, UC_M68K_REG_PC);
+                uc_emu_stop(uc_);
+            }
+            settle(event);
+            return;
+        }
+    }
+    block_ = address;
+    const CachedBlock& block = block_at(address, size);
+    stats_.cycles += block.taken;
+    stats_.instructions += block.instructions;
+    ++stats_.blocks;
+    if (block.uses_fpu) {
+        exceptions_->note_fpu_instruction();
+    }
+    if (block.fell_through != 0) {
+        pending_end_ = address + block.size;
+        pending_credit_ = block.fell_through;
+    }
+}
+
+const EmulatedCpu::CachedBlock& EmulatedCpu::block_at(std::uint32_t address, std::uint32_t size) {
+    CachedBlock& slot = blocks_[(address >> 1) % kBlockSlots];
+    if (slot.size == size && slot.address == address && size != 0) {
+        return slot;
+    }
+    const BlockCost cost = costs_.block(address, code_bytes(address, size));
+    const std::uint32_t waits = wait_states::kLocalDram * (cost.reads + cost.writes);
+    const Cycles& charged = cost.ends_in_transfer ? cost.taken : cost.fallthrough;
+    slot.address = address;
+    slot.size = size;
+    slot.instructions = cost.instructions;
+    slot.taken = charged.cache + waits;
+    slot.fell_through = cost.ends_in_transfer
+                            ? static_cast<std::int32_t>(cost.taken.cache) -
+                                  static_cast<std::int32_t>(cost.fallthrough.cache)
+                            : 0;
+    slot.uses_fpu = cost.fpu_instructions != 0;
+    return slot;
+}
+
+std::span<const std::uint8_t> EmulatedCpu::code_bytes(std::uint32_t address, std::uint32_t size) {
+    if (std::uint64_t{address} + size <= ram_.size()) {
+        return ram_.bytes().subspan(address, size);
+    }
+    scratch_.resize(size);
+    if (uc_mem_read(uc_, address, scratch_.data(), size) != UC_ERR_OK) {
+        scratch_.clear();
+    }
+    return scratch_;
+}
+
+void EmulatedCpu::on_interrupt(std::uint32_t vector) {
+    if (running()) {
+        settle(exceptions_->on_interrupt_hook(vector));
+    }
+}
+
+void EmulatedCpu::on_movec(std::uint32_t address) {
+    exceptions_->on_movec_to_control(address);
+}
+
+void EmulatedCpu::settle(const ExceptionEvent& event) {
+    switch (event.outcome) {
+        case ExceptionOutcome::kContinue:
+            return;
+        case ExceptionOutcome::kReturnedToMonitor:
+            end(CpuState::kReturnedToMonitor);
+            return;
+        case ExceptionOutcome::kMonitorCaughtVector:
+            monitor_vector_ = event.vector;
+            end(CpuState::kMonitorCaughtVector);
+            return;
+        case ExceptionOutcome::kError:
+            end(CpuState::kFaulted, where() + ": " + event.error);
+            return;
+    }
+}
+
+void EmulatedCpu::end(CpuState state, std::string fault) {
+    state_ = state;
+    fault_ = std::move(fault);
+    uc_emu_stop(uc_);
+}
+
+std::string EmulatedCpu::where() const {
+    // Unicorn brings PC up to date at block starts and exceptions, not at every access.
+    return std::string("the ") + hal::to_string(board_) + " CPU (PC " +
+           hex(toolchain::read_register(uc_, UC_M68K_REG_PC)) + ", in the block at " + hex(block_) +
+           ")";
+}
+
+std::uint32_t EmulatedCpu::on_device_read(std::uint32_t address, unsigned size,
+                                          std::uint32_t wait) {
+    ++stats_.device_accesses;
+    stats_.cycles += wait;
+    std::uint32_t value = devices::kOpenBus;
+    switch (size) {
+        case 1:
+            value = bus_.read8(address);
+            break;
+        case 2:
+            value = bus_.read16(address);
+            break;
+        default:
+            value = bus_.read32(address);
+            break;
+    }
+    if (bus_.take_bus_error()) {
+        end(CpuState::kFaulted, "bus error: " + where() + " read " + std::to_string(size) +
+                                    " bytes at " + hex(address) + ", which no device answers");
+    }
+    return value;
+}
+
+void EmulatedCpu::on_device_write(std::uint32_t address, unsigned size, std::uint32_t value,
+                                  std::uint32_t wait) {
+    ++stats_.device_accesses;
+    stats_.cycles += wait;
+    switch (size) {
+        case 1:
+            bus_.write8(address, static_cast<std::uint8_t>(value));
+            break;
+        case 2:
+            bus_.write16(address, static_cast<std::uint16_t>(value));
+            break;
+        default:
+            bus_.write32(address, value);
+            break;
+    }
+    if (bus_.take_bus_error()) {
+        end(CpuState::kFaulted, "bus error: " + where() + " wrote " + std::to_string(size) +
+                                    " bytes at " + hex(address) + ", which no device answers");
+    }
+}
+
+void EmulatedCpu::on_unmapped(std::uint32_t address, unsigned size, bool write, bool fetch) {
+    const char* what = fetch ? "fetched code" : write ? "wrote" : "read";
+    end(CpuState::kFaulted, "unmapped access: " + where() + " " + what + " " +
+                                std::to_string(size) + " bytes at " + hex(address) +
+                                ", where nothing is mapped");
+}
+
+}  // namespace mitpar::emulated

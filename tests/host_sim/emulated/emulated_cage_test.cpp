@@ -1,0 +1,164 @@
+// The three cross-built images together on the emulated cage: each boots and prints its
+// banner, they find each other's DPRAM blocks, the heartbeats flow (the learner counts the
+// servo's; the servo turns the amplifiers on once it hears the learner's) and the
+// consoles answer. The images are the m68k build's (./mitpar firmware).
+//
+// The servo is asked for its status before the amplifiers come on: with them on, its
+// tick takes more than its 1 ms period in the cycle model, and the background, which
+// answers the console, gets no time.
+#include "host_sim/emulated/emulated_cage.hpp"
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <regex>
+#include <string>
+
+#include "board/cage/cage_table.hpp"
+#include "host_sim/plant/presets.hpp"
+
+namespace mitpar::emulated {
+namespace {
+
+using engine::kMillisecond;
+using hal::BoardId;
+
+constexpr BoardId kBoards[] = {BoardId::kServo, BoardId::kForceIo, BoardId::kLearner};
+
+std::filesystem::path image_path(BoardId board) {
+    const char* name = board == BoardId::kServo     ? "servo"
+                       : board == BoardId::kForceIo ? "force_io"
+                                                    : "learner";
+    return std::filesystem::path(MITPAR_M68K_BUILD_DIR) / "firmware" /
+           (std::string(name) + ".srec");
+}
+
+bool amplifiers_on(engine::CageModel& cage) {
+    std::uint16_t enables = 0;
+    for (const board::cage::AxisWiring& wiring : board::cage::kAxisWiring) {
+        enables = static_cast<std::uint16_t>(enables | board::cage::amplifier_enable_mask(wiring));
+    }
+    return (cage.dt1401().driven_lines() & enables) == enables;
+}
+
+// The last `heartbeats N` a learner `status` printed.
+long learner_heartbeats(const std::string& console) {
+    static const std::regex counter("heartbeats ([0-9]+)");
+    long last = -1;
+    for (auto it = std::sregex_iterator(console.begin(), console.end(), counter);
+         it != std::sregex_iterator(); ++it) {
+        last = std::stol((*it)[1].str());
+    }
+    return last;
+}
+
+bool images_built() {
+    for (const BoardId board : kBoards) {
+        if (!std::filesystem::exists(image_path(board))) {
+            ADD_FAILURE() << image_path(board)
+                          << " is missing: cross-build the images first (./mitpar firmware)";
+            return false;
+        }
+    }
+    return true;
+}
+
+void boot_all(EmulatedCage& cell) {
+    for (const BoardId board : kBoards) {
+        cell.boot(board, image_path(board).string());
+    }
+}
+
+constexpr engine::SimTime kServoStatusAt = 100 * kMillisecond;
+constexpr engine::SimTime kAmplifiersBy = 400 * kMillisecond;
+constexpr engine::SimTime kAnswerTime = 80 * kMillisecond;
+
+TEST(EmulatedCage, TheThreeImagesBootTogetherTalkThroughTheDpramAndTheServoEnablesTheAmplifiers) {
+    ASSERT_TRUE(images_built());
+    EmulatedCage cell(plant::preset("coke_can"), 1);
+    boot_all(cell);
+    const auto wall_start = std::chrono::steady_clock::now();
+    // The servo answers at its console while the amplifiers are still off.
+    cell.run_for(kServoStatusAt);
+    cell.type(BoardId::kServo, "status");
+    // It turns the amplifiers on when it first hears the learner's heartbeat in its DPRAM
+    // block, once both have booted.
+    while (!amplifiers_on(cell.cage()) && cell.now() < kAmplifiersBy) {
+        cell.run_for(kMillisecond);
+    }
+    const engine::SimTime amplifiers_at = cell.now();
+    ASSERT_TRUE(amplifiers_on(cell.cage())) << cell.console(BoardId::kServo);
+    cell.type(BoardId::kLearner, "status");
+    cell.run_for(kAnswerTime);
+    const double wall_seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+
+    for (const BoardId board : kBoards) {
+        const EmulatedCpu& cpu = cell.cpu(board);
+        const std::string& console = cell.console(board);
+        SCOPED_TRACE(std::string(hal::to_string(board)) + " console:\n" + console);
+        EXPECT_EQ(cpu.state(), CpuState::kRunning) << cpu.fault();
+        const char* image = board == BoardId::kServo     ? "servo"
+                            : board == BoardId::kForceIo ? "force_io"
+                                                         : "learner";
+        EXPECT_NE(console.find(std::string("MITPAR ") + image + " image "), std::string::npos);
+        EXPECT_EQ(cell.cage().bus(board).bus_error_count(), 0u);
+    }
+    const std::string& servo = cell.console(BoardId::kServo);
+    const std::string& learner = cell.console(BoardId::kLearner);
+    EXPECT_TRUE(amplifiers_on(cell.cage())) << servo;
+    EXPECT_NE(servo.find("servo disabled, amplifiers off, tick "), std::string::npos) << servo;
+    EXPECT_NE(learner.find("state: idle"), std::string::npos) << learner;
+    EXPECT_GT(learner_heartbeats(learner), 0) << learner;  // the servo's, through the DPRAM
+    EXPECT_NE(servo.find("heartbeat age "), std::string::npos) << servo;
+
+    std::printf(
+        "emulated cage: %.0f ms simulated in %.2f s wall (%.1f sim ms per wall s); "
+        "amplifiers on at %.1f ms\n",
+        static_cast<double>(cell.now()) / kMillisecond, wall_seconds,
+        static_cast<double>(cell.now()) / kMillisecond / wall_seconds,
+        static_cast<double>(amplifiers_at) / kMillisecond);
+    for (const BoardId board : kBoards) {
+        const CpuStats& stats = cell.cpu(board).stats();
+        std::printf(
+            "  %-8s %10llu instructions %11llu cycles %8llu blocks %7llu device accesses "
+            "%6u interrupts %6u FSAVEs\n",
+            hal::to_string(board), static_cast<unsigned long long>(stats.instructions),
+            static_cast<unsigned long long>(stats.cycles),
+            static_cast<unsigned long long>(stats.blocks),
+            static_cast<unsigned long long>(stats.device_accesses),
+            stats.exceptions.interrupts_taken, stats.exceptions.fsaves);
+    }
+}
+
+// What each CPU did, instruction for instruction: the same images and inputs give the
+// same run.
+std::string run_digest(EmulatedCage& cell) {
+    std::string digest;
+    for (const BoardId board : kBoards) {
+        const CpuStats& stats = cell.cpu(board).stats();
+        digest += std::to_string(stats.instructions) + "/" + std::to_string(stats.cycles) + "/" +
+                  std::to_string(stats.exceptions.interrupts_taken) + "\n" + cell.console(board);
+    }
+    return digest;
+}
+
+TEST(EmulatedCage, TheSameImagesAndInputsGiveTheSameRun) {
+    ASSERT_TRUE(images_built());
+    std::string digests[2];
+    for (std::string& digest : digests) {
+        EmulatedCage cell(plant::preset("coke_can"), 1);
+        boot_all(cell);
+        cell.run_for(100 * kMillisecond);
+        cell.type(BoardId::kLearner, "status");
+        cell.run_for(20 * kMillisecond);
+        digest = run_digest(cell);
+    }
+    EXPECT_EQ(digests[0], digests[1]);
+    EXPECT_NE(digests[0].find("MITPAR learner image "), std::string::npos) << digests[0];
+}
+
+}  // namespace
+}  // namespace mitpar::emulated
