@@ -44,7 +44,8 @@ class EmulatedCage {
                  engine::SimTime plant_dt = engine::kMillisecond);
 
     // Loads the S-record file into the board's CPU and starts it at its entry; throws
-    // (srec::SrecError, std::out_of_range) naming the file and what was wrong.
+    // (srec::SrecError, std::runtime_error) naming the file and what was wrong. Every
+    // board boots before the first run_for: a CPU's clock counts from simulated time 0.
     void boot(hal::BoardId board, const std::string& srec_path);
 
     // Runs whole quanta until at least `duration` more simulated time has passed.

@@ -280,6 +280,7 @@ void EmulatedCpu::on_block(std::uint32_t address, std::uint32_t size) {
     const CachedBlock& block = block_at(address, size);
     stats_.cycles += block.taken;
     stats_.instructions += block.instructions;
+    stats_.unknown_instructions += block.unknown;
     ++stats_.blocks;
     if (block.uses_fpu) {
         exceptions_->note_fpu_instruction();
@@ -306,6 +307,7 @@ const EmulatedCpu::CachedBlock& EmulatedCpu::block_at(std::uint32_t address, std
                             ? static_cast<std::int32_t>(cost.taken.cache) -
                                   static_cast<std::int32_t>(cost.fallthrough.cache)
                             : 0;
+    slot.unknown = cost.unknown;
     slot.uses_fpu = cost.fpu_instructions != 0;
     return slot;
 }
@@ -365,18 +367,8 @@ std::uint32_t EmulatedCpu::on_device_read(std::uint32_t address, unsigned size,
                                           std::uint32_t wait) {
     ++stats_.device_accesses;
     stats_.cycles += wait;
-    std::uint32_t value = devices::kOpenBus;
-    switch (size) {
-        case 1:
-            value = bus_.read8(address);
-            break;
-        case 2:
-            value = bus_.read16(address);
-            break;
-        default:
-            value = bus_.read32(address);
-            break;
-    }
+    // Unicorn's MMIO accesses are 1, 2 or 4 bytes, the AccessSize values.
+    const std::uint32_t value = bus_.read(address, static_cast<devices::AccessSize>(size));
     if (bus_.take_bus_error()) {
         end(CpuState::kFaulted, "bus error: " + where() + " read " + std::to_string(size) +
                                     " bytes at " + hex(address) + ", which no device answers");
@@ -388,17 +380,7 @@ void EmulatedCpu::on_device_write(std::uint32_t address, unsigned size, std::uin
                                   std::uint32_t wait) {
     ++stats_.device_accesses;
     stats_.cycles += wait;
-    switch (size) {
-        case 1:
-            bus_.write8(address, static_cast<std::uint8_t>(value));
-            break;
-        case 2:
-            bus_.write16(address, static_cast<std::uint16_t>(value));
-            break;
-        default:
-            bus_.write32(address, value);
-            break;
-    }
+    bus_.write(address, static_cast<devices::AccessSize>(size), value);
     if (bus_.take_bus_error()) {
         end(CpuState::kFaulted, "bus error: " + where() + " wrote " + std::to_string(size) +
                                     " bytes at " + hex(address) + ", which no device answers");

@@ -62,6 +62,7 @@ struct CpuStats {
     std::uint64_t cycles = 0;
     std::uint64_t blocks = 0;  // block starts seen
     std::uint64_t device_accesses = 0;
+    std::uint64_t unknown_instructions = 0;  // run, with no rule in the cycle model
     toolchain::ExceptionCounts exceptions;
 };
 
@@ -125,6 +126,7 @@ class EmulatedCpu {
         std::uint32_t instructions = 0;
         std::uint32_t taken = 0;        // clocks charged at the block's start
         std::int32_t fell_through = 0;  // credited if the next block starts at its end
+        std::uint32_t unknown = 0;
         bool uses_fpu = false;
     };
 

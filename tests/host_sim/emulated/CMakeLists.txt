@@ -14,3 +14,7 @@ mitpar_add_gtest(emulated_cage_test
   LIBS mitpar_emulated $<LINK_ONLY:mitpar_messaging>
   LABELS emulated)
 target_compile_definitions(emulated_cage_test PRIVATE MITPAR_M68K_BUILD_DIR="${MITPAR_M68K_BUILD_DIR}")
+mitpar_add_benchmark(emulated_cage_bench
+  SOURCES emulated_cage_bench.cpp
+  LIBS mitpar_emulated $<LINK_ONLY:mitpar_messaging>)
+target_compile_definitions(emulated_cage_bench PRIVATE MITPAR_M68K_BUILD_DIR="${MITPAR_M68K_BUILD_DIR}")

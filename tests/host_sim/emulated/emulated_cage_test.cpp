@@ -124,12 +124,13 @@ TEST(EmulatedCage, TheThreeImagesBootTogetherTalkThroughTheDpramAndTheServoEnabl
         const CpuStats& stats = cell.cpu(board).stats();
         std::printf(
             "  %-8s %10llu instructions %11llu cycles %8llu blocks %7llu device accesses "
-            "%6u interrupts %6u FSAVEs\n",
+            "%6u interrupts %6u FSAVEs %6llu untimed\n",
             hal::to_string(board), static_cast<unsigned long long>(stats.instructions),
             static_cast<unsigned long long>(stats.cycles),
             static_cast<unsigned long long>(stats.blocks),
             static_cast<unsigned long long>(stats.device_accesses),
-            stats.exceptions.interrupts_taken, stats.exceptions.fsaves);
+            stats.exceptions.interrupts_taken, stats.exceptions.fsaves,
+            static_cast<unsigned long long>(stats.unknown_instructions));
     }
 }
 
