@@ -369,10 +369,7 @@ std::uint32_t EmulatedCpu::on_device_read(std::uint32_t address, unsigned size,
     stats_.cycles += wait;
     // Unicorn's MMIO accesses are 1, 2 or 4 bytes, the AccessSize values.
     const std::uint32_t value = bus_.read(address, static_cast<devices::AccessSize>(size));
-    if (bus_.take_bus_error()) {
-        end(CpuState::kFaulted, "bus error: " + where() + " read " + std::to_string(size) +
-                                    " bytes at " + hex(address) + ", which no device answers");
-    }
+    check_bus_error(address, size, "read");
     return value;
 }
 
@@ -381,9 +378,14 @@ void EmulatedCpu::on_device_write(std::uint32_t address, unsigned size, std::uin
     ++stats_.device_accesses;
     stats_.cycles += wait;
     bus_.write(address, static_cast<devices::AccessSize>(size), value);
+    check_bus_error(address, size, "wrote");
+}
+
+void EmulatedCpu::check_bus_error(std::uint32_t address, unsigned size, const char* access) {
     if (bus_.take_bus_error()) {
-        end(CpuState::kFaulted, "bus error: " + where() + " wrote " + std::to_string(size) +
-                                    " bytes at " + hex(address) + ", which no device answers");
+        end(CpuState::kFaulted, "bus error: " + where() + " " + access + " " +
+                                    std::to_string(size) + " bytes at " + hex(address) +
+                                    ", which no device answers");
     }
 }
 

@@ -133,6 +133,8 @@ class EmulatedCpu {
     const CachedBlock& block_at(std::uint32_t address, std::uint32_t size);
     std::span<const std::uint8_t> code_bytes(std::uint32_t address, std::uint32_t size);
     void settle(const toolchain::ExceptionEvent& event);
+    // After a device access: a bus error (no model answered) faults the CPU.
+    void check_bus_error(std::uint32_t address, unsigned size, const char* access);
     void end(CpuState state, std::string fault = {});
     std::string where() const;  // "the servo CPU (PC 0x...)"
     void hook_movec_instructions(std::uint32_t address, std::span<const std::uint8_t> bytes);

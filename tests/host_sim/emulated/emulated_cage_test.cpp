@@ -113,6 +113,13 @@ TEST(EmulatedCage, TheThreeImagesBootTogetherTalkThroughTheDpramAndTheServoEnabl
     EXPECT_NE(learner.find("state: idle"), std::string::npos) << learner;
     EXPECT_GT(learner_heartbeats(learner), 0) << learner;  // the servo's, through the DPRAM
     EXPECT_NE(servo.find("heartbeat age "), std::string::npos) << servo;
+    // The servo's tick comes through its 68881 entry: an FSAVE and an FRESTORE each, stood
+    // in for through the illegal-instruction vector (the last tick may be under way).
+    const toolchain::ExceptionCounts& servo_cpu = cell.cpu(BoardId::kServo).stats().exceptions;
+    EXPECT_GT(servo_cpu.interrupts_taken, 100u);
+    EXPECT_GT(servo_cpu.fsaves, 100u);
+    EXPECT_LE(servo_cpu.frestores, servo_cpu.fsaves);
+    EXPECT_GE(servo_cpu.frestores + 1, servo_cpu.fsaves);
 
     std::printf(
         "emulated cage: %.0f ms simulated in %.2f s wall (%.1f sim ms per wall s); "
