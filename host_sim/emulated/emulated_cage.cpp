@@ -26,6 +26,8 @@ void EmulatedCage::boot(BoardId board, const std::string& srec_path) {
     EmulatedCpu& target = cpu(board);
     try {
         target.start(target.load(image));
+        clock_offset_[hal::index_of(board)] =
+            cage_.now() / kQuantum * kClocksPerQuantum - target.stats().cycles;
     } catch (const std::exception& e) {
         throw std::runtime_error(srec_path + ": " + e.what());
     }
@@ -41,10 +43,12 @@ void EmulatedCage::run_for(engine::SimTime duration) {
 void EmulatedCage::run_quantum() {
     const engine::SimTime quantum_end = cage_.now() + kQuantum;
     const std::uint64_t clocks_at_end = quantum_end / kQuantum * kClocksPerQuantum;
-    for (const auto& cpu : cpus_) {
-        const std::uint64_t used = cpu->stats().cycles;
-        if (cpu->running() && used < clocks_at_end) {
-            cpu->run(clocks_at_end - used);
+    for (unsigned b = 0; b < hal::kBoardCount; ++b) {
+        EmulatedCpu& cpu = *cpus_[b];
+        const std::uint64_t end = clocks_at_end - clock_offset_[b];
+        const std::uint64_t used = cpu.stats().cycles;
+        if (cpu.running() && used < end) {
+            cpu.run(end - used);
         }
     }
     cage_.advance_to(quantum_end);

@@ -43,9 +43,8 @@ class EmulatedCage {
     EmulatedCage(const plant::PlantConfig& plant, std::uint64_t seed,
                  engine::SimTime plant_dt = engine::kMillisecond);
 
-    // Loads the S-record file into the board's CPU and starts it at its entry; throws
-    // (srec::SrecError, std::runtime_error) naming the file and what was wrong. Every
-    // board boots before the first run_for: a CPU's clock counts from simulated time 0.
+    // Loads the S-record file into the board's CPU and starts it at its entry, now; throws
+    // (srec::SrecError, std::runtime_error) naming the file and what was wrong.
     void boot(hal::BoardId board, const std::string& srec_path);
 
     // Runs whole quanta until at least `duration` more simulated time has passed.
@@ -66,6 +65,9 @@ class EmulatedCage {
     engine::CageModel cage_;
     CageMemory memory_;
     std::array<std::unique_ptr<EmulatedCpu>, hal::kBoardCount> cpus_;
+    // Per CPU: cage clocks (simulated time in CPU clocks) minus the CPU's own clocks, fixed
+    // when it boots, so a CPU started late runs from then on, not from time 0.
+    std::array<std::uint64_t, hal::kBoardCount> clock_offset_{};
     engine::SimTime plant_dt_;
     engine::SimTime next_plant_;
 };

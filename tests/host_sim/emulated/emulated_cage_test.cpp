@@ -168,5 +168,26 @@ TEST(EmulatedCage, TheSameImagesAndInputsGiveTheSameRun) {
     EXPECT_NE(digests[0].find("MITPAR learner image "), std::string::npos) << digests[0];
 }
 
+TEST(EmulatedCage, ABoardBootedLaterRunsFromItsBootOnInLockstep) {
+    ASSERT_TRUE(images_built());
+    EmulatedCage cell(plant::preset("coke_can"), 1);
+    cell.boot(BoardId::kServo, image_path(BoardId::kServo).string());
+    cell.run_for(20 * kMillisecond);
+    cell.boot(BoardId::kLearner, image_path(BoardId::kLearner).string());
+    cell.run_for(30 * kMillisecond);
+    constexpr std::uint64_t kClocksPerMs = EmulatedCage::kCpuClockHz / 1000;
+    const std::uint64_t servo = cell.cpu(BoardId::kServo).stats().cycles;
+    const std::uint64_t learner = cell.cpu(BoardId::kLearner).stats().cycles;
+    // Each past its own share of the time by at most a block (well under kSlack clocks);
+    // the board never booted ran nothing.
+    constexpr std::uint64_t kSlack = 2000;
+    EXPECT_GE(servo, 50 * kClocksPerMs);
+    EXPECT_LT(servo, 50 * kClocksPerMs + kSlack);
+    EXPECT_GE(learner, 30 * kClocksPerMs);
+    EXPECT_LT(learner, 30 * kClocksPerMs + kSlack);
+    EXPECT_EQ(cell.cpu(BoardId::kForceIo).stats().cycles, 0u);
+    EXPECT_EQ(cell.cpu(BoardId::kForceIo).state(), CpuState::kIdle);
+}
+
 }  // namespace
 }  // namespace mitpar::emulated
