@@ -26,7 +26,6 @@ namespace {
 constexpr std::uint32_t kPage = 0x1000;
 constexpr std::uint32_t kRamBytes = iv::kDpramWindowBase - iv::kRamBase;
 constexpr std::size_t kBlockSlots = 1u << 14;  // direct mapped by half-word address
-constexpr std::uint16_t kMovecExtensionVbr = 0x801;
 
 std::string hex(std::uint32_t value) {
     char text[16];
@@ -154,6 +153,9 @@ void EmulatedCpu::load(std::uint32_t address, std::span<const std::uint8_t> byte
                                 std::to_string(bytes.size()) + " bytes is outside the board's RAM");
     }
     check(uc_mem_write(uc_, address, bytes.data(), bytes.size()), "load");
+    // Code loaded again (an image booted a second time) must not run from stale
+    // translations or be charged stale costs.
+    check(uc_ctl_remove_cache(uc_, address, end), "drop translated blocks");
     costs_.invalidate(address, static_cast<std::uint32_t>(bytes.size()));
     std::fill(blocks_.begin(), blocks_.end(), CachedBlock{});
     hook_movec_instructions(address, bytes);
@@ -180,7 +182,6 @@ void EmulatedCpu::hook_movec_instructions(std::uint32_t address,
         if (!toolchain::is_movec_to_vbr(opcode, extension)) {
             continue;
         }
-        static_assert(kMovecExtensionVbr == 0x801);
         const auto at = address + static_cast<std::uint32_t>(i);
         if (std::find(movec_hooked_.begin(), movec_hooked_.end(), at) != movec_hooked_.end()) {
             continue;

@@ -234,6 +234,18 @@ TEST_F(EmulatedCpuTest, AnAccessWhereNothingIsMappedStopsTheCpuToo) {
     EXPECT_NE(servo.fault().find("servo CPU"), std::string::npos) << servo.fault();
 }
 
+TEST_F(EmulatedCpuTest, AProgramLoadedAgainAtTheSameAddressRunsAsLoaded) {
+    EmulatedCpu& servo = cpu(BoardId::kServo);
+    boot(BoardId::kServo, Program().word(0x7001).monitor_return());  // moveq #1, d0
+    servo.run(kBudget);
+    ASSERT_EQ(servo.state(), CpuState::kReturnedToMonitor) << servo.fault();
+    ASSERT_EQ(servo.reg(UC_M68K_REG_D0), 1u);
+    boot(BoardId::kServo, Program().word(0x7002).monitor_return());  // moveq #2, d0
+    servo.run(kBudget);
+    ASSERT_EQ(servo.state(), CpuState::kReturnedToMonitor) << servo.fault();
+    EXPECT_EQ(servo.reg(UC_M68K_REG_D0), 2u);  // not the first program's translation
+}
+
 TEST_F(EmulatedCpuTest, ATrapTheImageDoesNotOwnIsCaughtByTheMonitor) {
     boot(BoardId::kServo, Program().word(0x4E4E));  // trap #14: the monitor's breakpoint
     EmulatedCpu& servo = cpu(BoardId::kServo);
