@@ -13,6 +13,12 @@ mitpar_host_library(mitpar_emulated_timing
   block_cost_cache.cpp)
 target_link_libraries(mitpar_emulated_timing PUBLIC PkgConfig::CAPSTONE)
 
+# The emulated engine: 68020s on Unicorn (emulated_cpu) sharing DPRAM and the memory board
+# (cage_memory), three of them on one engine::CageModel in lockstep (emulated_cage).
+mitpar_host_library(mitpar_emulated cage_memory.cpp emulated_cpu.cpp emulated_cage.cpp)
+target_link_libraries(mitpar_emulated PUBLIC mitpar_emulated_timing mitpar_m68020_exceptions
+                      mitpar_engine mitpar_srec)
+
 # The boards' ROM monitor as the emulated cage models it (the dialogue mitpar-load speaks).
 mitpar_host_library(mitpar_rom_monitor rom_monitor.cpp)
 target_link_libraries(mitpar_rom_monitor PUBLIC mitpar_load_core mitpar_srec)
