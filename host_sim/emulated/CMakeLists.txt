@@ -15,7 +15,8 @@ target_link_libraries(mitpar_emulated_timing PUBLIC PkgConfig::CAPSTONE)
 
 # The emulated engine: 68020s on Unicorn (emulated_cpu) sharing DPRAM and the memory board
 # (cage_memory), three of them on one engine::CageModel in lockstep (emulated_cage).
-mitpar_host_library(mitpar_emulated cage_memory.cpp emulated_cpu.cpp emulated_cage.cpp)
+mitpar_host_library(mitpar_emulated cage_memory.cpp emulated_cpu.cpp emulated_cage.cpp
+                    interrupt_timing.cpp)
 target_link_libraries(mitpar_emulated PUBLIC mitpar_emulated_timing mitpar_m68020_exceptions
                       mitpar_engine mitpar_srec)
 

@@ -3,6 +3,7 @@
 #include <unicorn/unicorn.h>
 
 #include <algorithm>
+#include <bit>
 #include <cstdio>
 #include <stdexcept>
 #include <utility>
@@ -195,6 +196,11 @@ void EmulatedCpu::hook_movec_instructions(std::uint32_t address,
 }
 
 void EmulatedCpu::start(std::uint32_t entry) {
+    const std::span<std::uint8_t> stack =
+        ram_.bytes().subspan(iv::kDpramWindowBase - iv::kStackSize, iv::kStackSize);
+    std::fill(stack.begin(), stack.end(), kStackPaint);
+    timing_ = {};
+    requests_ = 0;
     exceptions_->reset(iv::kRamBase);  // the monitor's vector table: the bottom of RAM
     toolchain::write_register(uc_, UC_M68K_REG_SR, 0x2700);
     toolchain::write_register(uc_, UC_M68K_REG_A7, kMonitorStack);
@@ -264,7 +270,10 @@ void EmulatedCpu::on_block(std::uint32_t address, std::uint32_t size) {
         end(CpuState::kMonitorCaughtVector);
         return;
     }
-    if ((cage_.raised_routes() & routes_) != 0 && !exceptions_->in_stubs(address)) {
+    if ((cage_.raised_routes() & routes_) != requests_) {
+        note_requests();
+    }
+    if (requests_ != 0 && !exceptions_->in_stubs(address)) {
         const engine::PendingInterrupt request = engine::pending_interrupt(cage_, board_);
         ExceptionEvent event;
         if (exceptions_->offer_interrupt(request.level, request.vector, address, event)) {
@@ -273,7 +282,7 @@ void EmulatedCpu::on_block(std::uint32_t address, std::uint32_t size) {
                 stop_pc_ = toolchain::read_register(uc_, UC_M68K_REG_PC);
                 uc_emu_stop(uc_);
             }
-            settle(event);
+            settle(event, request.level);
             return;
         }
     }
@@ -334,7 +343,40 @@ void EmulatedCpu::on_movec(std::uint32_t address) {
     exceptions_->on_movec_to_control(address);
 }
 
-void EmulatedCpu::settle(const ExceptionEvent& event) {
+// The requests that came up or went down since the last block start, for the latency.
+void EmulatedCpu::note_requests() {
+    const std::uint32_t now = cage_.raised_routes() & routes_;
+    for (std::uint32_t changed = now ^ requests_; changed != 0; changed &= changed - 1) {
+        const unsigned route = static_cast<unsigned>(std::countr_zero(changed));
+        const unsigned level = board::cage::kIrqRoutes[route].level;
+        if ((now >> route) & 1U) {
+            timing_.request_raised(level, stats_.cycles);
+        } else {
+            timing_.request_lowered(level);
+        }
+    }
+    requests_ = now;
+}
+
+std::uint32_t EmulatedCpu::stack_high_water() const {
+    const std::span<const std::uint8_t> stack =
+        ram_.bytes().subspan(iv::kDpramWindowBase - iv::kStackSize, iv::kStackSize);
+    const auto first_used =
+        std::find_if(stack.begin(), stack.end(), [](std::uint8_t b) { return b != kStackPaint; });
+    return static_cast<std::uint32_t>(stack.end() - first_used);
+}
+
+void EmulatedCpu::settle(const ExceptionEvent& event, unsigned level) {
+    switch (event.transition) {
+        case toolchain::HandlerTransition::kNone:
+            break;
+        case toolchain::HandlerTransition::kEntered:
+            timing_.entered(event.vector, level, stats_.cycles, stats_.instructions);
+            break;
+        case toolchain::HandlerTransition::kReturned:
+            timing_.returned(stats_.cycles, stats_.instructions);
+            break;
+    }
     switch (event.outcome) {
         case ExceptionOutcome::kContinue:
             return;

@@ -35,6 +35,7 @@
 #include "host_sim/emulated/block_cost_cache.hpp"
 #include "host_sim/emulated/cage_memory.hpp"
 #include "host_sim/emulated/cycle_model.hpp"
+#include "host_sim/emulated/interrupt_timing.hpp"
 #include "host_sim/engine/cage_model.hpp"
 #include "toolchain/boot_harness/exception_unit.hpp"
 
@@ -103,6 +104,13 @@ class EmulatedCpu {
     std::uint32_t vbr() const { return exceptions_->vbr(); }
     std::uint32_t reg(int id);
     const CpuStats& stats();
+    // Handler clocks, nesting and latency since the start (interrupt_timing.hpp).
+    const InterruptTiming& interrupt_timing() const { return timing_; }
+    // The deepest the image's supervisor stack has reached since start(): the stack
+    // (board_table.hpp: IV3201A_STACK_SIZE below the DPRAM window) is painted at start
+    // and the first byte changed, counted from its bottom, marks the high-water.
+    std::uint32_t stack_high_water() const;
+    static constexpr std::uint8_t kStackPaint = 0xA5;
 
     // Called from the Unicorn hooks.
     void on_block(std::uint32_t address, std::uint32_t size);
@@ -132,7 +140,8 @@ class EmulatedCpu {
 
     const CachedBlock& block_at(std::uint32_t address, std::uint32_t size);
     std::span<const std::uint8_t> code_bytes(std::uint32_t address, std::uint32_t size);
-    void settle(const toolchain::ExceptionEvent& event);
+    void settle(const toolchain::ExceptionEvent& event, unsigned level = 0);
+    void note_requests();
     // After a device access: a bus error (no model answered) faults the CPU.
     void check_bus_error(std::uint32_t address, unsigned size, const char* access);
     void end(CpuState state, std::string fault = {});
@@ -167,6 +176,8 @@ class EmulatedCpu {
     std::uint32_t pending_end_ = 0;      // end of the last block, if it ended in a transfer
     std::int32_t pending_credit_ = 0;
     CpuStats stats_;
+    InterruptTiming timing_;
+    std::uint32_t requests_ = 0;  // this board's raised routes at the last block start
 };
 
 }  // namespace mitpar::emulated

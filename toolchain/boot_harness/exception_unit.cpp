@@ -196,7 +196,9 @@ ExceptionEvent ExceptionUnit::return_from_exception() {
                     " frame, which the emulation does not model"};
     }
     set_reg(UC_M68K_REG_PC, stub_code_ + kReturnStub);
-    return {};
+    ExceptionEvent event;
+    event.transition = HandlerTransition::kReturned;
+    return event;
 }
 
 bool ExceptionUnit::offer_interrupt(unsigned level, std::uint8_t vector, std::uint32_t pc,
@@ -267,6 +269,8 @@ bool ExceptionUnit::take(std::uint32_t vector, std::uint32_t stacked_pc, unsigne
     write_u16(uc_, stub_data_ + kSlotNewSr, static_cast<std::uint16_t>(new_sr));
     write_u32(uc_, stub_data_ + kSlotHandler, read_u32(uc_, vbr_ + 4 * vector));
     set_reg(UC_M68K_REG_PC, stub_code_);
+    event.vector = vector;
+    event.transition = HandlerTransition::kEntered;
     return true;
 }
 

@@ -57,10 +57,15 @@ enum class ExceptionOutcome {
     kError,                // something the unit does not model (the message says what)
 };
 
+// What an event did to the handler nesting: a handler entered (the vector's), or left
+// through RTE.
+enum class HandlerTransition { kNone, kEntered, kReturned };
+
 struct ExceptionEvent {
     ExceptionOutcome outcome = ExceptionOutcome::kContinue;
     unsigned vector = 0;
     std::string error;
+    HandlerTransition transition = HandlerTransition::kNone;
 };
 
 struct ExceptionCounts {

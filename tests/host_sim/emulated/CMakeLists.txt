@@ -2,7 +2,7 @@ mitpar_add_gtest(emulated_timing_test
   SOURCES cycle_model_test.cpp fpu_cycle_model_test.cpp block_cost_cache_test.cpp
   LIBS mitpar_emulated_timing)
 mitpar_add_gtest(emulated_cpu_test
-  SOURCES emulated_cpu_test.cpp
+  SOURCES emulated_cpu_test.cpp interrupt_timing_test.cpp
   LIBS mitpar_emulated $<LINK_ONLY:mitpar_messaging>)
 # The three product images of the board build together on the emulated cage (./mitpar test
 # builds them first). Part of the host run (label emulated): a few hundred simulated ms.

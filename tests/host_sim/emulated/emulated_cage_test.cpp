@@ -17,6 +17,7 @@
 #include <string>
 
 #include "board/cage/cage_table.hpp"
+#include "board/ironics_iv3201a/board_table.hpp"
 #include "host_sim/plant/presets.hpp"
 
 namespace mitpar::emulated {
@@ -26,6 +27,7 @@ using engine::kMillisecond;
 using hal::BoardId;
 
 constexpr BoardId kBoards[] = {BoardId::kServo, BoardId::kForceIo, BoardId::kLearner};
+constexpr unsigned kTickVector = board::cage::kServoTickConfig.vector;
 
 std::filesystem::path image_path(BoardId board) {
     const char* name = board == BoardId::kServo     ? "servo"
@@ -120,6 +122,19 @@ TEST(EmulatedCage, TheThreeImagesBootTogetherTalkThroughTheDpramAndTheServoEnabl
     EXPECT_GT(servo_cpu.fsaves, 100u);
     EXPECT_LE(servo_cpu.frestores, servo_cpu.fsaves);
     EXPECT_GE(servo_cpu.frestores + 1, servo_cpu.fsaves);
+    // What the board costs: the servo tick's handler timed entry to RTE, its stack used
+    // and painted no further than the stack's size, and no handler left open twice over.
+    const EmulatedCpu& servo_board = cell.cpu(BoardId::kServo);
+    const InterruptTiming::Handler& tick = servo_board.interrupt_timing().handler(kTickVector);
+    EXPECT_GT(tick.runs, 100u);
+    EXPECT_GT(tick.max_cycles, tick.cycles / tick.runs / 2);
+    EXPECT_GE(servo_board.interrupt_timing().max_depth(), 1u);
+    EXPECT_EQ(servo_board.interrupt_timing().overflows(), 0u);
+    for (const BoardId board : kBoards) {
+        EXPECT_GT(cell.cpu(board).stack_high_water(), 0u) << hal::to_string(board);
+        EXPECT_LT(cell.cpu(board).stack_high_water(), board::iv3201a::kStackSize)
+            << hal::to_string(board);
+    }
 
     std::printf(
         "emulated cage: %.0f ms simulated in %.2f s wall (%.1f sim ms per wall s); "
@@ -138,6 +153,26 @@ TEST(EmulatedCage, TheThreeImagesBootTogetherTalkThroughTheDpramAndTheServoEnabl
             static_cast<unsigned long long>(stats.device_accesses),
             stats.exceptions.interrupts_taken, stats.exceptions.fsaves,
             static_cast<unsigned long long>(stats.unknown_instructions));
+        const EmulatedCpu& cpu = cell.cpu(board);
+        std::printf(
+            "  %-8s stack %u of %u bytes, handlers nested %u deep, worst latency %llu "
+            "clocks\n",
+            hal::to_string(board), cpu.stack_high_water(), board::iv3201a::kStackSize,
+            cpu.interrupt_timing().max_depth(),
+            static_cast<unsigned long long>(cpu.interrupt_timing().max_latency_cycles()));
+        for (unsigned vector = 0; vector < InterruptTiming::kVectors; ++vector) {
+            const InterruptTiming::Handler& h = cpu.interrupt_timing().handler(vector);
+            if (h.runs != 0) {
+                std::printf(
+                    "    vector 0x%02X: %llu runs, clocks mean %llu max %llu, "
+                    "instructions mean %llu max %llu\n",
+                    vector, static_cast<unsigned long long>(h.runs),
+                    static_cast<unsigned long long>(h.cycles / h.runs),
+                    static_cast<unsigned long long>(h.max_cycles),
+                    static_cast<unsigned long long>(h.instructions / h.runs),
+                    static_cast<unsigned long long>(h.max_instructions));
+            }
+        }
     }
 }
 
