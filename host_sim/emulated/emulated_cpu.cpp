@@ -290,6 +290,11 @@ void EmulatedCpu::on_block(std::uint32_t address, std::uint32_t size) {
     const CachedBlock& block = block_at(address, size);
     stats_.cycles += block.taken;
     stats_.instructions += block.instructions;
+    if (profiling_) {
+        BlockProfile& p = profile_[address];
+        ++p.runs;
+        p.cycles += block.taken;
+    }
     stats_.unknown_instructions += block.unknown;
     ++stats_.blocks;
     if (block.uses_fpu) {

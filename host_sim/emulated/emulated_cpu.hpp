@@ -26,6 +26,7 @@
 
 #include <cstdint>
 #include <deque>
+#include <map>
 #include <memory>
 #include <span>
 #include <string>
@@ -112,6 +113,16 @@ class EmulatedCpu {
     std::uint32_t stack_high_water() const;
     static constexpr std::uint8_t kStackPaint = 0xA5;
 
+    // Where the clocks go: per block start address, how often it ran and the clocks it was
+    // charged (before a fall-through credit), while profiling is on (off by default: it
+    // costs a map update per block).
+    struct BlockProfile {
+        std::uint64_t runs = 0;
+        std::uint64_t cycles = 0;
+    };
+    void set_profiling(bool on) { profiling_ = on; }
+    const std::map<std::uint32_t, BlockProfile>& profile() const { return profile_; }
+
     // Called from the Unicorn hooks.
     void on_block(std::uint32_t address, std::uint32_t size);
     void on_interrupt(std::uint32_t vector);
@@ -177,6 +188,8 @@ class EmulatedCpu {
     std::int32_t pending_credit_ = 0;
     CpuStats stats_;
     InterruptTiming timing_;
+    bool profiling_ = false;
+    std::map<std::uint32_t, BlockProfile> profile_;
     std::uint32_t requests_ = 0;  // this board's raised routes at the last block start
 };
 

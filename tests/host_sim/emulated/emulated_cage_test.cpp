@@ -10,11 +10,14 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <regex>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "board/cage/cage_table.hpp"
 #include "board/ironics_iv3201a/board_table.hpp"
@@ -222,6 +225,40 @@ TEST(EmulatedCage, ABoardBootedLaterRunsFromItsBootOnInLockstep) {
     EXPECT_LT(learner, 30 * kClocksPerMs + kSlack);
     EXPECT_EQ(cell.cpu(BoardId::kForceIo).stats().cycles, 0u);
     EXPECT_EQ(cell.cpu(BoardId::kForceIo).state(), CpuState::kIdle);
+}
+
+// The profile accounts for every block the servo ran and every clock charged at a block's
+// start (a fall-through credit only takes clocks back); it prints where the clocks went,
+// block by block, for a symbol lookup (m68k-elf-addr2line -f -C -e servo.elf ADDRESS).
+TEST(EmulatedCage, TheProfileAccountsForEveryBlockAndClockTheServoRan) {
+    ASSERT_TRUE(images_built());
+    EmulatedCage cell(plant::preset("coke_can"), 1);
+    cell.cpu(BoardId::kServo).set_profiling(true);
+    boot_all(cell);
+    cell.run_for(400 * kMillisecond);
+    const EmulatedCpu& servo = cell.cpu(BoardId::kServo);
+    std::uint64_t runs = 0;
+    std::uint64_t cycles = 0;
+    std::vector<std::pair<std::uint64_t, std::uint32_t>> by_cycles;
+    for (const auto& [address, block] : servo.profile()) {
+        runs += block.runs;
+        cycles += block.cycles;
+        by_cycles.emplace_back(block.cycles, address);
+    }
+    const CpuStats& stats = cell.cpu(BoardId::kServo).stats();
+    EXPECT_EQ(runs, stats.blocks);
+    EXPECT_GE(cycles, stats.cycles - stats.device_accesses * 16);  // device waits are extra
+    EXPECT_TRUE(cell.cpu(BoardId::kLearner).profile().empty());
+    std::sort(by_cycles.rbegin(), by_cycles.rend());
+    std::printf("servo: the blocks with the most clocks over 400 ms (%llu clocks in all)\n",
+                static_cast<unsigned long long>(cycles));
+    for (std::size_t i = 0; i < by_cycles.size() && i < 15; ++i) {
+        const auto& [block_cycles, address] = by_cycles[i];
+        std::printf("  0x%06X %5.1f%% %10llu clocks %8llu runs\n", address,
+                    100.0 * static_cast<double>(block_cycles) / static_cast<double>(cycles),
+                    static_cast<unsigned long long>(block_cycles),
+                    static_cast<unsigned long long>(servo.profile().at(address).runs));
+    }
 }
 
 }  // namespace
