@@ -17,8 +17,12 @@ target_link_libraries(mitpar_emulated_timing PUBLIC PkgConfig::CAPSTONE)
 # (cage_memory), three of them on one engine::CageModel in lockstep (emulated_cage).
 mitpar_host_library(mitpar_emulated cage_memory.cpp emulated_cpu.cpp emulated_cage.cpp)
 target_link_libraries(mitpar_emulated PUBLIC mitpar_emulated_timing mitpar_m68020_exceptions
-                      mitpar_engine mitpar_srec)
+                      mitpar_engine mitpar_srec mitpar_rom_monitor)
 
 # The boards' ROM monitor as the emulated cage models it (the dialogue mitpar-load speaks).
 mitpar_host_library(mitpar_rom_monitor rom_monitor.cpp)
 target_link_libraries(mitpar_rom_monitor PUBLIC mitpar_load_core mitpar_srec)
+
+# The emulated cage with each board's console on a pseudo-terminal (mitpar-sim cage).
+mitpar_host_library(mitpar_pty_cage pty_cage.cpp)
+target_link_libraries(mitpar_pty_cage PUBLIC mitpar_emulated)

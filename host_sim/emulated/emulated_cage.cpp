@@ -1,6 +1,9 @@
 #include "host_sim/emulated/emulated_cage.hpp"
 
 #include <stdexcept>
+#include <utility>
+
+#include "board/ironics_iv3201a/board_table.hpp"
 
 #include "toolchain/srec/reader.hpp"
 
@@ -25,11 +28,66 @@ void EmulatedCage::boot(BoardId board, const std::string& srec_path) {
     const srec::Image image = srec::read_image_file(srec_path);
     EmulatedCpu& target = cpu(board);
     try {
-        target.start(target.load(image));
-        clock_offset_[hal::index_of(board)] =
-            cage_.now() / kQuantum * kClocksPerQuantum - target.stats().cycles;
+        start_cpu(board, target.load(image));
     } catch (const std::exception& e) {
         throw std::runtime_error(srec_path + ": " + e.what());
+    }
+}
+
+void EmulatedCage::start_cpu(BoardId board, std::uint32_t entry) {
+    EmulatedCpu& target = cpu(board);
+    target.start(entry);
+    clock_offset_[hal::index_of(board)] =
+        cage_.now() / kQuantum * kClocksPerQuantum - target.stats().cycles;
+}
+
+void EmulatedCage::start_in_monitor(BoardId board) {
+    namespace iv = board::iv3201a;
+    constexpr std::uint32_t kLoadBase = iv::kRamBase + iv::kMonitorSize;
+    EmulatedCpu& target = cpu(board);
+    monitors_[hal::index_of(board)] = std::make_unique<RomMonitor>(
+        load::MonitorDialogue{},
+        RomMonitor::LoadableRam{kLoadBase, iv::kDpramWindowBase - kLoadBase},
+        [&target](std::uint32_t address, std::span<const std::uint8_t> bytes) {
+            target.load(address, bytes);
+        });
+}
+
+bool EmulatedCage::in_monitor(BoardId board) const {
+    const RomMonitor* board_monitor = monitor(board);
+    return board_monitor != nullptr && board_monitor->in_monitor();
+}
+
+void EmulatedCage::receive(BoardId board, std::string_view bytes) {
+    const unsigned b = hal::index_of(board);
+    RomMonitor* board_monitor = monitors_[b].get();
+    // One byte at a time while the monitor has the console: what follows its G is the
+    // image's.
+    while (!bytes.empty() && board_monitor != nullptr && board_monitor->in_monitor()) {
+        board_monitor->receive(bytes.substr(0, 1));
+        bytes.remove_prefix(1);
+        collect_console(b);
+        if (const std::optional<std::uint32_t> entry = board_monitor->take_start()) {
+            start_cpu(board, *entry);
+        }
+    }
+    if (!bytes.empty()) {
+        cage_.console(board).push_input(std::string(bytes));
+    }
+}
+
+std::string EmulatedCage::take_console_output(BoardId board) {
+    const unsigned b = hal::index_of(board);
+    collect_console(b);
+    return std::exchange(console_output_[b], {});
+}
+
+void EmulatedCage::collect_console(unsigned board) {
+    const std::string& sent = cage_.console(static_cast<BoardId>(board)).transmitted();
+    console_output_[board].append(sent, duart_collected_[board]);
+    duart_collected_[board] = sent.size();
+    if (monitors_[board]) {
+        console_output_[board] += monitors_[board]->take_output();
     }
 }
 
@@ -49,6 +107,13 @@ void EmulatedCage::run_quantum() {
         const std::uint64_t used = cpu.stats().cycles;
         if (cpu.running() && used < end) {
             cpu.run(end - used);
+            const bool back_in_monitor = cpu.state() == CpuState::kReturnedToMonitor ||
+                                         cpu.state() == CpuState::kMonitorCaughtVector;
+            if (back_in_monitor && monitors_[b]) {
+                collect_console(b);
+                monitors_[b]->reenter();
+                collect_console(b);
+            }
         }
     }
     cage_.advance_to(quantum_end);
@@ -61,7 +126,7 @@ void EmulatedCage::run_quantum() {
 }
 
 void EmulatedCage::type(BoardId board, const std::string& line) {
-    cage_.console(board).push_input(line + "\r");
+    receive(board, line + "\r");
 }
 
 }  // namespace mitpar::emulated

@@ -13,17 +13,23 @@
 // quantum. Deterministic: no wall clock, the same images and inputs give the same run.
 //
 // Consoles: each board's DUART model (the CPUs reach it through the cage's bus) records
-// what the image writes and feeds it what a test types.
+// what the image writes and feeds it what a test types. A board started in its ROM
+// monitor (start_in_monitor) has a RomMonitor at its console instead while it is in the
+// monitor: the monitor takes the terminal's bytes, an LO download is written into the
+// CPU's RAM and G starts the CPU there as boot() does; an image that ends in the monitor
+// gets its prompt again.
 #pragma once
 
 #include <array>
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <string_view>
 
 #include "hal/board_id.hpp"
 #include "host_sim/emulated/cage_memory.hpp"
 #include "host_sim/emulated/emulated_cpu.hpp"
+#include "host_sim/emulated/rom_monitor.hpp"
 #include "host_sim/engine/cage_model.hpp"
 #include "host_sim/engine/sim_time.hpp"
 #include "host_sim/plant/plant.hpp"
@@ -46,6 +52,15 @@ class EmulatedCage {
     // Loads the S-record file into the board's CPU and starts it at its entry, now; throws
     // (srec::SrecError, std::runtime_error) naming the file and what was wrong.
     void boot(hal::BoardId board, const std::string& srec_path);
+    // The board waits in its ROM monitor with nothing loaded (mitpar-load's default
+    // dialogue; an image may load into the RAM above the monitor's and below the DPRAM
+    // window). Its CPU starts on the monitor's G.
+    void start_in_monitor(hal::BoardId board);
+    bool in_monitor(hal::BoardId board) const;
+    // Null for a board never started in its monitor.
+    const RomMonitor* monitor(hal::BoardId board) const {
+        return monitors_[hal::index_of(board)].get();
+    }
 
     // Runs whole quanta until at least `duration` more simulated time has passed.
     void run_for(engine::SimTime duration);
@@ -53,6 +68,13 @@ class EmulatedCage {
 
     // A line typed at the board's console (a carriage return after it).
     void type(hal::BoardId board, const std::string& line);
+    // Bytes from the board's terminal, in order: to its monitor while the board is in
+    // it, to its DUART's receiver otherwise.
+    void receive(hal::BoardId board, std::string_view bytes);
+    // What the board's console sent since the last call, the monitor's replies and the
+    // image's output in the order they came.
+    std::string take_console_output(hal::BoardId board);
+    // The image's output through the DUART, from the start.
     const std::string& console(hal::BoardId board) { return cage_.console(board).transmitted(); }
 
     EmulatedCpu& cpu(hal::BoardId board) { return *cpus_[hal::index_of(board)]; }
@@ -61,6 +83,9 @@ class EmulatedCage {
 
   private:
     void run_quantum();
+    void start_cpu(hal::BoardId board, std::uint32_t entry);
+    // The DUART's output not yet in console_output_, then the monitor's.
+    void collect_console(unsigned board);
 
     engine::CageModel cage_;
     CageMemory memory_;
@@ -68,6 +93,9 @@ class EmulatedCage {
     // Per CPU: cage clocks (simulated time in CPU clocks) minus the CPU's own clocks, fixed
     // when it boots, so a CPU started late runs from then on, not from time 0.
     std::array<std::uint64_t, hal::kBoardCount> clock_offset_{};
+    std::array<std::unique_ptr<RomMonitor>, hal::kBoardCount> monitors_;
+    std::array<std::string, hal::kBoardCount> console_output_;
+    std::array<std::size_t, hal::kBoardCount> duart_collected_{};  // of transmitted()
     engine::SimTime plant_dt_;
     engine::SimTime next_plant_;
 };

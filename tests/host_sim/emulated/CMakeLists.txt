@@ -21,3 +21,11 @@ target_compile_definitions(emulated_cage_bench PRIVATE MITPAR_M68K_BUILD_DIR="${
 
 # The ROM monitor model against mitpar-load's real download session over a pty.
 mitpar_add_gtest(rom_monitor_test SOURCES rom_monitor_test.cpp LIBS mitpar_rom_monitor)
+
+# The virtual cage on pseudo-terminals: mitpar-load's real download session sends each
+# image over its board's pty (label emulated: about a simulated second and a half).
+mitpar_add_gtest(pty_cage_test
+  SOURCES pty_cage_test.cpp
+  LIBS mitpar_pty_cage mitpar_load_core $<LINK_ONLY:mitpar_messaging>
+  LABELS emulated)
+target_compile_definitions(pty_cage_test PRIVATE MITPAR_M68K_BUILD_DIR="${MITPAR_M68K_BUILD_DIR}")
