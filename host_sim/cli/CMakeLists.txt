@@ -5,12 +5,14 @@ find_package(CLI11 CONFIG REQUIRED)
 
 mitpar_host_library(mitpar_sim_cli
   plant_choice.cpp
+  cage_command.cpp
   figure_4_1.cpp
   probe_command.cpp
   run_command.cpp
   table_command.cpp
 )
-target_link_libraries(mitpar_sim_cli PUBLIC mitpar_plant mitpar_series mitpar_cell CLI11::CLI11)
+target_link_libraries(mitpar_sim_cli PUBLIC mitpar_plant mitpar_series mitpar_cell mitpar_pty_cage
+                      CLI11::CLI11)
 
 add_executable(mitpar-sim main.cpp cell_runner.cpp)
 target_link_libraries(mitpar-sim PRIVATE mitpar_sim_cli mitpar_cell mitpar_warnings)

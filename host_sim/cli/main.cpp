@@ -2,6 +2,7 @@
 #include <CLI/CLI.hpp>
 #include <iostream>
 
+#include "host_sim/cli/cage_command.hpp"
 #include "host_sim/cli/cell_runner.hpp"
 #include "host_sim/cli/plant_choice.hpp"
 #include "host_sim/cli/probe_command.hpp"
@@ -18,6 +19,7 @@ int main(int argc, char** argv) {
     mitpar::sim::add_probe_command(app, plant, status);
     mitpar::sim::add_run_command(app, mitpar::sim::make_cell_runner, status);
     mitpar::sim::add_table_command(app, status);
+    mitpar::sim::add_cage_command(app, plant, status);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

@@ -4,3 +4,9 @@ mitpar_add_gtest(sim_cli_probe_test
 mitpar_add_gtest(sim_cli_run_test
   SOURCES run_command_test.cpp
   LIBS mitpar_sim_cli)
+# The mitpar-sim binary's `cage` subcommand, run as a process.
+mitpar_add_gtest(sim_cli_cage_test
+  SOURCES cage_command_test.cpp
+  LABELS emulated)
+add_dependencies(sim_cli_cage_test mitpar-sim)
+target_compile_definitions(sim_cli_cage_test PRIVATE MITPAR_SIM_PATH="$<TARGET_FILE:mitpar-sim>")
