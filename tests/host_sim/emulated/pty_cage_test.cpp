@@ -11,14 +11,17 @@
 #include <poll.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <chrono>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <regex>
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 #include "board/cage/cage_table.hpp"
 #include "host_sim/plant/presets.hpp"
@@ -89,7 +92,7 @@ class CagePump : public load::Waiter {
 
 // A board's serial line as the test's terminal: what it read so far, and typing.
 struct Terminal {
-    Terminal(PtyCage& cage, BoardId board) : port(cage.slave_path(board), kSerial) {}
+    Terminal(PtyCage& on, BoardId board) : cage(on), port(on.slave_path(board), kSerial) {}
 
     void take() {
         char buffer[512];
@@ -101,12 +104,22 @@ struct Terminal {
             seen.append(buffer, static_cast<std::size_t>(got));
         }
     }
-    void write(const std::string& bytes) {
-        if (::write(port.fd(), bytes.data(), bytes.size()) != static_cast<ssize_t>(bytes.size())) {
-            throw std::runtime_error("short write to the pty");
+    // A pty that is full takes more once the cage has read from it.
+    void write(std::string_view bytes) {
+        while (!bytes.empty()) {
+            const ssize_t written = ::write(port.fd(), bytes.data(), bytes.size());
+            if (written > 0) {
+                bytes.remove_prefix(static_cast<std::size_t>(written));
+            } else if (written < 0 && errno != EAGAIN && errno != EINTR) {
+                throw std::runtime_error(std::string("write to the pty: ") + std::strerror(errno));
+            } else {
+                cage.pump();
+                take();
+            }
         }
     }
 
+    PtyCage& cage;
     load::SerialPort port;
     std::string seen;
 };
