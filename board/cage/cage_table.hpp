@@ -186,5 +186,13 @@ constexpr AxisWiring axis_wiring(hal::Axis axis) {
 constexpr std::uint16_t amplifier_enable_mask(const AxisWiring& wiring) {
     return static_cast<std::uint16_t>(1U << wiring.amplifier_enable_line);
 }
+// Every axis's amplifier-enable line: the amplifiers are all on when these are driven.
+constexpr std::uint16_t all_amplifier_enables() {
+    std::uint16_t lines = 0;
+    for (const AxisWiring& wiring : kAxisWiring) {
+        lines = static_cast<std::uint16_t>(lines | amplifier_enable_mask(wiring));
+    }
+    return lines;
+}
 
 }  // namespace mitpar::board::cage

@@ -231,12 +231,7 @@ class LearnerStandIn final : public toolchain::HarnessDevices {
     }
 
     bool amplifiers_on() {
-        std::uint16_t enables = 0;
-        for (const board::cage::AxisWiring& wiring : board::cage::kAxisWiring) {
-            enables =
-                static_cast<std::uint16_t>(enables | board::cage::amplifier_enable_mask(wiring));
-        }
-        return (run_.cage().dt1401().driven_lines() & enables) != 0;
+        return (run_.cage().dt1401().driven_lines() & board::cage::all_amplifier_enables()) != 0;
     }
     const std::optional<std::string>& console_when_off() const { return console_when_off_; }
 

@@ -22,11 +22,7 @@ using engine::kSecond;
 using engine::SimTime;
 
 std::uint16_t enable_mask() {
-    std::uint16_t mask = 0;
-    for (const board::cage::AxisWiring& wiring : board::cage::kAxisWiring) {
-        mask = static_cast<std::uint16_t>(mask | board::cage::amplifier_enable_mask(wiring));
-    }
-    return mask;
+    return board::cage::all_amplifier_enables();
 }
 
 class SafetyRig : public ::testing::Test {

@@ -22,53 +22,20 @@
 #include "board/cage/cage_table.hpp"
 #include "board/ironics_iv3201a/board_table.hpp"
 #include "host_sim/plant/presets.hpp"
+#include "tests/host_sim/emulated/product_images.hpp"
 
 namespace mitpar::emulated {
 namespace {
 
 using engine::kMillisecond;
 using hal::BoardId;
+using testing::amplifiers_on;
+using testing::image_path;
+using testing::images_built;
+using testing::kBoards;
+using testing::learner_heartbeats;
 
-constexpr BoardId kBoards[] = {BoardId::kServo, BoardId::kForceIo, BoardId::kLearner};
 constexpr unsigned kTickVector = board::cage::kServoTickConfig.vector;
-
-std::filesystem::path image_path(BoardId board) {
-    const char* name = board == BoardId::kServo     ? "servo"
-                       : board == BoardId::kForceIo ? "force_io"
-                                                    : "learner";
-    return std::filesystem::path(MITPAR_M68K_BUILD_DIR) / "firmware" /
-           (std::string(name) + ".srec");
-}
-
-bool amplifiers_on(engine::CageModel& cage) {
-    std::uint16_t enables = 0;
-    for (const board::cage::AxisWiring& wiring : board::cage::kAxisWiring) {
-        enables = static_cast<std::uint16_t>(enables | board::cage::amplifier_enable_mask(wiring));
-    }
-    return (cage.dt1401().driven_lines() & enables) == enables;
-}
-
-// The last `heartbeats N` a learner `status` printed.
-long learner_heartbeats(const std::string& console) {
-    static const std::regex counter("heartbeats ([0-9]+)");
-    long last = -1;
-    for (auto it = std::sregex_iterator(console.begin(), console.end(), counter);
-         it != std::sregex_iterator(); ++it) {
-        last = std::stol((*it)[1].str());
-    }
-    return last;
-}
-
-bool images_built() {
-    for (const BoardId board : kBoards) {
-        if (!std::filesystem::exists(image_path(board))) {
-            ADD_FAILURE() << image_path(board)
-                          << " is missing: cross-build the images first (./mitpar firmware)";
-            return false;
-        }
-    }
-    return true;
-}
 
 void boot_all(EmulatedCage& cell) {
     for (const BoardId board : kBoards) {

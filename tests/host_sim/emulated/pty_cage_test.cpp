@@ -25,6 +25,7 @@
 
 #include "board/cage/cage_table.hpp"
 #include "host_sim/plant/presets.hpp"
+#include "tests/host_sim/emulated/product_images.hpp"
 #include "toolchain/mitpar_load/download_session.hpp"
 #include "toolchain/mitpar_load/link.hpp"
 #include "toolchain/mitpar_load/serial_port.hpp"
@@ -36,32 +37,17 @@ namespace {
 using engine::kMillisecond;
 using engine::SimTime;
 using hal::BoardId;
+using testing::amplifiers_on;
 using ::testing::HasSubstr;
+using testing::image_name;
+using testing::image_path;
+using testing::images_built;
+using testing::kBoards;
+using testing::learner_heartbeats;
 
-constexpr BoardId kBoards[] = {BoardId::kServo, BoardId::kForceIo, BoardId::kLearner};
 constexpr load::SerialSettings kSerial{9600, 8, load::Parity::kNone, load::FlowControl::kNone};
 // How long the loader lets the monitor stay silent, in simulated time.
 constexpr std::chrono::milliseconds kLoaderTimeout{500};
-
-std::string image_name(BoardId board) {
-    return board == BoardId::kServo ? "servo" : board == BoardId::kForceIo ? "force_io" : "learner";
-}
-
-std::filesystem::path image_path(BoardId board) {
-    return std::filesystem::path(MITPAR_M68K_BUILD_DIR) / "firmware" /
-           (image_name(board) + ".srec");
-}
-
-bool images_built() {
-    for (const BoardId board : kBoards) {
-        if (!std::filesystem::exists(image_path(board))) {
-            ADD_FAILURE() << image_path(board)
-                          << " is missing: cross-build the images first (./mitpar firmware)";
-            return false;
-        }
-    }
-    return true;
-}
 
 bool ready(int fd, short events) {
     pollfd entry{fd, events, 0};
@@ -141,24 +127,6 @@ bool pump_until_seen(PtyCage& cage, Terminal& terminal, const std::string& text,
     }
 }
 
-bool amplifiers_on(engine::CageModel& cage) {
-    std::uint16_t enables = 0;
-    for (const board::cage::AxisWiring& wiring : board::cage::kAxisWiring) {
-        enables = static_cast<std::uint16_t>(enables | board::cage::amplifier_enable_mask(wiring));
-    }
-    return (cage.dt1401().driven_lines() & enables) == enables;
-}
-
-long last_heartbeats(const std::string& console) {
-    static const std::regex counter("heartbeats ([0-9]+)");
-    long last = -1;
-    for (auto it = std::sregex_iterator(console.begin(), console.end(), counter);
-         it != std::sregex_iterator(); ++it) {
-        last = std::stol((*it)[1].str());
-    }
-    return last;
-}
-
 TEST(PtyCage, TheLoaderDownloadsEachImageOverItsPtyAndTheConsolesAnswerThere) {
     ASSERT_TRUE(images_built());
     PtyCage cell(plant::preset("coke_can"), 1);
@@ -201,7 +169,8 @@ TEST(PtyCage, TheLoaderDownloadsEachImageOverItsPtyAndTheConsolesAnswerThere) {
     EXPECT_TRUE(pump_until_seen(cell, learner, "state: idle", 100 * kMillisecond)) << learner.seen;
     EXPECT_TRUE(pump_until_seen(cell, learner, "heartbeats ", 20 * kMillisecond)) << learner.seen;
     pump_until_seen(cell, learner, "\n", 20 * kMillisecond);
-    EXPECT_GT(last_heartbeats(learner.seen), 0) << learner.seen;  // the servo's, through the DPRAM
+    EXPECT_GT(learner_heartbeats(learner.seen), 0)
+        << learner.seen;  // the servo's, through the DPRAM
     for (const BoardId board : kBoards) {
         EXPECT_EQ(cell.cage().cpu(board).state(), CpuState::kRunning)
             << cell.cage().cpu(board).fault();
