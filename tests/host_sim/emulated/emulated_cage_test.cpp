@@ -13,14 +13,13 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
-#include <filesystem>
-#include <regex>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "board/cage/cage_table.hpp"
 #include "board/ironics_iv3201a/board_table.hpp"
+#include "host_sim/emulated/memory_wait_states.hpp"
 #include "host_sim/plant/presets.hpp"
 #include "tests/host_sim/emulated/product_images.hpp"
 
@@ -214,7 +213,8 @@ TEST(EmulatedCage, TheProfileAccountsForEveryBlockAndClockTheServoRan) {
     }
     const CpuStats& stats = cell.cpu(BoardId::kServo).stats();
     EXPECT_EQ(runs, stats.blocks);
-    EXPECT_GE(cycles, stats.cycles - stats.device_accesses * 16);  // device waits are extra
+    // A device access adds at most the A16 window's wait states, on top of the blocks.
+    EXPECT_GE(cycles, stats.cycles - stats.device_accesses * wait_states::kVmeA16Device);
     EXPECT_TRUE(cell.cpu(BoardId::kLearner).profile().empty());
     std::sort(by_cycles.rbegin(), by_cycles.rend());
     std::printf("servo: the blocks with the most clocks over 400 ms (%llu clocks in all)\n",
