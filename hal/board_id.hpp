@@ -7,6 +7,9 @@ namespace mitpar::hal {
 
 enum class BoardId : std::uint8_t { kServo = 0, kForceIo = 1, kLearner = 2 };
 inline constexpr unsigned kBoardCount = 3;
+// Every board, in BoardId order.
+inline constexpr BoardId kBoards[kBoardCount] = {BoardId::kServo, BoardId::kForceIo,
+                                                 BoardId::kLearner};
 
 constexpr unsigned index_of(BoardId board) {
     return static_cast<unsigned>(board);

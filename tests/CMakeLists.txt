@@ -6,6 +6,11 @@ if(MITPAR_BOARD_BUILD)
   return()
 endif()
 
+# The board build whose images the emulated-engine tests run (./mitpar test builds it first).
+if(NOT MITPAR_M68K_BUILD_DIR)
+  set(MITPAR_M68K_BUILD_DIR ${PROJECT_SOURCE_DIR}/build/m68k)
+endif()
+
 foreach(layer toolchain learner hal board firmware host_sim)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt)
     add_subdirectory(${layer})

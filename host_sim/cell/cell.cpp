@@ -11,18 +11,17 @@ using engine::StopReason;
 
 namespace {
 
-constexpr hal::BoardId kBoards[] = {hal::BoardId::kServo, hal::BoardId::kForceIo,
-                                    hal::BoardId::kLearner};
+using hal::kBoards;
 
-std::unique_ptr<CellImages> build_images(const CellConfig& config, engine::CageModel& cage) {
-    if (!config.images) {
-        throw std::invalid_argument("cell: no images to run (CellConfig::images is empty)");
+std::unique_ptr<CellEngine> build_engine(const CellConfig& config) {
+    if (!config.engine) {
+        throw std::invalid_argument("cell: no engine to run it on (CellConfig::engine is empty)");
     }
-    std::unique_ptr<CellImages> images = config.images(cage);
-    if (!images) {
-        throw std::invalid_argument("cell: the image factory built nothing");
+    std::unique_ptr<CellEngine> built = config.engine(config.plant, config.seed);
+    if (!built) {
+        throw std::invalid_argument("cell: the engine factory built nothing");
     }
-    return images;
+    return built;
 }
 
 std::string seconds(SimTime t) {
@@ -46,30 +45,23 @@ bool ends_with(const std::string& text, std::size_t from, const std::string& suf
 
 Cell::Cell(CellConfig config)
     : config_(std::move(config)),
-      cage_(std::make_unique<engine::CageModel>(config_.plant, config_.seed)),
-      scheduler_(std::make_unique<engine::Scheduler>(*cage_, config_.scheduler)),
-      images_(build_images(config_, *cage_)),
-      log_(cage_->memory_board().window()),
-      parts_(cage_->plant(), config_.seed) {
-    for (const hal::BoardId board : kBoards) {
-        if (engine::ImageRunner* runner = images_->runner(board)) {
-            scheduler_->attach(board, *runner);
-        }
-    }
+      engine_(build_engine(config_)),
+      log_(engine_->host_view_of_memory_board()),
+      parts_(engine_->cage().plant(), config_.seed) {
     boot();
 }
 
 void Cell::boot() {
     const auto all_ready = [&] {
         for (const hal::BoardId board : kBoards) {
-            if (images_->runner(board) != nullptr && !images_->ready(board)) {
+            if (!engine_->ready(board)) {
                 return false;
             }
         }
         return true;
     };
     // Readiness is no host event: look after every instant.
-    const RunResult result = scheduler_->run_until(
+    const RunResult result = engine_->run_until(
         config_.boot_timeout,
         [](void* ready) { return (*static_cast<decltype(all_ready)*>(ready))(); },
         const_cast<void*>(static_cast<const void*>(&all_ready)));
@@ -78,7 +70,7 @@ void Cell::boot() {
     }
     std::string late;
     for (const hal::BoardId board : kBoards) {
-        if (images_->runner(board) != nullptr && !images_->ready(board)) {
+        if (!engine_->ready(board)) {
             late += std::string(late.empty() ? "" : ", ") + hal::to_string(board);
         }
     }
@@ -113,14 +105,14 @@ RunResult Cell::run_until(SimTime limit, const Done& done) {
         return {StopReason::kCondition, now(), hal::BoardId::kServo, {}};
     }
     done_ = &done;
-    RunResult result = scheduler_->run_until(limit, &Cell::after_instant, this);
+    RunResult result = engine_->run_until(limit, &Cell::after_instant, this);
     done_ = nullptr;
     return result;
 }
 
 void Cell::await_prompt(hal::BoardId board, std::size_t from, const std::string& prompt,
                         const std::string& line) {
-    devices::Mc68681Model& console = cage_->console(board);
+    devices::Mc68681Model& console = engine_->cage().console(board);
     if (ends_with(console.transmitted(), from, prompt)) {
         return;
     }
@@ -151,7 +143,7 @@ std::string Cell::command(hal::BoardId board, const std::string& line) {
 
 std::string Cell::command(hal::BoardId board, const std::string& line, const std::string& prompt) {
     const unsigned b = hal::index_of(board);
-    devices::Mc68681Model& console = cage_->console(board);
+    devices::Mc68681Model& console = engine_->cage().console(board);
     // As at a terminal: wait for the prompt, type, wait for the (next) prompt.
     await_prompt(board, prompt_start_[b],
                  last_prompt_[b].empty() ? config_.prompts[b] : last_prompt_[b], {});

@@ -1,10 +1,10 @@
-// The whole cell in software: the cage of device models with the real drivers, the
-// lockstep scheduler, one image per board, and the host's side of the cell — the operator
-// at each board's terminal (command), the reader of the learner's assembly log on the
-// memory board, and the part change between assemblies and probe approaches
-// (part_changer.hpp).
+// The whole cell in software: an engine running one image per board on the cage of device
+// models (cell_engine.hpp: the native or the emulated one), and the host's side of the
+// cell — the operator at each board's terminal (command), the reader of the learner's
+// assembly log on the memory board, and the part change between assemblies and probe
+// approaches (part_changer.hpp).
 //
-// The host acts between simulated instants: after each one it looks at the log ring's
+// The host acts between the engine's steps: after each one it looks at the log ring's
 // head word (a single load) and drains the ring when it moved, so a kStarted reaches the
 // plant before force/IO takes its first no-contact sample for the offset reset.
 #pragma once
@@ -18,9 +18,8 @@
 
 #include "hal/board_id.hpp"
 #include "host_sim/cell/assembly_log_reader.hpp"
-#include "host_sim/cell/cell_images.hpp"
+#include "host_sim/cell/cell_engine.hpp"
 #include "host_sim/cell/part_changer.hpp"
-#include "host_sim/engine/cage_model.hpp"
 #include "host_sim/engine/scheduler.hpp"
 #include "host_sim/plant/plant_config.hpp"
 
@@ -33,12 +32,11 @@ inline const std::array<std::string, hal::kBoardCount> kDefaultPrompts = {"servo
 struct CellConfig {
     plant::PlantConfig plant;
     std::uint64_t seed = 1;
-    engine::SchedulerConfig scheduler{};
     // How long a board may take to answer a console line (simulated time).
     engine::SimTime command_timeout = 10 * engine::kSecond;
     engine::SimTime boot_timeout = engine::kSecond;
     std::array<std::string, hal::kBoardCount> prompts = kDefaultPrompts;
-    ImageFactory images;  // required: firmware_images() for the product
+    EngineFactory engine;  // required: native_engine() or emulated_engine()
 };
 
 // A board that does not answer, or a cell that stops (watchdog, storm) under a command.
@@ -49,9 +47,9 @@ class CellError : public std::runtime_error {
 
 class Cell final : private AssemblyLogListener {
   public:
-    // Boots the cell: runs it until every image is ready (CellImages::ready), at most
-    // boot_timeout. Throws std::invalid_argument without an image factory, CellError
-    // naming a board that did not come up; the cage's errors pass on.
+    // Boots the cell: runs it until every image is ready (CellEngine::ready), at most
+    // boot_timeout. Throws std::invalid_argument without an engine, CellError naming a
+    // board that did not come up; the engine's errors pass on.
     explicit Cell(CellConfig config);
     Cell(const Cell&) = delete;
     Cell& operator=(const Cell&) = delete;
@@ -75,10 +73,9 @@ class Cell final : private AssemblyLogListener {
     // The hole each probe approach's kStarted presents (PartChanger::begin_probe).
     void set_probe_hole(const plant::InitialErrors& errors) { probe_hole_ = errors; }
 
-    engine::CageModel& cage() { return *cage_; }
-    engine::Scheduler& scheduler() { return *scheduler_; }
-    CellImages& images() { return *images_; }
-    engine::SimTime now() const { return cage_->now(); }
+    CellEngine& engine() { return *engine_; }
+    engine::CageModel& cage() { return engine_->cage(); }
+    engine::SimTime now() const { return engine_->cage().now(); }
     const AssemblyLogReader& log() const { return log_; }
     const PartChanger& parts() const { return parts_; }
     const CellConfig& config() const { return config_; }
@@ -95,9 +92,7 @@ class Cell final : private AssemblyLogListener {
     void on_probe(const protocol::ProbeRecord& record) override;
 
     CellConfig config_;
-    std::unique_ptr<engine::CageModel> cage_;
-    std::unique_ptr<engine::Scheduler> scheduler_;
-    std::unique_ptr<CellImages> images_;
+    std::unique_ptr<CellEngine> engine_;
     AssemblyLogReader log_;
     PartChanger parts_;
     AssemblyLogListener* listener_ = nullptr;

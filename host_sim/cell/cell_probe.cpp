@@ -5,7 +5,7 @@
 #include "host_sim/cell/cell.hpp"
 #include "host_sim/cell/cell_operator.hpp"
 #include "host_sim/cell/cell_series_runner.hpp"
-#include "host_sim/cell/firmware_images.hpp"
+#include "host_sim/cell/native_engine.hpp"
 #include "host_sim/plant/rng.hpp"
 #include "host_sim/plant/units.hpp"
 
@@ -77,8 +77,7 @@ ProbeResult run_cell_probe(const plant::PlantConfig& plant, const ProbeOptions& 
     CellConfig config;
     config.plant = plant;
     config.seed = o.seed;
-    config.scheduler = series_scheduler();
-    config.images = &firmware_images;
+    config.engine = o.engine ? o.engine : native_engine(series_scheduler());
     Cell cell(config);
     Collector collector(cell, trace);
     cell.set_log_listener(&collector);

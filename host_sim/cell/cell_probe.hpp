@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "firmware/protocol/messages.hpp"
+#include "host_sim/cell/cell_engine.hpp"
 #include "host_sim/engine/sim_time.hpp"
 #include "host_sim/plant/geometry.hpp"
 #include "host_sim/plant/plant_config.hpp"
@@ -38,6 +39,7 @@ struct ProbeOptions {
     double max_travel = 8.0;  // in, the learner's probe_travel
     std::uint64_t seed = 1;   // the cell's (plant noise, part changes) and the Z errors'
     engine::SimTime approach_limit = 600 * engine::kSecond;  // simulated, per approach
+    EngineFactory engine;  // empty: the native engine with the series' scheduling
 };
 
 struct ProbeSample {

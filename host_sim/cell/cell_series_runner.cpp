@@ -8,7 +8,7 @@
 #include "firmware/learner/config_keys.hpp"
 #include "firmware/learner/names.hpp"
 #include "host_sim/cell/cell_operator.hpp"
-#include "host_sim/cell/firmware_images.hpp"
+#include "host_sim/cell/native_engine.hpp"
 #include "host_sim/plant/rng.hpp"
 #include "learner/state_table.hpp"
 #include "learner/table_text_format.hpp"
@@ -145,8 +145,8 @@ engine::SchedulerConfig series_scheduler() {
 }
 
 CellSeriesRunner::CellSeriesRunner(CellRunnerOptions options) : options_(std::move(options)) {
-    if (!options_.images) {
-        options_.images = &firmware_images;
+    if (!options_.engine) {
+        options_.engine = native_engine(series_scheduler());
     }
 }
 
@@ -155,8 +155,7 @@ series::SeriesOutcome CellSeriesRunner::run(const series::SeriesPlan& plan,
     CellConfig config;
     config.plant = plan.plant;
     config.seed = plan.seed;
-    config.scheduler = options_.scheduler;
-    config.images = options_.images;
+    config.engine = options_.engine;
     Cell cell(config);
     Forwarder forwarder(cell, observer);
     cell.set_log_listener(&forwarder);
@@ -200,6 +199,10 @@ series::SeriesOutcome CellSeriesRunner::run(const series::SeriesPlan& plan,
     }
     outcome.completed = ok;
     outcome.error = stop.message;
+    for (const BoardId board : hal::kBoards) {
+        outcome.consoles.push_back({hal::to_string(board), cell.engine().console(board)});
+    }
+    outcome.timing_json = cell.engine().timing_json();
     outcome.sim_time_us = forwarder.elapsed_us();
     last_sim_seconds_ = static_cast<double>(outcome.sim_time_us) * 1e-6;
     cell.set_log_listener(nullptr);

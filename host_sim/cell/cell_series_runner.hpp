@@ -20,10 +20,9 @@ namespace mitpar::cell {
 engine::SchedulerConfig series_scheduler();
 
 struct CellRunnerOptions {
-    engine::SchedulerConfig scheduler = series_scheduler();
+    EngineFactory engine;  // empty: the native engine on series_scheduler()
     // An assembly that takes longer than this (simulated) stops the series.
     engine::SimTime assembly_limit = 900 * engine::kSecond;
-    ImageFactory images;  // empty: the firmware images
 };
 
 class CellSeriesRunner final : public series::SeriesRunner {

@@ -6,6 +6,7 @@ find_package(CLI11 CONFIG REQUIRED)
 mitpar_host_library(mitpar_sim_cli
   plant_choice.cpp
   cage_command.cpp
+  engine_choice.cpp
   figure_4_1.cpp
   probe_command.cpp
   run_command.cpp

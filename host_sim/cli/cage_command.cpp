@@ -72,8 +72,7 @@ int execute_cage(const CageOptions& options, std::uint64_t seed, std::ostream& o
     stop_signal = 0;
     std::signal(SIGINT, on_stop_signal);
     std::signal(SIGTERM, on_stop_signal);
-    constexpr hal::BoardId kBoards[] = {hal::BoardId::kServo, hal::BoardId::kForceIo,
-                                        hal::BoardId::kLearner};
+    using hal::kBoards;
     for (const hal::BoardId board : kBoards) {
         out << hal::to_string(board) << " " << cell->slave_path(board) << "\n";
     }

@@ -4,8 +4,8 @@
 
 namespace mitpar::sim {
 
-std::unique_ptr<series::SeriesRunner> make_cell_runner() {
-    return std::make_unique<cell::CellSeriesRunner>();
+std::unique_ptr<series::SeriesRunner> make_cell_runner(const cell::EngineFactory& engine) {
+    return std::make_unique<cell::CellSeriesRunner>(cell::CellRunnerOptions{engine});
 }
 
 }  // namespace mitpar::sim

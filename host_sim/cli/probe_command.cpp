@@ -11,6 +11,7 @@
 
 #include "firmware/learner/names.hpp"
 #include "host_sim/cell/cell.hpp"
+#include "host_sim/cli/engine_choice.hpp"
 #include "host_sim/cli/figure_4_1.hpp"
 #include "host_sim/cli/plant_choice.hpp"
 
@@ -168,6 +169,8 @@ void add_probe_command(CLI::App& app, PlantChoice& plant_choice, int& status) {
     auto options = std::make_shared<ProbeOptions>();
     auto csv = std::make_shared<bool>(false);
     auto trace = std::make_shared<bool>(false);
+    auto engine = std::make_shared<EngineChoice>();
+    add_engine_options(*cmd, *engine);
     cmd->add_option("--from", options->angle_from_deg, "First hole tilt, degrees")
         ->capture_default_str();
     cmd->add_option("--to", options->angle_to_deg, "Last hole tilt, degrees")
@@ -191,9 +194,16 @@ void add_probe_command(CLI::App& app, PlantChoice& plant_choice, int& status) {
     cmd->add_flag("--csv", *csv, "Machine-readable output");
     cmd->add_flag("--trace", *trace,
                   "Print every NAP step the learner reports (Z, forces, the plant's contact)");
-    cmd->callback([options, csv, trace, &plant_choice, &status] {
+    cmd->callback([options, csv, trace, engine, &plant_choice, &status] {
         ProbeOptions o = *options;
         o.seed = plant_choice.seed;
+        try {
+            o.engine = engine_factory(*engine);
+        } catch (const std::invalid_argument& e) {
+            std::cerr << "mitpar-sim probe: " << e.what() << "\n";
+            status = 2;
+            return;
+        }
         const plant::PlantConfig config = plant_choice.load();
         if (*csv) {
             print_probe_csv_header(std::cout);
@@ -212,7 +222,7 @@ void add_probe_command(CLI::App& app, PlantChoice& plant_choice, int& status) {
         ProbeResult r;
         try {
             r = cell::run_cell_probe(config, o, tracer);
-        } catch (const cell::CellError& e) {
+        } catch (const std::exception& e) {  // CellError; an image the emulated engine refused
             std::cerr << "mitpar-sim probe: " << e.what() << "\n";
             status = 1;
             return;

@@ -43,16 +43,29 @@ int execute_run(const RunOptions& o, const RunnerFactory& factory, std::ostream&
         err << "mitpar-sim run: " << e.what() << "\n";
         return 2;
     }
-    const std::unique_ptr<series::SeriesRunner> runner = factory ? factory() : nullptr;
+    cell::EngineFactory engine;
+    try {
+        engine = engine_factory(o.engine);
+    } catch (const std::invalid_argument& e) {
+        err << "mitpar-sim run: " << e.what() << "\n";
+        return 2;
+    }
+    const std::unique_ptr<series::SeriesRunner> runner = factory ? factory(engine) : nullptr;
     if (!runner) {
-        err << "mitpar-sim run: the cell simulation is not built in (this mitpar-sim has no "
-               "SeriesRunner for the three-image cell); nothing was run\n";
+        err << "mitpar-sim run: no SeriesRunner for the cell was given; nothing was run\n";
         return 2;
     }
     series::SeriesLog log;
     series::ProgressObserver progress(log, plan.total_assemblies(), err, in_place_progress);
     const auto wall_start = std::chrono::steady_clock::now();
-    const series::SeriesOutcome outcome = runner->run(plan, progress);
+    series::SeriesOutcome outcome;
+    try {
+        outcome = runner->run(plan, progress);
+    } catch (const std::exception& e) {  // the cell did not come up: an image refused, a board
+        progress.finish();
+        err << "mitpar-sim run: " << e.what() << "\n";
+        return 1;
+    }
     const double wall =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
     progress.finish();
@@ -70,7 +83,9 @@ int execute_run(const RunOptions& o, const RunnerFactory& factory, std::ostream&
         err << "mitpar-sim run: " << e.what() << "\n";
         return 1;
     }
-    out << "wrote " << o.out << "/{assemblies.csv,branch_points.csv,table.txt,summary.json}\n";
+    out << "wrote " << o.out << "/{assemblies.csv,branch_points.csv,table.txt,summary.json"
+        << (outcome.consoles.empty() ? "" : ",consoles/")
+        << (outcome.timing_json.empty() ? "" : ",timing.json") << "}\n";
     if (o.plots) {
         try {
             const auto made = series::write_plots(log, o.out);
@@ -109,6 +124,7 @@ void add_run_command(CLI::App& app, RunnerFactory factory, int& exit_code) {
     cmd->add_option("--out", o->out, "Output directory (created; files overwritten)")
         ->capture_default_str();
     cmd->add_flag("!--no-plots", o->plots, "Skip the gnuplot PNGs");
+    add_engine_options(*cmd, o->engine);
     cmd->callback([o, factory, &exit_code] {
         exit_code = execute_run(*o, factory, std::cout, std::cerr, isatty(STDERR_FILENO) == 1);
     });

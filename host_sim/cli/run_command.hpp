@@ -1,9 +1,10 @@
 #pragma once
 // `mitpar-sim run`: a series of assemblies on the simulated cell, into --out DIR
-// (assemblies.csv, branch_points.csv, table.txt, summary.json, PNG learning curves).
+// (assemblies.csv, branch_points.csv, table.txt, summary.json, PNG learning curves, the
+// boards' consoles, and timing.json from the emulated engine).
 // Exit 0 when the series completed and every file was written; 1 when the runner stopped
 // early or the plots failed (the other files are still written); 2 for bad options or
-// configs, and while the cell simulation is not built in.
+// configs, and without a runner.
 
 #include <CLI/CLI.hpp>
 #include <cstdint>
@@ -12,6 +13,7 @@
 #include <string>
 
 #include "host_sim/cli/cell_runner.hpp"
+#include "host_sim/cli/engine_choice.hpp"
 
 namespace mitpar::sim {
 
@@ -23,6 +25,7 @@ struct RunOptions {
     std::optional<std::uint32_t> baseline;
     std::string out = "results";
     bool plots = true;
+    EngineChoice engine;
 };
 
 // `exit_code` is set when the subcommand runs.

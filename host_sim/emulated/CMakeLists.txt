@@ -14,11 +14,14 @@ mitpar_host_library(mitpar_emulated_timing
 target_link_libraries(mitpar_emulated_timing PUBLIC PkgConfig::CAPSTONE)
 
 # The emulated engine: 68020s on Unicorn (emulated_cpu) sharing DPRAM and the memory board
-# (cage_memory), three of them on one engine::CageModel in lockstep (emulated_cage).
+# (cage_memory), three of them on one engine::CageModel in lockstep (emulated_cage), and
+# what they cost on the target (timing_report).
+find_package(nlohmann_json REQUIRED)
 mitpar_host_library(mitpar_emulated cage_memory.cpp emulated_cpu.cpp emulated_cage.cpp
-                    interrupt_timing.cpp)
+                    interrupt_timing.cpp timing_report.cpp)
 target_link_libraries(mitpar_emulated PUBLIC mitpar_emulated_timing mitpar_m68020_exceptions
-                      mitpar_engine mitpar_srec mitpar_rom_monitor)
+                      mitpar_engine mitpar_srec mitpar_rom_monitor
+                      PRIVATE nlohmann_json::nlohmann_json)
 
 # The boards' ROM monitor as the emulated cage models it (the dialogue mitpar-load speaks).
 mitpar_host_library(mitpar_rom_monitor rom_monitor.cpp)

@@ -34,6 +34,7 @@ class CageMemory {
     CageMemory();
 
     HostPages& dpram(hal::BoardId board) { return dpram_[hal::index_of(board)]; }
+    const HostPages& dpram(hal::BoardId board) const { return dpram_[hal::index_of(board)]; }
     HostPages& memory_board() { return memory_board_; }
 
   private:

@@ -105,6 +105,10 @@ void EmulatedCage::run_quantum() {
         EmulatedCpu& cpu = *cpus_[b];
         const std::uint64_t end = clocks_at_end - clock_offset_[b];
         const std::uint64_t used = cpu.stats().cycles;
+        if (stalled_[b]) {
+            clock_offset_[b] += kClocksPerQuantum;
+            continue;
+        }
         if (cpu.running() && used < end) {
             cpu.run(end - used);
             const bool back_in_monitor = cpu.state() == CpuState::kReturnedToMonitor ||

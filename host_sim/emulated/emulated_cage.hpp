@@ -64,6 +64,12 @@ class EmulatedCage {
 
     // Runs whole quanta until at least `duration` more simulated time has passed.
     void run_for(engine::SimTime duration);
+    // One quantum: every running CPU, then the models and the plant.
+    void run_quantum();
+    // A stalled CPU runs no instructions and takes no interrupts (it hangs); its clock is
+    // held with the cage's, so it resumes from the present, not with a quantum's backlog.
+    void set_stalled(hal::BoardId board, bool stalled) { stalled_[hal::index_of(board)] = stalled; }
+    bool stalled(hal::BoardId board) const { return stalled_[hal::index_of(board)]; }
     engine::SimTime now() const { return cage_.now(); }
 
     // A line typed at the board's console (a carriage return after it).
@@ -78,11 +84,12 @@ class EmulatedCage {
     const std::string& console(hal::BoardId board) { return cage_.console(board).transmitted(); }
 
     EmulatedCpu& cpu(hal::BoardId board) { return *cpus_[hal::index_of(board)]; }
+    const EmulatedCpu& cpu(hal::BoardId board) const { return *cpus_[hal::index_of(board)]; }
     engine::CageModel& cage() { return cage_; }
     CageMemory& memory() { return memory_; }
+    const CageMemory& memory() const { return memory_; }
 
   private:
-    void run_quantum();
     void start_cpu(hal::BoardId board, std::uint32_t entry);
     // The DUART's output not yet in console_output_, then the monitor's.
     void collect_console(unsigned board);
@@ -93,6 +100,7 @@ class EmulatedCage {
     // Per CPU: cage clocks (simulated time in CPU clocks) minus the CPU's own clocks, fixed
     // when it boots, so a CPU started late runs from then on, not from time 0.
     std::array<std::uint64_t, hal::kBoardCount> clock_offset_{};
+    std::array<bool, hal::kBoardCount> stalled_{};
     std::array<std::unique_ptr<RomMonitor>, hal::kBoardCount> monitors_;
     std::array<std::string, hal::kBoardCount> console_output_;
     std::array<std::size_t, hal::kBoardCount> duart_collected_{};  // of transmitted()

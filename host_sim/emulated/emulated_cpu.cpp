@@ -207,6 +207,7 @@ void EmulatedCpu::start(std::uint32_t entry) {
     pc_ = entry;
     pending_end_ = 0;
     pending_credit_ = 0;
+    pending_credit_worst_ = 0;
     fault_.clear();
     state_ = CpuState::kRunning;
 }
@@ -257,6 +258,7 @@ void EmulatedCpu::on_block(std::uint32_t address, std::uint32_t size) {
     }
     if (pending_end_ != 0 && address == pending_end_) {
         stats_.cycles -= pending_credit_;  // the last block's branch was not taken
+        stats_.worst_case_cycles -= pending_credit_worst_;
     }
     pending_end_ = 0;
     if (stats_.cycles >= budget_end_) {
@@ -289,6 +291,7 @@ void EmulatedCpu::on_block(std::uint32_t address, std::uint32_t size) {
     block_ = address;
     const CachedBlock& block = block_at(address, size);
     stats_.cycles += block.taken;
+    stats_.worst_case_cycles += block.taken_worst;
     stats_.instructions += block.instructions;
     if (profiling_) {
         BlockProfile& p = profile_[address];
@@ -300,9 +303,10 @@ void EmulatedCpu::on_block(std::uint32_t address, std::uint32_t size) {
     if (block.uses_fpu) {
         exceptions_->note_fpu_instruction();
     }
-    if (block.fell_through != 0) {
+    if (block.fell_through != 0 || block.fell_through_worst != 0) {
         pending_end_ = address + block.size;
         pending_credit_ = block.fell_through;
+        pending_credit_worst_ = block.fell_through_worst;
     }
 }
 
@@ -322,6 +326,11 @@ const EmulatedCpu::CachedBlock& EmulatedCpu::block_at(std::uint32_t address, std
                             ? static_cast<std::int32_t>(cost.taken.cache) -
                                   static_cast<std::int32_t>(cost.fallthrough.cache)
                             : 0;
+    slot.taken_worst = charged.worst + waits;
+    slot.fell_through_worst = cost.ends_in_transfer
+                                  ? static_cast<std::int32_t>(cost.taken.worst) -
+                                        static_cast<std::int32_t>(cost.fallthrough.worst)
+                                  : 0;
     slot.unknown = cost.unknown;
     slot.uses_fpu = cost.fpu_instructions != 0;
     return slot;
@@ -376,10 +385,11 @@ void EmulatedCpu::settle(const ExceptionEvent& event, unsigned level) {
         case toolchain::HandlerTransition::kNone:
             break;
         case toolchain::HandlerTransition::kEntered:
-            timing_.entered(event.vector, level, stats_.cycles, stats_.instructions);
+            timing_.entered(event.vector, level, {stats_.cycles, stats_.worst_case_cycles},
+                            stats_.instructions);
             break;
         case toolchain::HandlerTransition::kReturned:
-            timing_.returned(stats_.cycles, stats_.instructions);
+            timing_.returned({stats_.cycles, stats_.worst_case_cycles}, stats_.instructions);
             break;
     }
     switch (event.outcome) {
@@ -415,6 +425,7 @@ std::uint32_t EmulatedCpu::on_device_read(std::uint32_t address, unsigned size,
                                           std::uint32_t wait) {
     ++stats_.device_accesses;
     stats_.cycles += wait;
+    stats_.worst_case_cycles += wait;
     // Unicorn's MMIO accesses are 1, 2 or 4 bytes, the AccessSize values.
     const std::uint32_t value = bus_.read(address, static_cast<devices::AccessSize>(size));
     check_bus_error(address, size, "read");
@@ -425,6 +436,7 @@ void EmulatedCpu::on_device_write(std::uint32_t address, unsigned size, std::uin
                                   std::uint32_t wait) {
     ++stats_.device_accesses;
     stats_.cycles += wait;
+    stats_.worst_case_cycles += wait;
     bus_.write(address, static_cast<devices::AccessSize>(size), value);
     check_bus_error(address, size, "wrote");
 }

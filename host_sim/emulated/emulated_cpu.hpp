@@ -61,7 +61,9 @@ const char* to_string(CpuState state);
 
 struct CpuStats {
     std::uint64_t instructions = 0;
-    std::uint64_t cycles = 0;
+    std::uint64_t cycles = 0;  // the cache case: the clocks the CPU's time runs on
+    // The same run at the manual's worst case (no cache hit, no overlap), for the report.
+    std::uint64_t worst_case_cycles = 0;
     std::uint64_t blocks = 0;  // block starts seen
     std::uint64_t device_accesses = 0;
     std::uint64_t unknown_instructions = 0;  // run, with no rule in the cycle model
@@ -145,6 +147,8 @@ class EmulatedCpu {
         std::uint32_t instructions = 0;
         std::uint32_t taken = 0;        // clocks charged at the block's start
         std::int32_t fell_through = 0;  // credited if the next block starts at its end
+        std::uint32_t taken_worst = 0;  // the same two at the worst case
+        std::int32_t fell_through_worst = 0;
         std::uint32_t unknown = 0;
         bool uses_fpu = false;
     };
@@ -186,6 +190,7 @@ class EmulatedCpu {
     std::uint32_t stop_pc_ = kNoStopPc;  // where the block hook stopped the run
     std::uint32_t pending_end_ = 0;      // end of the last block, if it ended in a transfer
     std::int32_t pending_credit_ = 0;
+    std::int32_t pending_credit_worst_ = 0;
     CpuStats stats_;
     InterruptTiming timing_;
     bool profiling_ = false;

@@ -17,22 +17,22 @@ void InterruptTiming::request_lowered(unsigned level) {
     }
 }
 
-void InterruptTiming::entered(unsigned vector, unsigned level, std::uint64_t cycles,
+void InterruptTiming::entered(unsigned vector, unsigned level, Clocks clocks,
                               std::uint64_t instructions) {
     if (level != 0 && level < kLevels && raised_[level]) {
-        max_latency_ = std::max(max_latency_, cycles - raised_at_[level]);
+        max_latency_ = std::max(max_latency_, clocks.cache - raised_at_[level]);
         raised_[level] = false;  // the acknowledge takes this request
     }
     if (depth_ == kMaxNesting) {
         ++overflows_;
         ++overflow_depth_;
     } else {
-        open_[depth_++] = {vector % kVectors, cycles, instructions};
+        open_[depth_++] = {vector % kVectors, clocks, instructions};
     }
     max_depth_ = std::max(max_depth_, depth_ + overflow_depth_);
 }
 
-void InterruptTiming::returned(std::uint64_t cycles, std::uint64_t instructions) {
+void InterruptTiming::returned(Clocks clocks, std::uint64_t instructions) {
     if (overflow_depth_ != 0) {
         --overflow_depth_;
         return;
@@ -43,11 +43,14 @@ void InterruptTiming::returned(std::uint64_t cycles, std::uint64_t instructions)
     }
     const Open& open = open_[--depth_];
     Handler& h = handlers_[open.vector];
-    const std::uint64_t spent = cycles - open.cycles;
+    const std::uint64_t spent = clocks.cache - open.clocks.cache;
+    const std::uint64_t spent_worst = clocks.worst - open.clocks.worst;
     const std::uint64_t ran = instructions - open.instructions;
     ++h.runs;
     h.cycles += spent;
     h.max_cycles = std::max(h.max_cycles, spent);
+    h.worst_case_cycles += spent_worst;
+    h.max_worst_case_cycles = std::max(h.max_worst_case_cycles, spent_worst);
     h.instructions += ran;
     h.max_instructions = std::max(h.max_instructions, ran);
 }

@@ -3,7 +3,8 @@
 // instructions from entry to its RTE (mean, max; a handler interrupted by another
 // includes it), how deep handlers nested, and the worst latency from a request to its
 // handler's entry. Clocks are the CPU's own (16 MHz on the IV-3201A), block-granular as
-// the emulated CPU charges them.
+// the emulated CPU charges them: the cache case its time runs on, and beside it the same
+// instructions at the manual's worst case (cycles.hpp).
 #pragma once
 
 #include <array>
@@ -17,20 +18,28 @@ class InterruptTiming {
     static constexpr unsigned kLevels = 8;      // 0: not an interrupt
     static constexpr unsigned kMaxNesting = 8;  // deeper entries are counted, not timed
 
+    // A CPU's clock count at both cases.
+    struct Clocks {
+        std::uint64_t cache = 0;
+        std::uint64_t worst = 0;
+    };
+
     struct Handler {
         std::uint64_t runs = 0;
-        std::uint64_t cycles = 0;  // total, entry to RTE
+        std::uint64_t cycles = 0;  // total, entry to RTE (cache case)
         std::uint64_t max_cycles = 0;
+        std::uint64_t worst_case_cycles = 0;  // total at the worst case
+        std::uint64_t max_worst_case_cycles = 0;
         std::uint64_t instructions = 0;
         std::uint64_t max_instructions = 0;
     };
 
     // A request at `level` is up (first seen at `cycles`), or down again.
-    void request_raised(unsigned level, std::uint64_t cycles);
+    void request_raised(unsigned level, std::uint64_t cycles);  // cache-case clocks
     void request_lowered(unsigned level);
     // Entry into the handler of `vector`; level 0 for an exception (a trap, a fault).
-    void entered(unsigned vector, unsigned level, std::uint64_t cycles, std::uint64_t instructions);
-    void returned(std::uint64_t cycles, std::uint64_t instructions);
+    void entered(unsigned vector, unsigned level, Clocks clocks, std::uint64_t instructions);
+    void returned(Clocks clocks, std::uint64_t instructions);
 
     const Handler& handler(unsigned vector) const { return handlers_[vector % kVectors]; }
     unsigned max_depth() const { return max_depth_; }
@@ -42,7 +51,7 @@ class InterruptTiming {
   private:
     struct Open {
         unsigned vector;
-        std::uint64_t cycles;
+        Clocks clocks;
         std::uint64_t instructions;
     };
 

@@ -22,7 +22,7 @@ using hal::BoardId;
 
 namespace {
 
-constexpr BoardId kBoards[] = {BoardId::kServo, BoardId::kForceIo, BoardId::kLearner};
+using hal::kBoards;
 
 void check(const board::cage::InitResult& result, BoardId board) {
     if (!result.ok()) {

@@ -38,6 +38,20 @@ SeriesSummary write_series_outputs(const fs::path& dir, const SeriesLog& log,
     const SeriesSummary summary = summarize(log, outcome.sim_time_us, wall_seconds);
     write_file(dir / "summary.json",
                [&](std::ostream& o) { write_summary_json(summary, context, o); });
+    if (!outcome.consoles.empty()) {
+        fs::create_directories(dir / "consoles", ec);
+        if (ec) {
+            throw std::runtime_error((dir / "consoles").string() + ": cannot create (" +
+                                     ec.message() + ")");
+        }
+    }
+    for (const SeriesOutcome::Console& console : outcome.consoles) {
+        write_file(dir / "consoles" / (console.board + ".log"),
+                   [&](std::ostream& o) { o << console.text; });
+    }
+    if (!outcome.timing_json.empty()) {
+        write_file(dir / "timing.json", [&](std::ostream& o) { o << outcome.timing_json; });
+    }
     return summary;
 }
 

@@ -1,6 +1,8 @@
 #pragma once
 // Everything `run` leaves in DIR except the plots: assemblies.csv, branch_points.csv,
-// table.txt (Figure 2.5) and summary.json. Existing files are overwritten.
+// table.txt (Figure 2.5), summary.json, consoles/<board>.log (what each board printed)
+// and, from an engine that models the target's time, timing.json. Existing files are
+// overwritten.
 
 #include <filesystem>
 

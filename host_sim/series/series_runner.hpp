@@ -31,6 +31,15 @@ struct SeriesOutcome {
     // The learned table at the end, in insertion order (StateTable::entry(0..size-1)),
     // distances in ring-slot order as the learner stores them.
     std::vector<learner::StateEntry> table;
+    // Everything each board printed on its console, in board order.
+    struct Console {
+        std::string board;  // "servo", "force_io", "learner"
+        std::string text;
+    };
+    std::vector<Console> consoles;
+    // What the images cost on the target, as timing.json holds it; empty from an engine
+    // that does not model the target's time.
+    std::string timing_json;
 };
 
 class SeriesRunner {

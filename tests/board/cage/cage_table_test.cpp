@@ -9,7 +9,7 @@ namespace {
 using hal::BoardId;
 using iv3201a::WindowAddress;
 
-constexpr BoardId kBoards[] = {BoardId::kServo, BoardId::kForceIo, BoardId::kLearner};
+using hal::kBoards;
 
 TEST(CageTable, DpramWindowsAreDisjointInA24AndReachedThroughTheA24Window) {
     for (BoardId a : kBoards) {

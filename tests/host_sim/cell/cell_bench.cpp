@@ -3,7 +3,7 @@
 #include <benchmark/benchmark.h>
 
 #include "host_sim/cell/cell.hpp"
-#include "host_sim/cell/firmware_images.hpp"
+#include "host_sim/cell/native_engine.hpp"
 #include "host_sim/plant/presets.hpp"
 
 namespace mitpar::cell {
@@ -12,9 +12,10 @@ namespace {
 CellConfig bench_config(engine::SimTime background = 250 * engine::kMicrosecond) {
     CellConfig c;
     c.plant = plant::preset("coke_can");
-    c.images = &firmware_images;
-    c.scheduler.background_period[0] = background;
-    c.scheduler.background_period[1] = background;
+    engine::SchedulerConfig scheduler;
+    scheduler.background_period[0] = background;
+    scheduler.background_period[1] = background;
+    c.engine = native_engine(scheduler);
     return c;
 }
 
@@ -36,9 +37,7 @@ BENCHMARK(BM_CellIdle)->Arg(250)->Arg(1000)->Unit(benchmark::kMillisecond);
 
 void BM_CellSeries(benchmark::State& state) {
     Cell cell(bench_config());
-    if (cell.images().runner(hal::BoardId::kLearner) != nullptr) {
-        cell.command(hal::BoardId::kLearner, "start 10000");
-    }
+    cell.command(hal::BoardId::kLearner, "start 10000");
     engine::SimTime sim = 0;
     for (auto _ : state) {
         cell.run_until(cell.now() + engine::kSecond);

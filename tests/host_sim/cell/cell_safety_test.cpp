@@ -10,7 +10,7 @@
 #include "board/cage/cage_table.hpp"
 #include "firmware/servo/servo_image.hpp"
 #include "host_sim/cell/cell.hpp"
-#include "host_sim/cell/firmware_images.hpp"
+#include "host_sim/cell/native_engine.hpp"
 #include "host_sim/plant/presets.hpp"
 
 namespace mitpar::cell {
@@ -33,15 +33,16 @@ class SafetyRig : public ::testing::Test {
         CellConfig c;
         c.plant = plant::preset("coke_can");
         c.seed = 3;
-        c.images = &firmware_images;
+        c.engine = native_engine();
         return c;
     }
 
     sv::ServoImage& servo() {
         return dynamic_cast<engine::ImageAdapter<sv::ServoImage>&>(
-                   *cell_.images().runner(hal::BoardId::kServo))
+                   *native().images().runner(hal::BoardId::kServo))
             .image();
     }
+    NativeEngine& native() { return dynamic_cast<NativeEngine&>(cell_.engine()); }
     std::uint16_t enables() { return cell_.cage().dt1401().driven_lines() & enable_mask(); }
     std::uint32_t ticks() { return servo().controller().tick_count(); }
     SimTime tick_period() { return servo().tick_period() * engine::kMicrosecond; }
@@ -51,7 +52,7 @@ class SafetyRig : public ::testing::Test {
         if (pred()) {
             return true;
         }
-        const engine::RunResult r = cell_.scheduler().run_until(
+        const engine::RunResult r = cell_.engine().run_until(
             limit, [](void* p) { return (*static_cast<std::function<bool()>*>(p))(); }, &pred);
         return r.reason == engine::StopReason::kCondition;
     }
@@ -75,7 +76,7 @@ class SafetyRig : public ::testing::Test {
 TEST_F(SafetyRig, StalledLearnerTurnsTheAmplifiersOff) {
     power_up();
     const SimTime stall_at = cell_.now() + 10 * kMillisecond;
-    cell_.scheduler().faults().stall_image(stall_at, hal::BoardId::kLearner);
+    cell_.engine().faults().stall_image(stall_at, hal::BoardId::kLearner);
     ASSERT_TRUE(run_until(stall_at, [] { return false; }) ||
                 cell_.now() >= stall_at - kMillisecond);
     const std::uint32_t heard = servo().counters().heartbeats_heard;
@@ -95,7 +96,7 @@ TEST_F(SafetyRig, StalledLearnerTurnsTheAmplifiersOff) {
 TEST_F(SafetyRig, SaturatedJr3TurnsTheAmplifiersOff) {
     power_up();
     const SimTime fault_at = cell_.now() + 20 * kMillisecond;
-    cell_.scheduler().faults().saturate_jr3(fault_at, 2);  // Fz
+    cell_.engine().faults().saturate_jr3(fault_at, 2);  // Fz
     ASSERT_FALSE(run_until(fault_at - 1, [&] { return enables() == 0; }));
     const std::uint32_t at = off_tick(fault_at + 100 * kMillisecond);
     const sv::Trip& trip = servo().controller().trip();
@@ -115,7 +116,7 @@ TEST_F(SafetyRig, FrozenEncoderDuringAMoveTurnsTheAmplifiersOff) {
         return std::abs(cell_.cage().plant().axis(hal::Axis::kZ).velocity()) > 0.05;
     }));
     const SimTime freeze_at = cell_.now() + kMillisecond;
-    cell_.scheduler().faults().freeze_encoder(freeze_at, 2);  // Z
+    cell_.engine().faults().freeze_encoder(freeze_at, 2);  // Z
     const std::uint16_t frozen_ticks = sv::default_servo_config().axes[2].frozen.ticks;
     const std::uint32_t at = off_tick(freeze_at + kSecond);
     const sv::Trip& trip = servo().controller().trip();

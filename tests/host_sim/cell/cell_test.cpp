@@ -6,6 +6,7 @@
 
 #include <vector>
 
+#include "host_sim/cell/native_engine.hpp"
 #include "host_sim/plant/presets.hpp"
 #include "tests/host_sim/cell/script_images.hpp"
 
@@ -29,7 +30,7 @@ CellConfig script_config(std::uint64_t seed = 1) {
     config.plant = plant::preset("coke_can");
     config.seed = seed;
     config.command_timeout = kSecond;
-    config.images = &test::script_images;
+    config.engine = native_engine({}, &test::script_images);
     return config;
 }
 

@@ -2,7 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "host_sim/cell/cell.hpp"
-#include "host_sim/cell/firmware_images.hpp"
+#include "host_sim/cell/native_engine.hpp"
 #include "host_sim/plant/presets.hpp"
 
 namespace mitpar::cell {
@@ -12,17 +12,13 @@ CellConfig firmware_config(std::uint64_t seed = 1) {
     CellConfig config;
     config.plant = plant::preset("coke_can");
     config.seed = seed;
-    config.images = &firmware_images;
+    config.engine = native_engine();
     return config;
 }
 
 TEST(FirmwareCell, EveryBoardAnswersStatusAtItsConsole) {
     Cell cell(firmware_config());
-    for (const hal::BoardId board :
-         {hal::BoardId::kServo, hal::BoardId::kForceIo, hal::BoardId::kLearner}) {
-        if (cell.images().runner(board) == nullptr) {
-            continue;  // not built in yet
-        }
+    for (const hal::BoardId board : hal::kBoards) {
         const std::string answer = cell.command(board, "status");
         EXPECT_FALSE(answer.empty()) << hal::to_string(board);
         EXPECT_EQ(answer.rfind("error:", 0), std::string::npos) << answer;

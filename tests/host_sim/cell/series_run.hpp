@@ -34,8 +34,10 @@ struct SeriesRun {
     fs::path dir;
 };
 
-inline SeriesRun run_to(const series::SeriesPlan& plan, const std::string& name) {
-    CellSeriesRunner runner;
+// The native engine unless `engine` names another.
+inline SeriesRun run_to(const series::SeriesPlan& plan, const std::string& name,
+                        const EngineFactory& engine = {}) {
+    CellSeriesRunner runner(CellRunnerOptions{engine});
     series::SeriesLog log;
     SeriesRun run;
     run.outcome = runner.run(plan, log);

@@ -85,7 +85,7 @@ TEST(RunOptions, ExperimentAndConfigExcludeEachOther) {
     fs::remove(file);
 }
 
-TEST(RunOptions, WithoutTheCellItRefusesWithExit2) {
+TEST(RunOptions, WithoutARunnerItRefusesWithExit2) {
     const Parsed p = parse({"run", "--experiment", "basic"});
     EXPECT_EQ(p.error, "");
     EXPECT_EQ(p.exit_code, 2);
@@ -93,7 +93,18 @@ TEST(RunOptions, WithoutTheCellItRefusesWithExit2) {
     RunOptions o;
     o.experiment = "basic";
     EXPECT_EQ(execute_run(o, nullptr, out, err, false), 2);
-    EXPECT_NE(err.str().find("cell simulation is not built in"), std::string::npos);
+    EXPECT_NE(err.str().find("no SeriesRunner"), std::string::npos);
+}
+
+TEST(RunOptions, AnUnknownEngineOrAMissingImageIsExit2WithTheReason) {
+    EXPECT_NE(parse({"run", "--experiment", "basic", "--engine", "qemu"}).error, "");
+    std::ostringstream out, err;
+    RunOptions o;
+    o.experiment = "basic";
+    o.engine = {"emulated", "/nonexistent/images"};
+    EXPECT_EQ(execute_run(o, nullptr, out, err, false), 2);
+    EXPECT_NE(err.str().find("--images /nonexistent/images: no servo.srec"), std::string::npos)
+        << err.str();
 }
 
 TEST(RunOptions, BadChoicesAreExit2WithTheReason) {
@@ -114,9 +125,10 @@ TEST(RunCommand, ScriptedSeriesWritesEveryFile) {
     const fs::path dir = fs::temp_directory_path() / ("mitpar_run_" + std::to_string(::getpid()));
     fs::remove_all(dir);
     series::SeriesPlan seen;
-    const Parsed p = parse({"run", "--experiment", "hysteresis", "--assemblies", "3", "--seed",
-                            "42", "--out", dir.string(), "--no-plots"},
-                           [&seen] { return std::make_unique<ScriptedRunner>(&seen); });
+    const Parsed p = parse(
+        {"run", "--experiment", "hysteresis", "--assemblies", "3", "--seed", "42", "--out",
+         dir.string(), "--no-plots"},
+        [&seen](const cell::EngineFactory&) { return std::make_unique<ScriptedRunner>(&seen); });
     EXPECT_EQ(p.error, "");
     EXPECT_EQ(p.exit_code, 0);
     EXPECT_EQ(seen.total_assemblies(), 3u);

@@ -6,9 +6,6 @@ mitpar_add_gtest(emulated_cpu_test
   LIBS mitpar_emulated $<LINK_ONLY:mitpar_messaging>)
 # The three product images of the board build together on the emulated cage (./mitpar test
 # builds them first). Part of the host run (label emulated): a few hundred simulated ms.
-if(NOT MITPAR_M68K_BUILD_DIR)
-  set(MITPAR_M68K_BUILD_DIR ${PROJECT_SOURCE_DIR}/build/m68k)
-endif()
 mitpar_add_gtest(emulated_cage_test
   SOURCES emulated_cage_test.cpp
   LIBS mitpar_emulated $<LINK_ONLY:mitpar_messaging>

@@ -19,7 +19,7 @@ namespace {
 using hal::BoardId;
 
 constexpr engine::SimTime kChunk = 100 * engine::kMillisecond;
-constexpr BoardId kBoards[] = {BoardId::kServo, BoardId::kForceIo, BoardId::kLearner};
+using hal::kBoards;
 
 std::string image_path(const char* name) {
     return (std::filesystem::path(MITPAR_M68K_BUILD_DIR) / "firmware" /

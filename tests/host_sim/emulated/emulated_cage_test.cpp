@@ -71,10 +71,8 @@ TEST(EmulatedCage, TheThreeImagesBootTogetherTalkThroughTheDpramAndTheServoEnabl
         const std::string& console = cell.console(board);
         SCOPED_TRACE(std::string(hal::to_string(board)) + " console:\n" + console);
         EXPECT_EQ(cpu.state(), CpuState::kRunning) << cpu.fault();
-        const char* image = board == BoardId::kServo     ? "servo"
-                            : board == BoardId::kForceIo ? "force_io"
-                                                         : "learner";
-        EXPECT_NE(console.find(std::string("MITPAR ") + image + " image "), std::string::npos);
+        EXPECT_NE(console.find(std::string("MITPAR ") + hal::to_string(board) + " image "),
+                  std::string::npos);
         EXPECT_EQ(cell.cage().bus(board).bus_error_count(), 0u);
     }
     const std::string& servo = cell.console(BoardId::kServo);

@@ -16,18 +16,15 @@
 
 namespace mitpar::emulated::testing {
 
-inline constexpr hal::BoardId kBoards[] = {hal::BoardId::kServo, hal::BoardId::kForceIo,
-                                           hal::BoardId::kLearner};
+using hal::kBoards;
 
-inline std::string image_name(hal::BoardId board) {
-    return board == hal::BoardId::kServo     ? "servo"
-           : board == hal::BoardId::kForceIo ? "force_io"
-                                             : "learner";
+// Where ./mitpar firmware leaves the three images.
+inline std::filesystem::path image_dir() {
+    return std::filesystem::path(MITPAR_M68K_BUILD_DIR) / "firmware";
 }
 
 inline std::filesystem::path image_path(hal::BoardId board) {
-    return std::filesystem::path(MITPAR_M68K_BUILD_DIR) / "firmware" /
-           (image_name(board) + ".srec");
+    return image_dir() / (std::string(hal::to_string(board)) + ".srec");
 }
 
 inline bool images_built() {

@@ -37,7 +37,6 @@ using engine::SimTime;
 using hal::BoardId;
 using testing::amplifiers_on;
 using ::testing::HasSubstr;
-using testing::image_name;
 using testing::image_path;
 using testing::images_built;
 using testing::kBoards;
@@ -132,7 +131,7 @@ TEST(PtyCage, TheLoaderDownloadsEachImageOverItsPtyAndTheConsolesAnswerThere) {
     std::vector<std::unique_ptr<Terminal>> terminals;
     const auto wall_start = std::chrono::steady_clock::now();
     for (const BoardId board : kBoards) {
-        SCOPED_TRACE(image_name(board));
+        SCOPED_TRACE(hal::to_string(board));
         EXPECT_TRUE(cell.cage().in_monitor(board));
         terminals.push_back(std::make_unique<Terminal>(cell, board));
         load::Link link(terminals.back()->port.fd(), pump, kLoaderTimeout);
@@ -150,9 +149,10 @@ TEST(PtyCage, TheLoaderDownloadsEachImageOverItsPtyAndTheConsolesAnswerThere) {
     const SimTime downloaded_at = cell.cage().now();
     for (const BoardId board : kBoards) {
         Terminal& terminal = *terminals[hal::index_of(board)];
-        EXPECT_TRUE(pump_until_seen(cell, terminal, "MITPAR " + image_name(board) + " image ",
+        EXPECT_TRUE(pump_until_seen(cell, terminal,
+                                    std::string("MITPAR ") + hal::to_string(board) + " image ",
                                     200 * kMillisecond))
-            << image_name(board) << " pty:\n"
+            << hal::to_string(board) << " pty:\n"
             << terminal.seen;
     }
     // The servo turns the amplifiers on once it hears the learner's heartbeat.
