@@ -5,6 +5,7 @@
 mitpar_host_library(mitpar_cell
   assembly_log_reader.cpp
   part_changer.cpp
+  cell_host.cpp
   cell.cpp
   firmware_images.cpp
   native_engine.cpp

@@ -46,8 +46,7 @@ bool ends_with(const std::string& text, std::size_t from, const std::string& suf
 Cell::Cell(CellConfig config)
     : config_(std::move(config)),
       engine_(build_engine(config_)),
-      log_(engine_->host_view_of_memory_board()),
-      parts_(engine_->cage().plant(), config_.seed) {
+      host_(engine_->host_view_of_memory_board(), engine_->cage().plant(), config_.seed) {
     boot();
 }
 
@@ -86,13 +85,7 @@ bool Cell::after_instant(void* self) {
 }
 
 bool Cell::serve() {
-    if (parts_.waiting()) {
-        parts_.present_if_clear();
-    }
-    bool news = false;
-    if (log_.news()) {
-        news = log_.poll(*this) > 0;
-    }
+    bool news = host_.serve();
     if (watched_ != nullptr && watched_->transmitted().size() != watched_size_) {
         watched_size_ = watched_->transmitted().size();
         news = true;
@@ -162,32 +155,6 @@ std::string Cell::command(hal::BoardId board, const std::string& line, const std
         }
     }
     return answer;
-}
-
-void Cell::on_assembly(const protocol::AssemblyRecord& record) {
-    if (record.outcome == protocol::AssemblyOutcome::kStarted) {
-        parts_.begin_assembly();
-        parts_.present_if_clear();
-    }
-    if (listener_ != nullptr) {
-        listener_->on_assembly(record);
-    }
-}
-
-void Cell::on_branch_point(const protocol::BranchPointRecord& point) {
-    if (listener_ != nullptr) {
-        listener_->on_branch_point(point);
-    }
-}
-
-void Cell::on_probe(const protocol::ProbeRecord& record) {
-    if (record.outcome == protocol::ProbeOutcome::kStarted) {
-        parts_.begin_probe(probe_hole_);
-        parts_.present_if_clear();
-    }
-    if (listener_ != nullptr) {
-        listener_->on_probe(record);
-    }
 }
 
 }  // namespace mitpar::cell

@@ -1,12 +1,7 @@
 // The whole cell in software: an engine running one image per board on the cage of device
-// models (cell_engine.hpp: the native or the emulated one), and the host's side of the
-// cell — the operator at each board's terminal (command), the reader of the learner's
-// assembly log on the memory board, and the part change between assemblies and probe
-// approaches (part_changer.hpp).
-//
-// The host acts between the engine's steps: after each one it looks at the log ring's
-// head word (a single load) and drains the ring when it moved, so a kStarted reaches the
-// plant before force/IO takes its first no-contact sample for the offset reset.
+// models (cell_engine.hpp: the native or the emulated one), the operator at each board's
+// terminal (command), and the host's side between the engine's steps: the assembly log
+// and the part changes (cell_host.hpp).
 #pragma once
 
 #include <array>
@@ -17,9 +12,8 @@
 #include <string>
 
 #include "hal/board_id.hpp"
-#include "host_sim/cell/assembly_log_reader.hpp"
 #include "host_sim/cell/cell_engine.hpp"
-#include "host_sim/cell/part_changer.hpp"
+#include "host_sim/cell/cell_host.hpp"
 #include "host_sim/engine/scheduler.hpp"
 #include "host_sim/plant/plant_config.hpp"
 
@@ -45,7 +39,7 @@ class CellError : public std::runtime_error {
     using std::runtime_error::runtime_error;
 };
 
-class Cell final : private AssemblyLogListener {
+class Cell final {
   public:
     // Boots the cell: runs it until every image is ready (CellEngine::ready), at most
     // boot_timeout. Throws std::invalid_argument without an engine, CellError naming a
@@ -69,15 +63,15 @@ class Cell final : private AssemblyLogListener {
     engine::RunResult run_until(engine::SimTime limit, const Done& done = {});
 
     // Receives every assembly log message (after the cell's own part change on kStarted).
-    void set_log_listener(AssemblyLogListener* listener) { listener_ = listener; }
+    void set_log_listener(AssemblyLogListener* listener) { host_.set_log_listener(listener); }
     // The hole each probe approach's kStarted presents (PartChanger::begin_probe).
-    void set_probe_hole(const plant::InitialErrors& errors) { probe_hole_ = errors; }
+    void set_probe_hole(const plant::InitialErrors& errors) { host_.set_probe_hole(errors); }
 
     CellEngine& engine() { return *engine_; }
     engine::CageModel& cage() { return engine_->cage(); }
     engine::SimTime now() const { return engine_->cage().now(); }
-    const AssemblyLogReader& log() const { return log_; }
-    const PartChanger& parts() const { return parts_; }
+    const AssemblyLogReader& log() const { return host_.log(); }
+    const PartChanger& parts() const { return host_.parts(); }
     const CellConfig& config() const { return config_; }
 
   private:
@@ -87,16 +81,10 @@ class Cell final : private AssemblyLogListener {
     // Runs until the board's output after `from` ends with `prompt`; throws CellError.
     void await_prompt(hal::BoardId board, std::size_t from, const std::string& prompt,
                       const std::string& line);
-    void on_assembly(const protocol::AssemblyRecord& record) override;
-    void on_branch_point(const protocol::BranchPointRecord& point) override;
-    void on_probe(const protocol::ProbeRecord& record) override;
 
     CellConfig config_;
     std::unique_ptr<CellEngine> engine_;
-    AssemblyLogReader log_;
-    PartChanger parts_;
-    AssemblyLogListener* listener_ = nullptr;
-    plant::InitialErrors probe_hole_{};
+    CellHost host_;
 
     const Done* done_ = nullptr;
     const devices::Mc68681Model* watched_ = nullptr;

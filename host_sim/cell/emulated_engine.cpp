@@ -28,10 +28,7 @@ EmulatedEngine::EmulatedEngine(const plant::PlantConfig& plant, std::uint64_t se
 }
 
 hal::SharedWindow EmulatedEngine::host_view_of_memory_board() {
-    emulated::HostPages& board = cage_.memory().memory_board();
-    // HostPages are page-aligned: the words are aligned for the host too.
-    return {reinterpret_cast<volatile std::uint32_t*>(board.bytes().data()),
-            board.size() / sizeof(std::uint32_t), true};
+    return emulated::host_view(cage_.memory().memory_board());
 }
 
 bool EmulatedEngine::ready(BoardId board) const {

@@ -8,6 +8,8 @@
 #include <stdexcept>
 #include <thread>
 
+#include "firmware/learner/names.hpp"
+#include "host_sim/cell/cell_host.hpp"
 #include "host_sim/cli/plant_choice.hpp"
 #include "host_sim/emulated/pty_cage.hpp"
 #include "host_sim/series/experiments.hpp"
@@ -45,6 +47,31 @@ std::optional<double> parse_speed(const std::string& text) {
 double seconds_of(engine::SimTime time) {
     return static_cast<double>(time) / engine::kSecond;
 }
+
+// What the host's log reader hears, one line per finished assembly, as `run` logs it.
+class AssemblyLines final : public cell::AssemblyLogListener {
+  public:
+    AssemblyLines(std::ostream& out, const emulated::EmulatedCage& cage) : out_(out), cage_(cage) {}
+
+    void on_assembly(const protocol::AssemblyRecord& record) override {
+        if (record.outcome == protocol::AssemblyOutcome::kStarted) {
+            return;
+        }
+        namespace fl = firmware::learner;
+        out_ << "mitpar-sim cage: assembly " << record.number << " " << fl::to_string(record.outcome)
+             << (record.reason == protocol::AssemblyReason::kNone
+                     ? std::string()
+                     : std::string(" (") + fl::to_string(record.reason) + ")")
+             << ", " << record.total_x_moves << " moves, at " << seconds_of(cage_.now())
+             << " s simulated\n";
+        out_.flush();
+    }
+    void on_branch_point(const protocol::BranchPointRecord&) override {}
+
+  private:
+    std::ostream& out_;
+    const emulated::EmulatedCage& cage_;
+};
 
 }  // namespace
 
@@ -88,8 +115,15 @@ int execute_cage(const CageOptions& options, std::uint64_t seed, std::ostream& o
     }
     const auto wall_start = std::chrono::steady_clock::now();
     emulated::EmulatedCage& cage = cell->cage();
+    // The host's side as in `run`: the assembly log off the memory board, a new part on
+    // every assembly's start.
+    cell::CellHost host(emulated::host_view(cage.memory().memory_board()), cage.cage().plant(),
+                        seed);
+    AssemblyLines lines(err, cage);
+    host.set_log_listener(&lines);
     while (stop_signal == 0 && (!end || cage.now() < *end)) {
         cell->pump();
+        host.serve();
         for (const hal::BoardId board : kBoards) {
             const emulated::EmulatedCpu& cpu = cage.cpu(board);
             emulated::CpuState& seen = states[hal::index_of(board)];

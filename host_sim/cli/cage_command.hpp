@@ -4,7 +4,10 @@
 // board on stdout: `servo /dev/pts/N`); mitpar-load and terminal programs open those as
 // the boards' serial ports. Runs until --seconds of simulated time have passed, or until
 // SIGINT or SIGTERM (exit 0 either way); --speed paces simulated time against the wall
-// clock here, never inside the cage. The plant is the basic experiment's.
+// clock here, never inside the cage. The plant is the basic experiment's. The host acts
+// as in `mitpar-sim run` (host_sim/cell/cell_host.hpp): it reads the learner's assembly
+// log off the memory board, presents a new part on each assembly's start, and prints a
+// line on stderr for every finished assembly.
 
 #include <CLI/CLI.hpp>
 #include <cstdint>

@@ -38,6 +38,12 @@ CageMemory::CageMemory()
              HostPages(board::iv3201a::kDpramWindowSize)},
       memory_board_(board::cage::kMemoryBoardSize) {}
 
+hal::SharedWindow host_view(HostPages& pages) {
+    // Page-aligned: the words are aligned for the host too.
+    return {reinterpret_cast<volatile std::uint32_t*>(pages.bytes().data()),
+            pages.size() / sizeof(std::uint32_t), true};
+}
+
 std::uint32_t load_be32(std::span<const std::uint8_t> bytes, std::uint32_t offset) {
     if (std::size_t{offset} + 4 > bytes.size()) {
         throw std::out_of_range("long word at offset " + std::to_string(offset) +

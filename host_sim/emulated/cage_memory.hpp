@@ -10,6 +10,7 @@
 #include <span>
 
 #include "hal/board_id.hpp"
+#include "hal/shared_window.hpp"
 
 namespace mitpar::emulated {
 
@@ -41,6 +42,10 @@ class CageMemory {
     std::array<HostPages, hal::kBoardCount> dpram_;
     HostPages memory_board_;
 };
+
+// The buffer as a little-endian host reads it over VMEbus: its words byte-swapped
+// (hal/shared_window.hpp), as the host's log reader takes the memory board.
+hal::SharedWindow host_view(HostPages& pages);
 
 // Big-endian words of a buffer; throw std::out_of_range past its end.
 std::uint32_t load_be32(std::span<const std::uint8_t> bytes, std::uint32_t offset);
