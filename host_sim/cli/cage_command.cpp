@@ -58,7 +58,8 @@ class AssemblyLines final : public cell::AssemblyLogListener {
             return;
         }
         namespace fl = firmware::learner;
-        out_ << "mitpar-sim cage: assembly " << record.number << " " << fl::to_string(record.outcome)
+        out_ << "mitpar-sim cage: assembly " << record.number << " "
+             << fl::to_string(record.outcome)
              << (record.reason == protocol::AssemblyReason::kNone
                      ? std::string()
                      : std::string(" (") + fl::to_string(record.reason) + ")")

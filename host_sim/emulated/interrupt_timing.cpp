@@ -23,6 +23,7 @@ void InterruptTiming::entered(unsigned vector, unsigned level, Clocks clocks,
         max_latency_ = std::max(max_latency_, clocks.cache - raised_at_[level]);
         raised_[level] = false;  // the acknowledge takes this request
     }
+    ++entries_[vector % kVectors];
     if (depth_ == kMaxNesting) {
         ++overflows_;
         ++overflow_depth_;

@@ -42,6 +42,9 @@ class InterruptTiming {
     void returned(Clocks clocks, std::uint64_t instructions);
 
     const Handler& handler(unsigned vector) const { return handlers_[vector % kVectors]; }
+    // Entries into the vector's handler, the one under way included (Handler::runs counts
+    // those that returned).
+    std::uint64_t entries(unsigned vector) const { return entries_[vector % kVectors]; }
     unsigned max_depth() const { return max_depth_; }
     std::uint64_t max_latency_cycles() const { return max_latency_; }
     // Entries past kMaxNesting, and RTEs with no entry to match (an image's own frame).
@@ -56,6 +59,7 @@ class InterruptTiming {
     };
 
     std::array<Handler, kVectors> handlers_{};
+    std::array<std::uint64_t, kVectors> entries_{};
     std::array<Open, kMaxNesting> open_{};
     unsigned depth_ = 0;
     unsigned overflow_depth_ = 0;  // entries beyond kMaxNesting still open

@@ -11,17 +11,17 @@ mitpar_add_gtest(cell_system_test
   LABELS system)
 
 # The cell on the emulated engine, with the images of the board build (./mitpar test
-# builds them first): its boot and consoles in the host run (label emulated), a short
-# series optimised (label system).
+# builds them first): its boot, consoles and safety in the host run (label emulated), a
+# short series optimised (label system).
 find_package(nlohmann_json REQUIRED)
 mitpar_add_gtest(emulated_engine_test
-  SOURCES emulated_engine_test.cpp
+  SOURCES emulated_engine_test.cpp emulated_safety_test.cpp
   LIBS mitpar_cell nlohmann_json::nlohmann_json
   LABELS emulated)
 mitpar_add_gtest(emulated_system_test
   SOURCES emulated_system_test.cpp
   LIBS mitpar_cell nlohmann_json::nlohmann_json
   LABELS system)
-foreach(test emulated_engine_test emulated_system_test)
+foreach(test cell_test emulated_engine_test emulated_system_test)
   target_compile_definitions(${test} PRIVATE MITPAR_M68K_BUILD_DIR="${MITPAR_M68K_BUILD_DIR}")
 endforeach()

@@ -1,7 +1,8 @@
 // The `mitpar-sim cage` binary as a user runs it: it prints one pseudo-terminal per board,
-// the boards' monitors answer there, and it stops with status 0 after --seconds of
-// simulated time or on SIGTERM. Nothing waits on the clock: the test blocks on the
-// process's output and on the pty until they answer.
+// the boards' monitors answer there, `mitpar-load` downloads the three images over them
+// and the assemblies typed at the learner's console run, and it stops with status 0 after
+// --seconds of simulated time or on SIGTERM. Nothing waits on the clock: the test blocks
+// on the processes' output and on the ptys until they answer.
 #include <fcntl.h>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -24,10 +25,10 @@ namespace {
 
 using ::testing::HasSubstr;
 
-// mitpar-sim with its stdout and stderr on pipes.
+// A program with its stdout and stderr on pipes: mitpar-sim unless another is named.
 class CageProcess {
   public:
-    explicit CageProcess(std::vector<std::string> args) {
+    explicit CageProcess(std::vector<std::string> args, const char* program = MITPAR_SIM_PATH) {
         int out[2];
         int err[2];
         if (::pipe(out) != 0 || ::pipe(err) != 0) {
@@ -39,21 +40,20 @@ class CageProcess {
         posix_spawn_file_actions_adddup2(&actions, err[1], STDERR_FILENO);
         posix_spawn_file_actions_addclose(&actions, out[0]);
         posix_spawn_file_actions_addclose(&actions, err[0]);
-        args.insert(args.begin(), MITPAR_SIM_PATH);
+        args.insert(args.begin(), program);
         std::vector<char*> argv;
         for (std::string& arg : args) {
             argv.push_back(arg.data());
         }
         argv.push_back(nullptr);
-        const int spawned =
-            ::posix_spawn(&pid_, MITPAR_SIM_PATH, &actions, nullptr, argv.data(), environ);
+        const int spawned = ::posix_spawn(&pid_, program, &actions, nullptr, argv.data(), environ);
         posix_spawn_file_actions_destroy(&actions);
         ::close(out[1]);
         ::close(err[1]);
         out_ = out[0];
         err_ = err[0];
         if (spawned != 0) {
-            throw std::runtime_error(std::string("cannot start " MITPAR_SIM_PATH ": ") +
+            throw std::runtime_error(std::string("cannot start ") + program + ": " +
                                      std::strerror(spawned));
         }
     }
@@ -66,15 +66,9 @@ class CageProcess {
         ::close(err_);
     }
 
-    // The next line of stdout, without its newline; empty at end of file.
-    std::string stdout_line() {
-        std::string line;
-        char c = 0;
-        while (::read(out_, &c, 1) == 1 && c != '\n') {
-            line += c;
-        }
-        return line;
-    }
+    // The next line of stdout or stderr, without its newline; empty at end of file.
+    std::string stdout_line() { return line_of(out_); }
+    std::string stderr_line() { return line_of(err_); }
     // Waits for the exit; the exit status, or -1 if it did not exit normally.
     int wait() {
         int status = 0;
@@ -93,6 +87,15 @@ class CageProcess {
     pid_t pid() const { return pid_; }
 
   private:
+    static std::string line_of(int fd) {
+        std::string line;
+        char c = 0;
+        while (::read(fd, &c, 1) == 1 && c != '\n') {
+            line += c;
+        }
+        return line;
+    }
+
     pid_t pid_ = -1;
     int out_ = -1;
     int err_ = -1;
@@ -140,6 +143,42 @@ TEST(CageCommand, TheMonitorAnswersOnItsPtyAndSigtermStopsItWithStatusZero) {
     ASSERT_EQ(::kill(cage.pid(), SIGTERM), 0);
     EXPECT_EQ(cage.wait(), 0);
     EXPECT_THAT(cage.all_stderr(), HasSubstr("stopped by SIGTERM"));
+}
+
+std::string pty_of(const std::string& board_line) {
+    return board_line.substr(board_line.find(' ') + 1);
+}
+
+TEST(CageCommand, TheLoaderDownloadsEveryImageAndAssembliesTypedAtTheLearnerRun) {
+    CageProcess cage({"cage", "--speed", "max"});
+    const std::vector<std::string> lines = board_lines(cage);
+    const char* images[] = {"servo", "force_io", "learner"};
+    for (int i = 0; i < 3; ++i) {
+        const std::string image =
+            std::string(MITPAR_M68K_BUILD_DIR "/firmware/") + images[i] + ".srec";
+        CageProcess load({"--port", pty_of(lines[i]), image, "--go"}, MITPAR_LOAD_PATH);
+        const int status = load.wait();
+        ASSERT_EQ(status, 0) << images[i] << ": " << load.all_stderr();
+    }
+    const std::string learner = pty_of(lines[2]);
+    const int pty = ::open(learner.c_str(), O_RDWR | O_NOCTTY);
+    ASSERT_GE(pty, 0) << learner << ": " << std::strerror(errno);
+    ASSERT_EQ(::write(pty, "start 2\r", 8), 8);
+    // The host's log reader announces each finished assembly on the cage's stderr.
+    std::vector<std::string> assemblies;
+    while (assemblies.size() < 2) {
+        const std::string line = cage.stderr_line();
+        ASSERT_FALSE(line.empty()) << "the cage ended before two assemblies finished";
+        ASSERT_THAT(line, ::testing::Not(HasSubstr(" CPU ")));  // no CPU left its image
+        if (line.find("mitpar-sim cage: assembly ") == 0) {
+            assemblies.push_back(line);
+        }
+    }
+    ::close(pty);
+    EXPECT_THAT(assemblies[0], HasSubstr("assembly 1 "));
+    EXPECT_THAT(assemblies[1], HasSubstr("assembly 2 "));
+    ASSERT_EQ(::kill(cage.pid(), SIGTERM), 0);
+    EXPECT_EQ(cage.wait(), 0);
 }
 
 }  // namespace

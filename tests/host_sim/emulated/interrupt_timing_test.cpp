@@ -16,6 +16,7 @@ TEST(InterruptTiming, AHandlerIsTimedFromEntryToItsReturnAndANestedOneInsideIt) 
     timing.returned({600, 900}, 100);         // the mailbox: 470 clocks (700 worst)
     const InterruptTiming::Handler& tick = timing.handler(0x48);
     EXPECT_EQ(tick.runs, 1u);
+    EXPECT_EQ(timing.entries(0x48), 1u);
     EXPECT_EQ(tick.cycles, 300u);
     EXPECT_EQ(tick.worst_case_cycles, 450u);
     EXPECT_EQ(tick.max_instructions, 60u);
@@ -55,6 +56,8 @@ TEST(InterruptTiming, TooDeepAndUnmatchedAreCountedNotMistimed) {
         timing.entered(0x20 + i, 0, {i, i}, i);  // exceptions: no request to wait for
     }
     EXPECT_EQ(timing.overflows(), 2u);
+    EXPECT_EQ(timing.entries(0x20), 1u);  // entered, not yet returned
+    EXPECT_EQ(timing.handler(0x20).runs, 0u);
     EXPECT_EQ(timing.max_depth(), InterruptTiming::kMaxNesting + 2);
     for (unsigned i = 0; i < InterruptTiming::kMaxNesting + 3; ++i) {
         timing.returned({100, 100}, 100);
