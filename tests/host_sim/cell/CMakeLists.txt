@@ -22,6 +22,11 @@ mitpar_add_gtest(emulated_system_test
   SOURCES emulated_system_test.cpp
   LIBS mitpar_cell nlohmann_json::nlohmann_json
   LABELS system)
-foreach(test cell_test emulated_engine_test emulated_system_test)
+# Both engines over the same seeds (label agreement, optimised: ./mitpar agreement).
+mitpar_add_gtest(engine_agreement_test
+  SOURCES engine_agreement_test.cpp
+  LIBS mitpar_cell
+  LABELS agreement)
+foreach(test cell_test emulated_engine_test emulated_system_test engine_agreement_test)
   target_compile_definitions(${test} PRIVATE MITPAR_M68K_BUILD_DIR="${MITPAR_M68K_BUILD_DIR}")
 endforeach()
