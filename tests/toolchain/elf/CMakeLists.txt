@@ -1,0 +1,1 @@
+mitpar_add_gtest(mitpar_elf_test SOURCES symbol_table_test.cpp LIBS mitpar_elf)
