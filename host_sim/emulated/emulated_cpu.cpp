@@ -59,6 +59,11 @@ bool unmapped_hook(uc_engine*, uc_mem_type type, std::uint64_t address, int size
     return false;
 }
 
+void watch_hook(uc_engine*, std::uint64_t, std::uint32_t, void* watched) {
+    auto& w = *static_cast<EmulatedCpu::WatchedAddress*>(watched);
+    w.reached(*w.cpu);
+}
+
 using Window = EmulatedCpu::DeviceWindow;
 
 std::uint64_t device_read(uc_engine*, std::uint64_t offset, unsigned size, void* window) {
@@ -160,6 +165,29 @@ void EmulatedCpu::load(std::uint32_t address, std::span<const std::uint8_t> byte
     costs_.invalidate(address, static_cast<std::uint32_t>(bytes.size()));
     std::fill(blocks_.begin(), blocks_.end(), CachedBlock{});
     hook_movec_instructions(address, bytes);
+}
+
+// Unicorn emits a code hook's call when it translates the instruction: a block translated
+// before the hook was added would run without it.
+void EmulatedCpu::watch(std::uint32_t address, Watch reached) {
+    watches_.push_back({this, std::move(reached)});
+    uc_hook hook;
+    check(uc_hook_add(uc_, &hook, UC_HOOK_CODE, reinterpret_cast<void*>(watch_hook),
+                      &watches_.back(), address, address),
+          "watch hook");
+    check(uc_ctl_remove_cache(uc_, address, std::uint64_t{address} + 1), "drop translated blocks");
+}
+
+std::uint32_t EmulatedCpu::read_long(std::uint32_t address) {
+    if (address < iv::kRamBase ||
+        std::uint64_t{address} + 4 > std::uint64_t{iv::kRamBase} + iv::kRamSize) {
+        throw std::out_of_range(std::string("emulated ") + hal::to_string(board_) +
+                                " CPU: read at " + hex(address) + " is outside the board's RAM");
+    }
+    std::uint8_t bytes[4];
+    check(uc_mem_read(uc_, address, bytes, sizeof bytes), "read memory");
+    return std::uint32_t{bytes[0]} << 24 | std::uint32_t{bytes[1]} << 16 |
+           std::uint32_t{bytes[2]} << 8 | bytes[3];
 }
 
 std::uint32_t EmulatedCpu::load(const srec::Image& image) {

@@ -26,6 +26,7 @@
 
 #include <cstdint>
 #include <deque>
+#include <functional>
 #include <map>
 #include <memory>
 #include <span>
@@ -123,6 +124,17 @@ class EmulatedCpu {
     void set_profiling(bool on) { profiling_ = on; }
     const std::map<std::uint32_t, BlockProfile>& profile() const { return profile_; }
 
+    // A code hook on exactly `address` and nowhere else: `reached` runs each time the CPU
+    // is about to execute the instruction there, with the block it is in already charged
+    // (stats() counts that whole block). Code already translated at the address is
+    // dropped, so the hook takes even there. `reached` must not throw (it is called from
+    // inside the emulation).
+    using Watch = std::function<void(EmulatedCpu&)>;
+    void watch(std::uint32_t address, Watch reached);
+    // A long word of the board's RAM or its DPRAM window, big-endian as the 68020 reads
+    // it; throws std::out_of_range naming the board and an address outside them.
+    std::uint32_t read_long(std::uint32_t address);
+
     // Called from the Unicorn hooks.
     void on_block(std::uint32_t address, std::uint32_t size);
     void on_interrupt(std::uint32_t vector);
@@ -135,6 +147,10 @@ class EmulatedCpu {
         EmulatedCpu* cpu;
         std::uint32_t base;
         std::uint32_t wait_states;  // per access
+    };
+    struct WatchedAddress {
+        EmulatedCpu* cpu;
+        Watch reached;
     };
 
   private:
@@ -174,6 +190,7 @@ class EmulatedCpu {
     std::vector<std::uint8_t> scratch_;
     std::deque<DeviceWindow> windows_;  // stable addresses for Unicorn's callbacks
     std::vector<std::uint32_t> movec_hooked_;
+    std::deque<WatchedAddress> watches_;  // stable addresses for Unicorn's callbacks
 
     CpuState state_ = CpuState::kIdle;
     std::string fault_;

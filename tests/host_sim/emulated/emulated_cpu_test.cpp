@@ -1,12 +1,15 @@
 // The emulated CPUs on hand-encoded 68020 programs: shared DPRAM seen through the VME
 // addresses, interrupts held by the SR mask and taken above it, RTE back, VBR from MOVEC,
-// the run budget, and faults that name the CPU and the address.
+// the run budget, faults that name the CPU and the address, and the watched addresses
+// a host times code between.
 #include "host_sim/emulated/emulated_cpu.hpp"
 
 #include <gtest/gtest.h>
 #include <unicorn/unicorn.h>
 
 #include <cstdint>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "board/cage/cage_table.hpp"
@@ -252,6 +255,78 @@ TEST_F(EmulatedCpuTest, ATrapTheImageDoesNotOwnIsCaughtByTheMonitor) {
     servo.run(kBudget);
     EXPECT_EQ(servo.state(), CpuState::kMonitorCaughtVector);
     EXPECT_EQ(servo.monitor_vector(), 46u);
+}
+
+// moveq #0, d2; moveq #5, d1; 1: addq.l #1, d2; subq.l #1, d1; bne.s 1b; then the monitor.
+constexpr std::uint32_t kLoopTop = kProgram + 4;
+constexpr std::uint32_t kLoopPasses = 5;
+Program counted_loop() {
+    return Program()
+        .word(0x7400)
+        .word(0x7205)
+        .word(0x5282)
+        .word(0x5381)
+        .word(0x66FA)
+        .monitor_return();
+}
+
+struct WatchHit {
+    std::uint32_t d2;
+    std::uint64_t cycles;
+};
+
+TEST_F(EmulatedCpuTest, AWatchedAddressIsSeenBeforeItsInstructionRunsWithItsBlockCharged) {
+    boot(BoardId::kLearner, counted_loop());
+    EmulatedCpu& learner = cpu(BoardId::kLearner);
+    std::vector<WatchHit> hits;
+    learner.watch(kLoopTop, [&](EmulatedCpu& c) {
+        hits.push_back({c.reg(UC_M68K_REG_D2), c.stats().cycles});
+    });
+    std::vector<std::uint64_t> at_start;
+    learner.watch(kProgram, [&](EmulatedCpu& c) { at_start.push_back(c.stats().cycles); });
+    learner.run(kBudget);
+    ASSERT_EQ(learner.state(), CpuState::kReturnedToMonitor) << learner.fault();
+    ASSERT_EQ(hits.size(), kLoopPasses);
+    ASSERT_EQ(at_start.size(), 1u);
+    EXPECT_GT(at_start[0], 0u);  // the first block was charged before its first instruction
+    for (std::uint32_t pass = 0; pass < kLoopPasses; ++pass) {
+        EXPECT_EQ(hits[pass].d2, pass);  // the addq at the watched address has not run yet
+    }
+    // From the second pass on, each pass is the loop's own block, charged at its start.
+    const std::uint64_t pass_cycles = hits[2].cycles - hits[1].cycles;
+    EXPECT_GT(pass_cycles, 0u);
+    for (std::uint32_t pass = 2; pass < kLoopPasses; ++pass) {
+        EXPECT_EQ(hits[pass].cycles - hits[pass - 1].cycles, pass_cycles);
+    }
+}
+
+TEST_F(EmulatedCpuTest, AWatchAddedAfterTheCodeRanStillTakes) {
+    boot(BoardId::kLearner, counted_loop());
+    EmulatedCpu& learner = cpu(BoardId::kLearner);
+    learner.run(kBudget);
+    ASSERT_EQ(learner.state(), CpuState::kReturnedToMonitor) << learner.fault();
+    std::uint32_t hits = 0;
+    learner.watch(kLoopTop, [&](EmulatedCpu&) { ++hits; });
+    learner.start(kProgram);  // the same code again, translated the first time round
+    learner.run(kBudget);
+    ASSERT_EQ(learner.state(), CpuState::kReturnedToMonitor) << learner.fault();
+    EXPECT_EQ(hits, kLoopPasses);
+}
+
+TEST_F(EmulatedCpuTest, ReadLongReadsTheBoardsMemoryBigEndianAndRefusesAnAddressOutsideIt) {
+    boot(BoardId::kServo, counted_loop());
+    EmulatedCpu& servo = cpu(BoardId::kServo);
+    EXPECT_EQ(servo.read_long(kProgram), 0x74007205u);
+    servo.load(iv::kDpramWindowBase + kOffset, std::vector<std::uint8_t>{0xDE, 0xAD, 0xBE, 0xEF});
+    EXPECT_EQ(servo.read_long(iv::kDpramWindowBase + kOffset), 0xDEADBEEFu);
+    try {
+        servo.read_long(0x40000000);
+        ADD_FAILURE() << "no error";
+    } catch (const std::out_of_range& error) {
+        EXPECT_NE(std::string(error.what()).find("servo CPU: read at 0x40000000"),
+                  std::string::npos)
+            << error.what();
+    }
 }
 
 }  // namespace
