@@ -6,16 +6,35 @@
 
 namespace mitpar::learner {
 
-double mean_distance(const StateEntry& entry) {
-    const std::uint32_t used = entry.visits < kSavedMoves ? entry.visits : kSavedMoves;
-    if (used == 0) {
-        return 0.0;
-    }
-    double sum = 0.0;
+std::uint32_t saved_distances(const StateEntry& entry) {
+    return entry.visits < kSavedMoves ? entry.visits : static_cast<std::uint32_t>(kSavedMoves);
+}
+
+std::int32_t distance_sum(const StateEntry& entry) {
+    const std::uint32_t used = saved_distances(entry);
+    std::int32_t sum = 0;
     for (std::uint32_t i = 0; i < used; ++i) {
         sum += entry.distance[i];
     }
-    return sum / static_cast<double>(used);
+    return sum;
+}
+
+namespace {
+
+// A sum of whole numbers under 2^53 is exact in a double, so this is the mean of the
+// distances added one by one in double precision, to the last bit.
+double mean_of(std::int32_t sum, std::uint32_t count) {
+    return count == 0 ? 0.0 : static_cast<double>(sum) / static_cast<double>(count);
+}
+
+}  // namespace
+
+double mean_distance(const StateEntry& entry) {
+    return mean_of(distance_sum(entry), saved_distances(entry));
+}
+
+double MoveAdvice::mean() const {
+    return mean_of(distance_sum, distances);
 }
 
 MoveAdvice best_move(const StateTable& table, const StateKey& key, Random& random) {
@@ -26,8 +45,9 @@ MoveAdvice best_move(const StateTable& table, const StateKey& key, Random& rando
         return advice;
     }
     advice.known = true;
-    advice.mean = mean_distance(*entry);
-    advice.direction = advice.mean >= 0.0 ? 1 : -1;
+    advice.distance_sum = distance_sum(*entry);
+    advice.distances = saved_distances(*entry);
+    advice.direction = advice.distance_sum >= 0 ? 1 : -1;
     return advice;
 }
 

@@ -171,7 +171,7 @@ void MoveDriver::open_branch_point(const Measurement& m, double f, StepResult& o
     metrics.new_states += advice.known ? 0 : 1;
 
     if (config_.bold_move && config_.use_experience && advice.known) {
-        const BoldCorrection bold = bold_correction(advice.mean, config_);
+        const BoldCorrection bold = bold_correction(advice.mean(), config_);
         if (bold.x_increments != 0) {
             // Test10: the whole correction at once. It becomes the new origin, so that a
             // search still needed afterwards undoes only its own moves.

@@ -1,7 +1,5 @@
 #include "learner/state_table.hpp"
 
-#include <cstring>
-
 namespace mitpar::learner {
 
 namespace {
@@ -33,10 +31,39 @@ struct KeyWords {
     std::uint32_t w[4];
 };
 
+constexpr std::uint32_t halves(std::uint16_t high, std::uint16_t low) {
+    return std::uint32_t{high} << 16 | low;
+}
+
+// The key as four 32-bit words, its fields two halves to a word in order (count and
+// reserved in the last low half): the same words on the board and the host whatever their
+// byte order, and on the 68020 (big-endian) the first three are one long-word read each,
+// where a copy of the key would be a call to memcpy.
+std::uint32_t key_word(const StateKey& key, std::size_t w) {
+    const auto low = w < 3 ? static_cast<std::uint16_t>(key.index[2 * w + 1])
+                           : static_cast<std::uint16_t>(key.count << 8 | key.reserved);
+    return halves(static_cast<std::uint16_t>(key.index[2 * w]), low);
+}
+
 KeyWords words_of(const StateKey& key) {
-    KeyWords k;
-    std::memcpy(k.w, &key, sizeof k.w);
-    return k;
+    return {{key_word(key, 0), key_word(key, 1), key_word(key, 2), key_word(key, 3)}};
+}
+
+// 32-bit arithmetic only, for the 68020, then a final mix so that neighbouring states
+// spread out.
+std::size_t slot_for(const KeyWords& k, std::size_t mask) {
+    std::uint32_t h =
+        k.w[0] * 0x9e3779b1u + k.w[1] * 0x85ebca77u + k.w[2] * 0xc2b2ae3du + k.w[3] * 0x27d4eb2fu;
+    h ^= h >> 15;
+    h *= 0x2c1b3c6du;
+    h ^= h >> 12;
+    return h & mask;
+}
+
+// A probe mostly meets other keys, which differ in their first word: it stops there.
+bool holds(const StateKey& stored, const KeyWords& k) {
+    return key_word(stored, 0) == k.w[0] && key_word(stored, 1) == k.w[1] &&
+           key_word(stored, 2) == k.w[2] && key_word(stored, 3) == k.w[3];
 }
 
 }  // namespace
@@ -45,31 +72,11 @@ StateTable::StateTable(StateEntry* entries, std::uint32_t* slots, std::size_t ca
                        std::size_t slot_count)
     : entries_(entries), slots_(slots), capacity_(capacity), slot_mask_(slot_count - 1) {}
 
-// The key as four 32-bit words (32-bit arithmetic only, for the 68020), then a final
-// mix so that neighbouring states spread out.
-std::size_t StateTable::slot_of(const StateKey& key) const {
-    const KeyWords k = words_of(key);
-    std::uint32_t h =
-        k.w[0] * 0x9e3779b1u + k.w[1] * 0x85ebca77u + k.w[2] * 0xc2b2ae3du + k.w[3] * 0x27d4eb2fu;
-    h ^= h >> 15;
-    h *= 0x2c1b3c6du;
-    h ^= h >> 12;
-    return h & slot_mask_;
-}
-
-namespace {
-
-bool same_key(const StateKey& a, const StateKey& b) {
-    const KeyWords x = words_of(a), y = words_of(b);
-    return ((x.w[0] ^ y.w[0]) | (x.w[1] ^ y.w[1]) | (x.w[2] ^ y.w[2]) | (x.w[3] ^ y.w[3])) == 0;
-}
-
-}  // namespace
-
 // The slot holding `key`, or the empty slot where it would go.
 std::size_t StateTable::probe(const StateKey& key) const {
-    std::size_t s = slot_of(key);
-    while (slots_[s] != 0 && !same_key(entries_[slots_[s] - 1].key, key)) {
+    const KeyWords k = words_of(key);
+    std::size_t s = slot_for(k, slot_mask_);
+    while (slots_[s] != 0 && !holds(entries_[slots_[s] - 1].key, k)) {
         s = (s + 1) & slot_mask_;
     }
     return s;

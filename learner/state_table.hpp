@@ -64,7 +64,6 @@ class StateTable {
     ~StateTable() = default;
 
   private:
-    std::size_t slot_of(const StateKey& key) const;
     std::size_t probe(const StateKey& key) const;
 
     StateEntry* entries_;

@@ -27,6 +27,33 @@ TEST(Decisions, MeanDividesByTenOnceTheRingIsFull) {
     EXPECT_DOUBLE_EQ(mean_distance(entry({-2, 1, 1, 1, 1, 1, 3, 2, 1, -2}, 34)), 0.7);
 }
 
+TEST(Decisions, TheSumAndCountAreOfTheFilledSlotsAndTheMeanIsTheirQuotientToTheLastBit) {
+    const StateEntry partial = entry({-8, -9, -8, -12}, 4);
+    EXPECT_EQ(saved_distances(partial), 4u);
+    EXPECT_EQ(distance_sum(partial), -37);
+    const StateEntry full = entry({-2, 1, 1, 1, 1, 1, 3, 2, 1, -2}, 34);
+    EXPECT_EQ(saved_distances(full), 10u);
+    EXPECT_EQ(distance_sum(full), 7);
+    EXPECT_EQ(saved_distances(entry({}, 0)), 0u);
+    EXPECT_EQ(mean_distance(entry({}, 0)), 0.0);
+    // The distances added one by one in double precision give the very same mean, the
+    // int16 extremes included.
+    Random r(7);
+    for (int trial = 0; trial < 1000; ++trial) {
+        StateEntry e;
+        e.visits = 1 + r.next_u32() % 30;
+        for (std::int16_t& d : e.distance) {
+            d = static_cast<std::int16_t>(r.next_u32());
+        }
+        const std::uint32_t used = e.visits < kSavedMoves ? e.visits : kSavedMoves;
+        double sum = 0.0;
+        for (std::uint32_t i = 0; i < used; ++i) {
+            sum += e.distance[i];
+        }
+        EXPECT_EQ(mean_distance(e), sum / static_cast<double>(used)) << trial;
+    }
+}
+
 TEST(Decisions, KnownStateMovesTowardsTheMeanSign) {
     FixedStateTable<8> table;
     StateKey k;
@@ -38,7 +65,9 @@ TEST(Decisions, KnownStateMovesTowardsTheMeanSign) {
     MoveAdvice a = best_move(table, k, r);
     EXPECT_TRUE(a.known);
     EXPECT_EQ(a.direction, -1);
-    EXPECT_DOUBLE_EQ(a.mean, -3.0);
+    EXPECT_EQ(a.distance_sum, -6);
+    EXPECT_EQ(a.distances, 2u);
+    EXPECT_DOUBLE_EQ(a.mean(), -3.0);
     EXPECT_EQ(r.next_u32(), untouched.next_u32());  // no dice for a known state
 
     ASSERT_EQ(table.record_distance(k, 6), TableStatus::kOk);  // mean 0: ">= 0.0" -> +1
@@ -55,6 +84,8 @@ TEST(Decisions, NewStateRollsTheDice) {
     for (int i = 0; i < 200; ++i) {
         const MoveAdvice a = best_move(table, k, r);
         EXPECT_FALSE(a.known);
+        EXPECT_EQ(a.distances, 0u);
+        EXPECT_EQ(a.mean(), 0.0);
         (a.direction > 0 ? plus : minus)++;
     }
     EXPECT_GT(plus, 50);
