@@ -18,6 +18,7 @@ if(MITPAR_BOARD_BUILD)
     mitpar_add_image(${image} SOURCES ${image}/main.cpp
                      LIBS mitpar_${image}_image mitpar_cage_platforms mitpar_firmware_common)
   endforeach()
+  add_subdirectory(probes)
   # The same sources at another path, built in a build folder at another path, give the
   # same S-records (the check builds the images a second time).
   add_test(NAME images_reproducible

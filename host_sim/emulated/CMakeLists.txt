@@ -27,3 +27,8 @@ target_link_libraries(mitpar_rom_monitor PUBLIC mitpar_load_core mitpar_srec)
 # The emulated cage with each board's console on a pseudo-terminal (mitpar-sim cage).
 mitpar_host_library(mitpar_pty_cage pty_cage.cpp)
 target_link_libraries(mitpar_pty_cage PUBLIC mitpar_emulated)
+
+# The learner's branch-point decision timed on the emulated learner board, from the
+# decision probe image (firmware/probes/).
+mitpar_host_library(mitpar_decision_timing decision_timing.cpp)
+target_link_libraries(mitpar_decision_timing PUBLIC mitpar_emulated mitpar_elf)

@@ -29,3 +29,11 @@ mitpar_add_gtest(pty_cage_test
   LIBS mitpar_pty_cage mitpar_load_core $<LINK_ONLY:mitpar_messaging>
   LABELS emulated)
 target_compile_definitions(pty_cage_test PRIVATE MITPAR_M68K_BUILD_DIR="${MITPAR_M68K_BUILD_DIR}")
+
+# The learner's branch-point decision timed from the decision probe image of the board
+# build (label emulated: a few simulated seconds on one CPU).
+mitpar_add_gtest(decision_timing_test
+  SOURCES decision_timing_test.cpp
+  LIBS mitpar_decision_timing $<LINK_ONLY:mitpar_messaging>
+  LABELS emulated)
+target_compile_definitions(decision_timing_test PRIVATE MITPAR_M68K_BUILD_DIR="${MITPAR_M68K_BUILD_DIR}")
