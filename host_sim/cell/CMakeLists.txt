@@ -13,7 +13,8 @@ mitpar_host_library(mitpar_cell
   cell_operator.cpp
   cell_series_runner.cpp
   cell_probe.cpp)
-target_link_libraries(mitpar_cell PUBLIC mitpar_engine mitpar_emulated mitpar_series)
+target_link_libraries(mitpar_cell PUBLIC mitpar_engine mitpar_emulated mitpar_decision_timing
+                      mitpar_series)
 # Firmware libraries linked only: their no-exceptions rules are not this host code's.
 foreach(firmware_lib mitpar_servo_image mitpar_force_io_image mitpar_learner_image mitpar_learner
         mitpar_protocol mitpar_messaging mitpar_hal)

@@ -42,9 +42,10 @@ class CellEngine {
                                         engine::Scheduler::StopCondition condition,
                                         void* context) = 0;
 
-    // What the images cost on the target so far, as timing.json holds it; empty from an
-    // engine that does not model the target's time.
-    virtual std::string timing_json() { return {}; }
+    // What the images cost on the target so far, as timing.json holds it, with the size
+    // the learner's table has grown to; empty from an engine that does not model the
+    // target's time.
+    virtual std::string timing_json(std::size_t /*table_states*/) { return {}; }
 
     // Everything the board printed on its console since the cage started.
     const std::string& console(hal::BoardId board) { return cage().console(board).transmitted(); }

@@ -202,7 +202,7 @@ series::SeriesOutcome CellSeriesRunner::run(const series::SeriesPlan& plan,
     for (const BoardId board : hal::kBoards) {
         outcome.consoles.push_back({hal::to_string(board), cell.engine().console(board)});
     }
-    outcome.timing_json = cell.engine().timing_json();
+    outcome.timing_json = cell.engine().timing_json(outcome.table.size());
     outcome.sim_time_us = forwarder.elapsed_us();
     last_sim_seconds_ = static_cast<double>(outcome.sim_time_us) * 1e-6;
     cell.set_log_listener(nullptr);

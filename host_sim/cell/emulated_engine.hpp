@@ -2,6 +2,10 @@
 // DIR/learner.srec) on the emulated cage's three 68020s (host_sim/emulated/
 // emulated_cage.hpp), each loaded and started as the monitor's LO and G would.
 //
+// The learner's branch-point decision (learner::best_move) is timed over the run when
+// learner.elf lies beside learner.srec, and at fixed table sizes by the decision probe
+// (DIR/probes/decision_probe.srec, firmware/probes/) when timing.json is asked for.
+//
 // A step is one emulated quantum; faults due within a quantum apply at its start. A board
 // is ready once its CPU runs and its DPRAM block is formatted (the magic word the image
 // writes last in format_block: its peers can attach from then on). A CPU that halts
@@ -13,6 +17,7 @@
 #include <memory>
 
 #include "host_sim/cell/cell_engine.hpp"
+#include "host_sim/emulated/call_timing.hpp"
 #include "host_sim/emulated/emulated_cage.hpp"
 #include "host_sim/engine/trace.hpp"
 
@@ -32,7 +37,7 @@ class EmulatedEngine final : public CellEngine {
     bool ready(hal::BoardId board) const override;
     engine::RunResult run_until(engine::SimTime limit, engine::Scheduler::StopCondition condition,
                                 void* context) override;
-    std::string timing_json() override;
+    std::string timing_json(std::size_t table_states) override;
 
     emulated::EmulatedCage& emulated() { return cage_; }
 
@@ -41,6 +46,9 @@ class EmulatedEngine final : public CellEngine {
     engine::RunResult halted();
 
     emulated::EmulatedCage cage_;
+    std::filesystem::path images_;
+    std::unique_ptr<emulated::CallTiming> decisions_;  // null: no learner.elf to find it in
+    std::string decisions_note_;
     engine::FaultInjector faults_;
     engine::Trace trace_;
     bool stalled_[hal::kBoardCount] = {};

@@ -33,5 +33,5 @@ target_link_libraries(mitpar_pty_cage PUBLIC mitpar_emulated)
 
 # The learner's branch-point decision timed on the emulated learner board, from the
 # decision probe image (firmware/probes/).
-mitpar_host_library(mitpar_decision_timing decision_timing.cpp)
+mitpar_host_library(mitpar_decision_timing decision_timing.cpp call_timing.cpp)
 target_link_libraries(mitpar_decision_timing PUBLIC mitpar_emulated mitpar_elf)

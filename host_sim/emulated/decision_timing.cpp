@@ -128,30 +128,6 @@ DecisionTiming figures_of(const std::vector<Interval>& intervals, const std::str
 
 }  // namespace
 
-void ClockFigures::add(std::uint64_t run_clocks, std::uint64_t run_instructions) {
-    ++runs;
-    clocks += run_clocks;
-    instructions += run_instructions;
-    max_clocks = std::max(max_clocks, run_clocks);
-    max_instructions = std::max(max_instructions, run_instructions);
-}
-
-void ClockFigures::add(const ClockFigures& other) {
-    runs += other.runs;
-    clocks += other.clocks;
-    instructions += other.instructions;
-    max_clocks = std::max(max_clocks, other.max_clocks);
-    max_instructions = std::max(max_instructions, other.max_instructions);
-}
-
-double ClockFigures::mean_clocks() const {
-    return runs == 0 ? 0.0 : static_cast<double>(clocks) / runs;
-}
-
-double ClockFigures::mean_instructions() const {
-    return runs == 0 ? 0.0 : static_cast<double>(instructions) / runs;
-}
-
 ClockFigures TableDecisions::decision() const {
     ClockFigures both = known_state;
     both.add(new_state);

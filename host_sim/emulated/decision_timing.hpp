@@ -10,20 +10,9 @@
 #include <string>
 #include <vector>
 
+#include "host_sim/emulated/clock_figures.hpp"
+
 namespace mitpar::emulated {
-
-struct ClockFigures {
-    std::uint32_t runs = 0;
-    std::uint64_t clocks = 0;  // over every run
-    std::uint64_t max_clocks = 0;
-    std::uint64_t instructions = 0;  // over every run
-    std::uint64_t max_instructions = 0;
-
-    void add(std::uint64_t run_clocks, std::uint64_t run_instructions);
-    void add(const ClockFigures& other);
-    double mean_clocks() const;
-    double mean_instructions() const;
-};
 
 // One table size's runs.
 struct TableDecisions {

@@ -84,6 +84,40 @@ Json image_entry(EmulatedCage& cage, BoardId board, const TickPeriods& periods, 
     return image;
 }
 
+Json figures(const ClockFigures& f) {
+    const double us = 1.0 / kClocksPerMicrosecond;
+    return {{"runs", f.runs},
+            {"instructions",
+             {{"mean", rounded(f.mean_instructions(), 1)}, {"max", f.max_instructions}}},
+            {"cycles", {{"mean", rounded(f.mean_clocks(), 1)}, {"max", f.max_clocks}}},
+            {"us",
+             {{"mean", rounded(f.mean_clocks() * us, 1)},
+              {"max", rounded(static_cast<double>(f.max_clocks) * us, 1)}}}};
+}
+
+Json decision_entry(const DecisionReport& decision) {
+    Json entry;
+    entry["function"] = "learner::best_move (lookup and best move)";
+    if (decision.in_run) {
+        Json run = figures(*decision.in_run);
+        run["table_states_at_end"] = decision.table_states;
+        entry["in_this_run"] = run;
+    }
+    Json sizes = Json::array();
+    for (const auto& [size, f] : decision.at_table_size) {
+        Json at = figures(f);
+        at["table_states"] = size;
+        sizes.push_back(at);
+    }
+    if (!sizes.empty()) {
+        entry["decision_probe"] = sizes;
+    }
+    if (!decision.notes.empty()) {
+        entry["notes"] = decision.notes;
+    }
+    return entry;
+}
+
 }  // namespace
 
 std::optional<InterruptSource> interrupt_source(BoardId board, unsigned vector,
@@ -118,7 +152,8 @@ TickShare servo_tick_worst_share(const EmulatedCage& cage, unsigned servo_period
             static_cast<double>(tick.max_worst_case_cycles) / period};
 }
 
-std::string timing_report_json(EmulatedCage& cage, const TickPeriods& periods) {
+std::string timing_report_json(EmulatedCage& cage, const TickPeriods& periods,
+                               const DecisionReport& decision) {
     const double seconds = static_cast<double>(cage.now()) / engine::kSecond;
     Json report;
     report["cpu_clock_hz"] = EmulatedCage::kCpuClockHz;
@@ -131,6 +166,7 @@ std::string timing_report_json(EmulatedCage& cage, const TickPeriods& periods) {
         images.push_back(image_entry(cage, board, periods, seconds));
     }
     report["images"] = images;
+    report["learner_decision"] = decision_entry(decision);
     return report.dump(2) + "\n";
 }
 

@@ -10,6 +10,10 @@
 #include <optional>
 #include <string>
 
+#include <utility>
+#include <vector>
+
+#include "host_sim/emulated/clock_figures.hpp"
 #include "host_sim/emulated/emulated_cage.hpp"
 
 namespace mitpar::emulated {
@@ -34,8 +38,19 @@ struct TickPeriods {
 std::optional<InterruptSource> interrupt_source(hal::BoardId board, unsigned vector,
                                                 const TickPeriods& periods);
 
+// The learner's branch-point decision (learner::best_move: the lookup and the best move):
+// its calls in this run at the table it grew to, and from the decision probe at fixed
+// table sizes (decision_timing.hpp). A part that could not be measured says why.
+struct DecisionReport {
+    std::optional<ClockFigures> in_run;
+    std::size_t table_states = 0;  // the learner's table at the end of the run
+    std::vector<std::pair<std::uint32_t, ClockFigures>> at_table_size;  // from the probe
+    std::vector<std::string> notes;
+};
+
 // The report as JSON text (ends in a newline).
-std::string timing_report_json(EmulatedCage& cage, const TickPeriods& periods);
+std::string timing_report_json(EmulatedCage& cage, const TickPeriods& periods,
+                               const DecisionReport& decision);
 
 // The servo tick's longest run as a share of its period (cache case; worst case).
 struct TickShare {

@@ -47,7 +47,7 @@ TEST(EmulatedEngine, ItsTimingNamesEveryImageAndTheServoTick) {
     ASSERT_TRUE(images::images_built());
     Cell cell(emulated_config());
     cell.run_until(cell.now() + 50 * engine::kMillisecond);
-    const auto timing = nlohmann::json::parse(cell.engine().timing_json());
+    const auto timing = nlohmann::json::parse(cell.engine().timing_json(0));
     ASSERT_EQ(timing["images"].size(), hal::kBoardCount);
     const auto& servo = timing["images"][0];
     EXPECT_EQ(servo["board"], "servo");
@@ -64,6 +64,13 @@ TEST(EmulatedEngine, ItsTimingNamesEveryImageAndTheServoTick) {
         }
     }
     EXPECT_TRUE(tick_seen) << timing.dump(2);
+    // The learner's decision is timed from its ELF file's symbols over the run (no branch
+    // point yet: no calls) and by the decision probe at fixed table sizes.
+    const auto& decision = timing["learner_decision"];
+    EXPECT_EQ(decision["in_this_run"]["runs"], 0) << decision.dump(2);
+    ASSERT_EQ(decision["decision_probe"].size(), 2u) << decision.dump(2);
+    EXPECT_EQ(decision["decision_probe"][0]["table_states"], 300);
+    EXPECT_GT(decision["decision_probe"][0]["cycles"]["max"].get<unsigned>(), 0u);
 }
 
 TEST(EmulatedEngine, AStalledCpuRunsNoInstructionsUntilItResumes) {
