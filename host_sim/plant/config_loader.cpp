@@ -109,12 +109,6 @@ std::vector<Key> schema() {
     return k;
 }
 
-std::string where(const std::string& source, const toml::source_region& r) {
-    std::ostringstream s;
-    s << source << ":" << r.begin.line << ":" << r.begin.column;
-    return s.str();
-}
-
 std::string fmt_range(const Key& k) {
     std::ostringstream s;
     s << "[" << k.lo << ", " << k.hi << "]" << (k.unit[0] != 0 ? " " : "") << k.unit;
@@ -206,6 +200,15 @@ PlantConfig from_table(const toml::table& root, const std::string& source,
 }
 
 }  // namespace
+
+std::string where(const std::string& source, const toml::source_region& region) {
+    std::ostringstream s;
+    s << (region.path ? *region.path : source);
+    if (region.begin.line > 0) {
+        s << ":" << region.begin.line << ":" << region.begin.column;
+    }
+    return s.str();
+}
 
 PlantConfig plant_config_from_table(const toml::table& table, const std::string& source,
                                     const PlantConfig& base) {

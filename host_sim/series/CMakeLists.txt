@@ -14,8 +14,10 @@ mitpar_host_library(mitpar_series
   csv_writers.cpp
   summary_json.cpp
   table_files.cpp
+  gnuplot.cpp
   plots.cpp
   progress.cpp
+  output_file.cpp
   series_outputs.cpp
 )
 target_link_libraries(mitpar_series

@@ -49,6 +49,7 @@ std::vector<Experiment> make_table() {
         e.name = "basic";
         e.thesis = "§4.2, Figures 4.2-4.4";
         e.description = "basic algorithm, coke can; first 30 assemblies a no-learning baseline";
+        e.thesis_result = "converges (Figures 4.2-4.4); about 300 states over 200 assemblies";
         e.plant_preset = "coke_can";
         e.baseline = 30;
         t.push_back(e);
@@ -58,6 +59,7 @@ std::vector<Experiment> make_table() {
         e.name = "flexible-range";
         e.thesis = "Test3, §4.3.2, Figures 4.7/4.8";
         e.description = "state indices continue past the ends of the ranges";
+        e.thesis_result = "more states than basic (252 vs 103), slower convergence";
         e.learner = flexible_range();
         e.plant_preset = "coke_can";
         t.push_back(e);
@@ -69,6 +71,7 @@ std::vector<Experiment> make_table() {
         e.name = "hysteresis";
         e.thesis = "Test4, §4.3.3, Figures 4.9/4.10";
         e.description = "correct until the force falls below 0.5 (limit 2)";
+        e.thesis_result = "slower convergence per assembly";
         e.learner.hysteresis = true;
         e.learner.force_limit = 2.0;
         e.learner.lower_force_limit = 0.5;
@@ -81,6 +84,7 @@ std::vector<Experiment> make_table() {
         e.name = "force-states";
         e.thesis = "Test5, §4.3.4, Figures 4.12/4.13";
         e.description = "states Fx, Ftheta, Z only";
+        e.thesis_result = "lower convergence than with the derivatives";
         e.learner.state_set = StateSet::kTest5;
         e.plant_preset = "coke_can";
         t.push_back(e);
@@ -91,6 +95,7 @@ std::vector<Experiment> make_table() {
         e.name = "derivative-states";
         e.thesis = "Test6, §4.3.5, Figures 4.14/4.15";
         e.description = "states dFx/dZ, dFtheta/dZ, Z only";
+        e.thesis_result = "\"enough\"";
         e.learner.state_set = StateSet::kTest6;
         e.plant_preset = "coke_can";
         t.push_back(e);
@@ -103,6 +108,7 @@ std::vector<Experiment> make_table() {
         e.name = "compliant-wrist";
         e.thesis = "Test7, §4.3.6, Figures 4.16/4.17";
         e.description = "passive compliant wrist, 0.200 in Z increments";
+        e.thesis_result = "poor (\"my intuition was very wrong\")";
         e.learner.increment_z = 0.200;
         e.plant_preset = "test7_wrist";
         t.push_back(e);
@@ -113,6 +119,7 @@ std::vector<Experiment> make_table() {
         e.name = "two-levels";
         e.thesis = "Test9, §4.3.7, Figures 4.19/4.20";
         e.description = "2 discretisation levels per state";
+        e.thesis_result = "converges, then wrong moves";
         for (learner::StateRange& r : e.learner.ranges) {
             r.levels = 2;
         }
@@ -127,6 +134,7 @@ std::vector<Experiment> make_table() {
         e.name = "bold-move";
         e.thesis = "Test10, §4.3.1, Figure 4.5 (learning phase: Test3, §4.3.2)";
         e.description = "100 flexible-range learning assemblies, then bold moves";
+        e.thesis_result = "often one branch point (Figure 4.5)";
         e.learner = flexible_range();
         e.plant_preset = "coke_can";
         e.learning_before_bold = 100;
@@ -140,6 +148,7 @@ std::vector<Experiment> make_table() {
         e.name = "low-clearance";
         e.thesis = "§4.4, Figures 4.21/4.22";
         e.description = "1.000 in steel peg, clearance ratio 0.005, 0.002 in/rad moves";
+        e.thesis_result = "poor: sensor overloads near the bottom";
         e.learner.increment_x = 0.002;
         e.learner.increment_theta = 0.002;
         e.plant_preset = "steel_peg";

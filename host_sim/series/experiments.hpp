@@ -17,6 +17,7 @@ struct Experiment {
     std::string name;
     std::string thesis;  // where the settings come from, e.g. "Test3, §4.3.2"
     std::string description;
+    std::string thesis_result;       // what the thesis reports for the test, in a few words
     learner::LearnerConfig learner;  // LearnerConfig defaults with the test's changes
     std::string plant_preset;        // host_sim/plant/presets
     std::uint32_t baseline = 0;      // leading no-learning assemblies (§4.2 used 30)

@@ -1,61 +1,16 @@
 #include "host_sim/series/plots.hpp"
 
-#include <spawn.h>
-#include <sys/wait.h>
-
-#include <cerrno>
 #include <cstdio>
-#include <cstring>
 #include <fstream>
 
-extern char** environ;
+#include "host_sim/series/gnuplot.hpp"
 
 namespace mitpar::series {
 namespace {
 
 namespace fs = std::filesystem;
 
-// gnuplot single-quoted string: a quote is written twice.
-std::string quoted(const std::string& s) {
-    std::string out = "'";
-    for (char c : s) {
-        out += c == '\'' ? "''" : std::string(1, c);
-    }
-    return out + "'";
-}
-
-// Runs gnuplot with the arguments; returns its exit status, or -1 with errno if it could
-// not be started.
-int run_gnuplot(const std::vector<std::string>& args) {
-    std::vector<char*> argv;
-    std::string name = "gnuplot";
-    argv.push_back(name.data());
-    std::vector<std::string> copies = args;
-    for (std::string& a : copies) {
-        argv.push_back(a.data());
-    }
-    argv.push_back(nullptr);
-    pid_t pid = 0;
-    const int err = posix_spawnp(&pid, "gnuplot", nullptr, nullptr, argv.data(), environ);
-    if (err != 0) {
-        errno = err;
-        return -1;
-    }
-    int status = 0;
-    while (waitpid(pid, &status, 0) < 0) {
-        if (errno != EINTR) {
-            return -1;
-        }
-    }
-    return WIFEXITED(status) ? WEXITSTATUS(status) : 128;
-}
-
-constexpr const char* kScript = R"gp(if (strstrt(GPVAL_TERMINALS, "pngcairo") > 0) {
-    set terminal pngcairo size 800,600
-} else {
-    set terminal png size 800,600
-}
-set grid
+constexpr const char* kScript = R"gp(set grid
 set key off
 set yrange [0:1.05]
 set xlabel "assembly number"
@@ -78,10 +33,6 @@ set output
 )gp";
 
 }  // namespace
-
-bool gnuplot_available() {
-    return run_gnuplot({"-e", "exit"}) == 0;
-}
 
 std::vector<fs::path> write_plots(const SeriesLog& log, const fs::path& dir) {
     std::ofstream data(dir / "learning_curve.dat", std::ios::trunc);
@@ -106,20 +57,13 @@ std::vector<fs::path> write_plots(const SeriesLog& log, const fs::path& dir) {
     const fs::path script = dir / "plots.gnuplot";
     {
         std::ofstream out(script, std::ios::trunc);
-        out << "cd " << quoted(fs::absolute(dir).string()) << "\n" << kScript;
+        out << "cd " << gnuplot_quoted(fs::absolute(dir).string()) << "\n"
+            << png_terminal(800, 600) << kScript;
         if (!out) {
             throw PlotError(script.string() + ": cannot write");
         }
     }
-    const int status = run_gnuplot({script.string()});
-    if (status < 0) {
-        throw PlotError(std::string("cannot run gnuplot (") + std::strerror(errno) +
-                        "); install gnuplot-nox, or the CSV files hold the same data");
-    }
-    if (status != 0) {
-        throw PlotError("gnuplot failed on " + script.string() + " (exit " +
-                        std::to_string(status) + ")");
-    }
+    run_gnuplot_script(script);
     std::vector<fs::path> made;
     for (const char* name : kPlotFiles) {
         made.push_back(dir / name);

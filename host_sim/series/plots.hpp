@@ -6,23 +6,14 @@
 //   pi1_vs_pi2.png  PI1 against PI2, every tenth window starred (learning rate, Figure 4.4)
 
 #include <filesystem>
-#include <stdexcept>
-#include <string>
 #include <vector>
 
+#include "host_sim/series/gnuplot.hpp"
 #include "host_sim/series/series_log.hpp"
 
 namespace mitpar::series {
 
-class PlotError : public std::runtime_error {
-  public:
-    using std::runtime_error::runtime_error;
-};
-
 inline constexpr const char* kPlotFiles[] = {"pi1.png", "pi2.png", "pi1_vs_pi2.png"};
-
-// True if a `gnuplot` can be started from PATH.
-bool gnuplot_available();
 
 // Writes learning_curve.dat and plots.gnuplot into `dir` and runs gnuplot. Returns the
 // PNG files made; none (and no gnuplot run) if no window is complete. Throws PlotError if

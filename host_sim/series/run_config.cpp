@@ -9,6 +9,7 @@
 #include "host_sim/plant/config_loader.hpp"
 #include "host_sim/plant/config_table.hpp"
 #include "host_sim/plant/presets.hpp"
+#include "host_sim/series/run_config_table.hpp"
 
 namespace mitpar::series {
 namespace {
@@ -17,9 +18,7 @@ namespace fl = mitpar::firmware::learner;
 using plant::ConfigError;
 
 std::string where(const std::string& source, const toml::node& node) {
-    std::ostringstream s;
-    s << source << ":" << node.source().begin.line << ":" << node.source().begin.column;
-    return s.str();
+    return plant::where(source, node.source());
 }
 
 struct Integer {
@@ -129,7 +128,9 @@ const toml::table& section(const toml::node& node, const char* name, const std::
     return *t;
 }
 
-RunConfig from_table(const toml::table& root, const std::string& source) {
+}  // namespace
+
+RunConfig run_config_from_table(const toml::table& root, const std::string& source) {
     RunConfig run = run_config_for(find_experiment("basic"));
     if (const toml::node* e = root.get("experiment")) {
         const std::optional<std::string> name = e->value_exact<std::string>();
@@ -180,6 +181,8 @@ RunConfig from_table(const toml::table& root, const std::string& source) {
     return run;
 }
 
+namespace {
+
 // `parse` reads the TOML; its syntax errors become ConfigErrors at file:line:column.
 template <typename Parse>
 RunConfig parsed(const std::string& source, const Parse& parse) {
@@ -192,7 +195,7 @@ RunConfig parsed(const std::string& source, const Parse& parse) {
           << e.description();
         throw ConfigError(s.str());
     }
-    return from_table(root, source);
+    return run_config_from_table(root, source);
 }
 
 }  // namespace

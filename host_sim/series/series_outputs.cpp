@@ -1,27 +1,15 @@
 #include "host_sim/series/series_outputs.hpp"
 
-#include <fstream>
-#include <functional>
+#include <ostream>
 #include <stdexcept>
 
 #include "host_sim/series/csv_writers.hpp"
+#include "host_sim/series/output_file.hpp"
 #include "host_sim/series/table_files.hpp"
 
 namespace mitpar::series {
-namespace {
 
 namespace fs = std::filesystem;
-
-void write_file(const fs::path& path, const std::function<void(std::ostream&)>& body) {
-    std::ofstream out(path, std::ios::binary | std::ios::trunc);
-    body(out);
-    out.close();
-    if (!out) {
-        throw std::runtime_error(path.string() + ": cannot write");
-    }
-}
-
-}  // namespace
 
 SeriesSummary write_series_outputs(const fs::path& dir, const SeriesLog& log,
                                    const SeriesOutcome& outcome, const SummaryContext& context,
@@ -31,13 +19,14 @@ SeriesSummary write_series_outputs(const fs::path& dir, const SeriesLog& log,
     if (ec) {
         throw std::runtime_error(dir.string() + ": cannot create (" + ec.message() + ")");
     }
-    write_file(dir / "assemblies.csv", [&](std::ostream& o) { write_assemblies_csv(log, o); });
-    write_file(dir / "branch_points.csv",
-               [&](std::ostream& o) { write_branch_points_csv(log, o); });
-    write_file(dir / "table.txt", [&](std::ostream& o) { o << table_text(outcome.table); });
+    write_output_file(dir / "assemblies.csv",
+                      [&](std::ostream& o) { write_assemblies_csv(log, o); });
+    write_output_file(dir / "branch_points.csv",
+                      [&](std::ostream& o) { write_branch_points_csv(log, o); });
+    write_output_file(dir / "table.txt", [&](std::ostream& o) { o << table_text(outcome.table); });
     const SeriesSummary summary = summarize(log, outcome.sim_time_us, wall_seconds);
-    write_file(dir / "summary.json",
-               [&](std::ostream& o) { write_summary_json(summary, context, o); });
+    write_output_file(dir / "summary.json",
+                      [&](std::ostream& o) { write_summary_json(summary, context, o); });
     return summary;
 }
 
