@@ -8,10 +8,14 @@ mitpar_host_library(mitpar_sim_cli
   cage_command.cpp
   figure_4_1.cpp
   probe_command.cpp
+  series_execution.cpp
   run_command.cpp
+  sweep_command.cpp
+  merge_command.cpp
   table_command.cpp
 )
-target_link_libraries(mitpar_sim_cli PUBLIC mitpar_plant mitpar_series mitpar_cell mitpar_pty_cage
+target_link_libraries(mitpar_sim_cli PUBLIC mitpar_plant mitpar_series mitpar_sweep mitpar_cell
+                      mitpar_pty_cage
                       CLI11::CLI11)
 
 add_executable(mitpar-sim main.cpp cell_runner.cpp)

@@ -4,9 +4,11 @@
 
 #include "host_sim/cli/cage_command.hpp"
 #include "host_sim/cli/cell_runner.hpp"
+#include "host_sim/cli/merge_command.hpp"
 #include "host_sim/cli/plant_choice.hpp"
 #include "host_sim/cli/probe_command.hpp"
 #include "host_sim/cli/run_command.hpp"
+#include "host_sim/cli/sweep_command.hpp"
 #include "host_sim/cli/table_command.hpp"
 #include "host_sim/plant/config_loader.hpp"
 
@@ -18,6 +20,8 @@ int main(int argc, char** argv) {
     int status = 0;
     mitpar::sim::add_probe_command(app, plant, status);
     mitpar::sim::add_run_command(app, mitpar::sim::make_cell_runner, status);
+    mitpar::sim::add_sweep_command(app, mitpar::sim::make_cell_runner, status);
+    mitpar::sim::add_merge_command(app, status);
     mitpar::sim::add_table_command(app, status);
     mitpar::sim::add_cage_command(app, plant, status);
     try {

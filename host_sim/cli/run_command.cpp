@@ -2,16 +2,12 @@
 
 #include <unistd.h>
 
-#include <chrono>
 #include <iostream>
 
-#include "host_sim/plant/config_loader.hpp"
+#include "host_sim/cli/series_execution.hpp"
 #include "host_sim/series/experiments.hpp"
 #include "host_sim/series/make_plan.hpp"
-#include "host_sim/series/plots.hpp"
-#include "host_sim/series/progress.hpp"
 #include "host_sim/series/run_config.hpp"
-#include "host_sim/series/series_outputs.hpp"
 
 namespace mitpar::sim {
 namespace {
@@ -43,49 +39,12 @@ int execute_run(const RunOptions& o, const RunnerFactory& factory, std::ostream&
         err << "mitpar-sim run: " << e.what() << "\n";
         return 2;
     }
-    const std::unique_ptr<series::SeriesRunner> runner = factory ? factory() : nullptr;
-    if (!runner) {
-        err << "mitpar-sim run: the cell simulation is not built in (this mitpar-sim has no "
-               "SeriesRunner for the three-image cell); nothing was run\n";
+    const SeriesResult r = execute_series(plan, factory, o.out, o.plots,
+                                          {out, err, err, in_place_progress, "mitpar-sim run"});
+    if (!r.runner_built) {
         return 2;
     }
-    series::SeriesLog log;
-    series::ProgressObserver progress(log, plan.total_assemblies(), err, in_place_progress);
-    const auto wall_start = std::chrono::steady_clock::now();
-    const series::SeriesOutcome outcome = runner->run(plan, progress);
-    const double wall =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-    progress.finish();
-
-    int status = outcome.completed ? 0 : 1;
-    if (!outcome.completed) {
-        err << "mitpar-sim run: the series stopped after " << log.finished() << " of "
-            << plan.total_assemblies() << " assemblies: " << outcome.error << "\n";
-    }
-    try {
-        series::write_series_outputs(o.out, log, outcome,
-                                     {plan.experiment, plan.seed, outcome.completed, outcome.error},
-                                     wall);
-    } catch (const std::exception& e) {
-        err << "mitpar-sim run: " << e.what() << "\n";
-        return 1;
-    }
-    out << "wrote " << o.out << "/{assemblies.csv,branch_points.csv,table.txt,summary.json}\n";
-    if (o.plots) {
-        try {
-            const auto made = series::write_plots(log, o.out);
-            if (made.empty()) {
-                err << "mitpar-sim run: no plots: no complete 20-assembly window\n";
-            }
-            for (const auto& p : made) {
-                out << "wrote " << p.string() << "\n";
-            }
-        } catch (const series::PlotError& e) {
-            err << "mitpar-sim run: plots: " << e.what() << "\n";
-            status = 1;
-        }
-    }
-    return status;
+    return r.series_completed && r.files_written && r.plots_written ? 0 : 1;
 }
 
 void add_run_command(CLI::App& app, RunnerFactory factory, int& exit_code) {

@@ -10,3 +10,6 @@ mitpar_add_gtest(sim_cli_cage_test
   LABELS emulated)
 add_dependencies(sim_cli_cage_test mitpar-sim)
 target_compile_definitions(sim_cli_cage_test PRIVATE MITPAR_SIM_PATH="$<TARGET_FILE:mitpar-sim>")
+mitpar_add_gtest(sim_cli_sweep_test
+  SOURCES sweep_command_test.cpp
+  LIBS mitpar_sim_cli)

@@ -12,44 +12,12 @@
 #include "host_sim/cli/table_command.hpp"
 #include "host_sim/series/progress.hpp"
 #include "host_sim/series/series_log.hpp"
+#include "tests/host_sim/cli/scripted_runner.hpp"
 
 namespace mitpar::sim {
 namespace {
 
 namespace fs = std::filesystem;
-
-// Replays three assemblies and records the plan it was given.
-class ScriptedRunner : public series::SeriesRunner {
-  public:
-    explicit ScriptedRunner(series::SeriesPlan* seen) : seen_(seen) {}
-    series::SeriesOutcome run(const series::SeriesPlan& plan,
-                              series::SeriesObserver& observer) override {
-        *seen_ = plan;
-        for (std::uint32_t n = 1; n <= 3; ++n) {
-            protocol::AssemblyRecord r;
-            r.number = n;
-            r.outcome = protocol::AssemblyOutcome::kStarted;
-            observer.on_assembly(r, n * 1'000'000);
-            r.outcome = protocol::AssemblyOutcome::kInserted;
-            r.necessary_x_moves = r.total_x_moves = 2;
-            r.states_visited = r.branch_points = r.new_states = 1;
-            observer.on_assembly(r, n * 1'000'000 + 500'000);
-            protocol::BranchPointRecord b;
-            b.assembly = n;
-            b.key_count = 5;
-            b.key[0] = static_cast<std::int32_t>(n);
-            b.net_x = 2;
-            observer.on_branch_point(b);
-        }
-        series::SeriesOutcome o;
-        o.completed = true;
-        o.sim_time_us = 3'500'000;
-        return o;
-    }
-
-  private:
-    series::SeriesPlan* seen_;
-};
 
 struct Parsed {
     int exit_code = -1;
@@ -116,7 +84,7 @@ TEST(RunCommand, ScriptedSeriesWritesEveryFile) {
     series::SeriesPlan seen;
     const Parsed p = parse({"run", "--experiment", "hysteresis", "--assemblies", "3", "--seed",
                             "42", "--out", dir.string(), "--no-plots"},
-                           [&seen] { return std::make_unique<ScriptedRunner>(&seen); });
+                           testing::scripted(&seen));
     EXPECT_EQ(p.error, "");
     EXPECT_EQ(p.exit_code, 0);
     EXPECT_EQ(seen.total_assemblies(), 3u);

@@ -1,0 +1,70 @@
+#include "host_sim/cli/series_execution.hpp"
+
+#include <chrono>
+#include <ostream>
+
+#include "host_sim/series/plots.hpp"
+#include "host_sim/series/progress.hpp"
+#include "host_sim/series/series_outputs.hpp"
+
+namespace mitpar::sim {
+
+bool runner_available(const RunnerFactory& factory) {
+    return factory && factory() != nullptr;
+}
+
+SeriesResult execute_series(const series::SeriesPlan& plan, const RunnerFactory& factory,
+                            const std::filesystem::path& out_dir, bool plots,
+                            const SeriesStreams& s) {
+    SeriesResult result;
+    const std::unique_ptr<series::SeriesRunner> runner = factory ? factory() : nullptr;
+    if (!runner) {
+        s.err << s.who << ": " << kNotBuiltIn << "\n";
+        return result;
+    }
+    result.runner_built = true;
+    series::SeriesLog log;
+    series::ProgressObserver progress(log, plan.total_assemblies(), s.progress,
+                                      s.in_place_progress);
+    const auto wall_start = std::chrono::steady_clock::now();
+    const series::SeriesOutcome outcome = runner->run(plan, progress);
+    const double wall =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+    progress.finish();
+
+    result.series_completed = outcome.completed;
+    if (!outcome.completed) {
+        s.err << s.who << ": the series stopped after " << log.finished() << " of "
+              << plan.total_assemblies() << " assemblies: " << outcome.error << "\n";
+    }
+    try {
+        series::write_series_outputs(out_dir, log, outcome,
+                                     {plan.experiment, plan.seed, outcome.completed, outcome.error},
+                                     wall);
+    } catch (const std::exception& e) {
+        s.err << s.who << ": " << e.what() << "\n";
+        return result;
+    }
+    result.files_written = true;
+    s.out << "wrote " << out_dir.string()
+          << "/{assemblies.csv,branch_points.csv,table.txt,summary.json}\n";
+    if (!plots) {
+        result.plots_written = true;
+        return result;
+    }
+    try {
+        const auto made = series::write_plots(log, out_dir);
+        if (made.empty()) {
+            s.err << s.who << ": no plots: no complete 20-assembly window\n";
+        }
+        for (const auto& p : made) {
+            s.out << "wrote " << p.string() << "\n";
+        }
+        result.plots_written = true;
+    } catch (const series::PlotError& e) {
+        s.err << s.who << ": plots: " << e.what() << "\n";
+    }
+    return result;
+}
+
+}  // namespace mitpar::sim
