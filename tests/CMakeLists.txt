@@ -6,7 +6,7 @@ if(MITPAR_BOARD_BUILD)
   return()
 endif()
 
-foreach(layer toolchain learner hal board firmware host_sim)
+foreach(layer toolchain learner hal board firmware host_sim cluster)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt)
     add_subdirectory(${layer})
   endif()
