@@ -11,7 +11,7 @@ if(NOT MITPAR_M68K_BUILD_DIR)
   set(MITPAR_M68K_BUILD_DIR ${PROJECT_SOURCE_DIR}/build/m68k)
 endif()
 
-foreach(layer toolchain learner hal board firmware host_sim)
+foreach(layer toolchain learner hal board firmware host_sim cluster)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt)
     add_subdirectory(${layer})
   endif()

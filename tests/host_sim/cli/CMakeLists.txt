@@ -13,3 +13,6 @@ add_dependencies(sim_cli_cage_test mitpar-sim mitpar-load)
 target_compile_definitions(sim_cli_cage_test PRIVATE MITPAR_SIM_PATH="$<TARGET_FILE:mitpar-sim>"
                            MITPAR_LOAD_PATH="$<TARGET_FILE:mitpar-load>"
                            MITPAR_M68K_BUILD_DIR="${MITPAR_M68K_BUILD_DIR}")
+mitpar_add_gtest(sim_cli_sweep_test
+  SOURCES sweep_command_test.cpp
+  LIBS mitpar_sim_cli)
