@@ -38,7 +38,7 @@ namespace mitpar::emulated {
 
 class EmulatedCage {
   public:
-    static constexpr std::uint64_t kCpuClockHz = 16'000'000;  // the IV-3201A's 68020
+    static constexpr std::uint64_t kCpuClockHz = EmulatedCpu::kClockHz;
     static constexpr engine::SimTime kQuantum = 50 * engine::kMicrosecond;
     static constexpr std::uint64_t kClocksPerQuantum =
         kQuantum * kCpuClockHz / engine::kSecond;  // 800

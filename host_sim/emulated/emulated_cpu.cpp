@@ -27,6 +27,13 @@ namespace {
 constexpr std::uint32_t kPage = 0x1000;
 constexpr std::uint32_t kRamBytes = iv::kDpramWindowBase - iv::kRamBase;
 constexpr std::size_t kBlockSlots = 1u << 14;  // direct mapped by half-word address
+constexpr std::uint32_t kNoExit = 0xFFFFFFFF;
+constexpr std::uint16_t kOpcodeStop = 0x4E72;
+constexpr std::uint32_t kStopBytes = 4;  // STOP #imm: the opcode and the new SR
+constexpr std::uint32_t kIplMask = 0x0700;
+constexpr unsigned kIplShift = 8;
+constexpr std::uint64_t kClocksPerMicrosecond = EmulatedCpu::kClockHz / 1'000'000;
+static_assert(kClocksPerMicrosecond * 1'000'000 == EmulatedCpu::kClockHz);
 
 std::string hex(std::uint32_t value) {
     char text[16];
@@ -59,18 +66,61 @@ bool unmapped_hook(uc_engine*, uc_mem_type type, std::uint64_t address, int size
     return false;
 }
 
+// While a bus error waits to be taken, every data access is refused, so the instruction
+// that makes the next one stops before it has run, its PC exact; code is still fetched.
+bool tlb_fill_hook(uc_engine*, std::uint64_t address, uc_mem_type type, uc_tlb_entry* entry,
+                   void* cpu) {
+    if (type != UC_MEM_FETCH && static_cast<EmulatedCpu*>(cpu)->refuses_data_accesses()) {
+        return false;
+    }
+    entry->paddr = address;
+    entry->perms = type == UC_MEM_FETCH ? UC_PROT_EXEC : UC_PROT_ALL;
+    return true;
+}
+
 using Window = EmulatedCpu::DeviceWindow;
 
 std::uint64_t device_read(uc_engine*, std::uint64_t offset, unsigned size, void* window) {
     const auto& w = *static_cast<const Window*>(window);
-    return w.cpu->on_device_read(w.base + static_cast<std::uint32_t>(offset), size, w.wait_states);
+    return w.cpu->on_device_read(w, w.base + static_cast<std::uint32_t>(offset), size);
 }
 
 void device_write(uc_engine*, std::uint64_t offset, unsigned size, std::uint64_t value,
                   void* window) {
     const auto& w = *static_cast<const Window*>(window);
-    w.cpu->on_device_write(w.base + static_cast<std::uint32_t>(offset), size,
-                           static_cast<std::uint32_t>(value), w.wait_states);
+    w.cpu->on_device_write(w, w.base + static_cast<std::uint32_t>(offset), size,
+                           static_cast<std::uint32_t>(value));
+}
+
+std::uint64_t a24_read(uc_engine*, std::uint64_t offset, unsigned size, void* cpu) {
+    return static_cast<EmulatedCpu*>(cpu)->on_a24_read(
+        iv::kVmeA24LocalBase + static_cast<std::uint32_t>(offset), size);
+}
+
+void a24_write(uc_engine*, std::uint64_t offset, unsigned size, std::uint64_t value, void* cpu) {
+    static_cast<EmulatedCpu*>(cpu)->on_a24_write(
+        iv::kVmeA24LocalBase + static_cast<std::uint32_t>(offset), size,
+        static_cast<std::uint32_t>(value));
+}
+
+// Unicorn's MMIO accesses are aligned, of 1, 2 or 4 bytes (it splits any other).
+std::uint32_t load_be(const std::uint8_t* bytes, unsigned size) {
+    std::uint32_t value = 0;
+    for (unsigned i = 0; i < size; ++i) {
+        value = value << 8 | bytes[i];
+    }
+    return value;
+}
+
+void store_be(std::uint8_t* bytes, unsigned size, std::uint32_t value) {
+    for (unsigned i = size; i-- > 0;) {
+        bytes[i] = static_cast<std::uint8_t>(value);
+        value >>= 8;
+    }
+}
+
+std::uint32_t open_bus(unsigned size) {
+    return size >= 4 ? devices::kOpenBus : devices::kOpenBus >> (32 - 8 * size);
 }
 
 }  // namespace
@@ -85,8 +135,6 @@ const char* to_string(CpuState state) {
             return "returned to the monitor";
         case CpuState::kMonitorCaughtVector:
             return "caught by the monitor";
-        case CpuState::kStopped:
-            return "stopped";
         case CpuState::kFaulted:
             return "faulted";
     }
@@ -110,19 +158,21 @@ EmulatedCpu::EmulatedCpu(hal::BoardId board, engine::CageModel& cage, CageMemory
           "map the board's DPRAM window");
     for (unsigned b = 0; b < hal::kBoardCount; ++b) {
         const auto peer = static_cast<hal::BoardId>(b);
-        HostPages& window = memory_.dpram(peer);
-        check(uc_mem_map_ptr(uc_, cage::peer_dpram_window(peer).base, window.size(), UC_PROT_ALL,
-                             window.bytes().data()),
-              "map a DPRAM window at its VME address");
+        vme_memory_.push_back({cage::peer_dpram_window(peer).base, iv::kDpramWindowSize,
+                               memory_.dpram(peer).bytes().data(),
+                               wait_states::kVmeDpram - wait_states::kLocalDram});
     }
-    HostPages& board_memory = memory_.memory_board();
-    check(uc_mem_map_ptr(uc_, cage::kMemoryBoardWindow.base, board_memory.size(), UC_PROT_ALL,
-                         board_memory.bytes().data()),
-          "map the memory board");
+    vme_memory_.push_back({cage::kMemoryBoardWindow.base, cage::kMemoryBoardWindow.size,
+                           memory_.memory_board().bytes().data(),
+                           wait_states::kVmeMemoryBoard - wait_states::kLocalDram});
+    a24_hole_ = {this, iv::kVmeA24LocalBase, wait_states::kVmeA24Device, true};
+    check(uc_mmio_map(uc_, iv::kVmeA24LocalBase, board::vme::kA24Size, a24_read, this, a24_write,
+                      this),
+          "map the A24 window");
     exceptions_ = std::make_unique<toolchain::ExceptionUnit>(uc_, kMonitorRom, "emulated CPU");
-    map_device_window(iv::kDuartBase, kPage, wait_states::kLocalDuart);
-    map_device_window(iv::mailbox::kLocalBase, kPage, 0);
-    map_device_window(iv::kVmeA16LocalBase, board::vme::kA16Size, wait_states::kVmeA16Device);
+    map_device_window(iv::kDuartBase, kPage, wait_states::kLocalDuart, false);
+    map_device_window(iv::mailbox::kLocalBase, kPage, 0, false);
+    map_device_window(iv::kVmeA16LocalBase, board::vme::kA16Size, wait_states::kVmeA16Device, true);
     uc_hook hook;
     check(uc_hook_add(uc_, &hook, UC_HOOK_BLOCK, reinterpret_cast<void*>(block_hook), this, 1, 0),
           "block hook");
@@ -132,6 +182,10 @@ EmulatedCpu::EmulatedCpu(hal::BoardId board, engine::CageModel& cage, CageMemory
     check(uc_hook_add(uc_, &hook, UC_HOOK_MEM_UNMAPPED, reinterpret_cast<void*>(unmapped_hook),
                       this, 1, 0),
           "unmapped-access hook");
+    // Consulted only while the TLB is Unicorn's virtual one (refuse_data_accesses).
+    check(uc_hook_add(uc_, &hook, UC_HOOK_TLB_FILL, reinterpret_cast<void*>(tlb_fill_hook), this, 1,
+                      0),
+          "TLB fill hook");
 }
 
 EmulatedCpu::~EmulatedCpu() {
@@ -139,8 +193,8 @@ EmulatedCpu::~EmulatedCpu() {
 }
 
 void EmulatedCpu::map_device_window(std::uint32_t base, std::uint32_t size,
-                                    std::uint32_t wait_states) {
-    windows_.push_back({this, base, wait_states});
+                                    std::uint32_t wait_states, bool vme) {
+    windows_.push_back({this, base, wait_states, vme});
     check(
         uc_mmio_map(uc_, base, size, device_read, &windows_.back(), device_write, &windows_.back()),
         "map a device window");
@@ -208,7 +262,12 @@ void EmulatedCpu::start(std::uint32_t entry) {
     pending_end_ = 0;
     pending_credit_ = 0;
     pending_credit_worst_ = 0;
+    stopped_ = false;
+    if (fault_pending_) {
+        refuse_data_accesses(false);
+    }
     fault_.clear();
+    bus_fault_.clear();
     state_ = CpuState::kRunning;
 }
 
@@ -218,21 +277,81 @@ std::uint64_t EmulatedCpu::run(std::uint64_t cycle_budget) {
     }
     const std::uint64_t start = stats_.cycles;
     budget_end_ = start + cycle_budget;
+    while (running() && stats_.cycles < budget_end_) {
+        if (stopped_) {
+            if (!interrupt_above_mask()) {
+                idle_until(budget_end_);
+                break;
+            }
+            stopped_ = false;  // the block at pc_ takes the request
+        }
+        emulate();
+        if (!stopped_) {
+            break;
+        }
+    }
+    return stats_.cycles - start;
+}
+
+void EmulatedCpu::emulate() {
     uc_err err = UC_ERR_OK;
     do {
         resume_ = false;
         stop_pc_ = kNoStopPc;
-        err = uc_emu_start(uc_, pc_, 0xFFFFFFFFu, 0, 0);
+        err = uc_emu_start(uc_, pc_, kNoExit, 0, 0);
         pc_ = stop_pc_ != kNoStopPc ? stop_pc_ : toolchain::read_register(uc_, UC_M68K_REG_PC);
-    } while (resume_ && err == UC_ERR_OK && running());
-    if (running()) {
-        if (err != UC_ERR_OK) {
-            end(CpuState::kFaulted, std::string("emulation error: ") + uc_strerror(err));
-        } else if (stats_.cycles < budget_end_) {
-            end(CpuState::kStopped, "the CPU stopped (STOP, or emulation ended)");
+        if (!running()) {
+            return;
         }
+        // Neither a hook's stop nor the run's end: a refused access (its instruction's
+        // PC restored), or a STOP.
+        const bool ended_itself = stop_pc_ == kNoStopPc;
+        if (fault_pending_ && ended_itself && (err == UC_ERR_EXCEPTION || err == UC_ERR_OK)) {
+            take_bus_error(err == UC_ERR_OK && stopped_at(pc_) ? pc_ - kStopBytes : pc_);
+            pc_ = toolchain::read_register(uc_, UC_M68K_REG_PC);
+            resume_ = running();
+            err = UC_ERR_OK;
+        } else if (err == UC_ERR_OK && ended_itself) {
+            if (stopped_at(pc_)) {
+                stopped_ = true;
+                return;
+            }
+            end(CpuState::kFaulted,
+                where() + ": emulation ended at " + hex(pc_) + " without a STOP or the monitor");
+        }
+    } while (resume_ && err == UC_ERR_OK && running());
+    if (running() && err != UC_ERR_OK) {
+        end(CpuState::kFaulted, std::string("emulation error: ") + uc_strerror(err));
     }
-    return stats_.cycles - start;
+}
+
+// QEMU leaves PC past STOP #imm when it halts there.
+bool EmulatedCpu::stopped_at(std::uint32_t pc) {
+    std::uint8_t opcode[2] = {};
+    return uc_mem_read(uc_, pc - kStopBytes, opcode, sizeof opcode) == UC_ERR_OK &&
+           (opcode[0] << 8 | opcode[1]) == kOpcodeStop;
+}
+
+bool EmulatedCpu::interrupt_above_mask() {
+    if ((cage_.raised_routes() & routes_) != requests_) {
+        note_requests();
+    }
+    if (requests_ == 0) {
+        return false;
+    }
+    const unsigned mask = (toolchain::read_register(uc_, UC_M68K_REG_SR) & kIplMask) >> kIplShift;
+    return engine::pending_interrupt(cage_, board_).level > mask;
+}
+
+// Time passes in STOP at both cases alike; no instruction runs.
+void EmulatedCpu::idle_until(std::uint64_t cycles) {
+    if (stats_.cycles >= cycles) {
+        return;
+    }
+    const std::uint64_t idle = cycles - stats_.cycles;
+    stats_.cycles += idle;
+    stats_.worst_case_cycles += idle;
+    stats_.idle_cycles += idle;
 }
 
 std::uint32_t EmulatedCpu::reg(int id) {
@@ -261,6 +380,15 @@ void EmulatedCpu::on_block(std::uint32_t address, std::uint32_t size) {
         stats_.worst_case_cycles -= pending_credit_worst_;
     }
     pending_end_ = 0;
+    if (fault_pending_) {
+        take_bus_error(address);
+        if (running()) {
+            resume_ = true;  // at the bus fault entry, which run() starts again from
+            stop_pc_ = toolchain::read_register(uc_, UC_M68K_REG_PC);
+        }
+        uc_emu_stop(uc_);
+        return;
+    }
     if (stats_.cycles >= budget_end_) {
         stop_pc_ = address;
         uc_emu_stop(uc_);
@@ -269,7 +397,8 @@ void EmulatedCpu::on_block(std::uint32_t address, std::uint32_t size) {
     if (exceptions_->in_monitor(address)) {
         pc_ = address;
         monitor_vector_ = exceptions_->monitor_vector(address);
-        end(CpuState::kMonitorCaughtVector);
+        end(CpuState::kMonitorCaughtVector,
+            monitor_vector_ == iv::vector::kBusError ? bus_fault_ : std::string());
         return;
     }
     if ((cage_.raised_routes() & routes_) != requests_) {
@@ -347,10 +476,17 @@ std::span<const std::uint8_t> EmulatedCpu::code_bytes(std::uint32_t address, std
     return scratch_;
 }
 
+// Unicorn leaves PC on the instruction that raised the exception: with a bus error
+// pending, that instruction runs again after it.
 void EmulatedCpu::on_interrupt(std::uint32_t vector) {
-    if (running()) {
-        settle(exceptions_->on_interrupt_hook(vector));
+    if (!running()) {
+        return;
     }
+    if (fault_pending_) {
+        take_bus_error(toolchain::read_register(uc_, UC_M68K_REG_PC));
+        return;
+    }
+    settle(exceptions_->on_interrupt_hook(vector));
 }
 
 void EmulatedCpu::on_movec(std::uint32_t address) {
@@ -400,7 +536,8 @@ void EmulatedCpu::settle(const ExceptionEvent& event, unsigned level) {
             return;
         case ExceptionOutcome::kMonitorCaughtVector:
             monitor_vector_ = event.vector;
-            end(CpuState::kMonitorCaughtVector);
+            end(CpuState::kMonitorCaughtVector,
+                event.vector == iv::vector::kBusError ? bus_fault_ : std::string());
             return;
         case ExceptionOutcome::kError:
             end(CpuState::kFaulted, where() + ": " + event.error);
@@ -421,32 +558,110 @@ std::string EmulatedCpu::where() const {
            ")";
 }
 
-std::uint32_t EmulatedCpu::on_device_read(std::uint32_t address, unsigned size,
-                                          std::uint32_t wait) {
+void EmulatedCpu::charge_wait(std::uint32_t clocks) {
+    stats_.cycles += clocks;
+    stats_.worst_case_cycles += clocks;
+    stats_.wait_cycles += clocks;
+}
+
+std::uint32_t EmulatedCpu::on_device_read(const DeviceWindow& window, std::uint32_t address,
+                                          unsigned size) {
     ++stats_.device_accesses;
-    stats_.cycles += wait;
-    stats_.worst_case_cycles += wait;
+    charge_wait(window.wait_states);
     // Unicorn's MMIO accesses are 1, 2 or 4 bytes, the AccessSize values.
     const std::uint32_t value = bus_.read(address, static_cast<devices::AccessSize>(size));
-    check_bus_error(address, size, "read");
+    check_bus_error(window, address, size, false, open_bus(size));
     return value;
 }
 
-void EmulatedCpu::on_device_write(std::uint32_t address, unsigned size, std::uint32_t value,
-                                  std::uint32_t wait) {
+void EmulatedCpu::on_device_write(const DeviceWindow& window, std::uint32_t address, unsigned size,
+                                  std::uint32_t value) {
     ++stats_.device_accesses;
-    stats_.cycles += wait;
-    stats_.worst_case_cycles += wait;
+    charge_wait(window.wait_states);
     bus_.write(address, static_cast<devices::AccessSize>(size), value);
-    check_bus_error(address, size, "wrote");
+    check_bus_error(window, address, size, true, value);
 }
 
-void EmulatedCpu::check_bus_error(std::uint32_t address, unsigned size, const char* access) {
-    if (bus_.take_bus_error()) {
-        end(CpuState::kFaulted, "bus error: " + where() + " " + access + " " +
-                                    std::to_string(size) + " bytes at " + hex(address) +
-                                    ", which no device answers");
+EmulatedCpu::VmeMemory* EmulatedCpu::vme_memory_at(std::uint32_t address) {
+    for (VmeMemory& memory : vme_memory_) {
+        if (address - memory.base < memory.size) {
+            return &memory;
+        }
     }
+    return nullptr;
+}
+
+std::uint32_t EmulatedCpu::on_a24_read(std::uint32_t address, unsigned size) {
+    VmeMemory* memory = vme_memory_at(address);
+    if (memory == nullptr) {
+        return on_device_read(a24_hole_, address, size);
+    }
+    ++stats_.vme_memory_accesses;
+    charge_wait(memory->extra_wait);
+    return load_be(memory->bytes + (address - memory->base), size);
+}
+
+void EmulatedCpu::on_a24_write(std::uint32_t address, unsigned size, std::uint32_t value) {
+    VmeMemory* memory = vme_memory_at(address);
+    if (memory == nullptr) {
+        on_device_write(a24_hole_, address, size, value);
+        return;
+    }
+    ++stats_.vme_memory_accesses;
+    charge_wait(memory->extra_wait);
+    store_be(memory->bytes + (address - memory->base), size, value);
+}
+
+void EmulatedCpu::check_bus_error(const DeviceWindow& window, std::uint32_t address, unsigned size,
+                                  bool write, std::uint32_t data) {
+    if (!bus_.take_bus_error()) {
+        return;
+    }
+    if (window.vme) {
+        vme_cycle_failed(address, size, write, data, window.wait_states);
+        return;
+    }
+    end(CpuState::kFaulted, "bus error: " + where() + " " + (write ? "wrote " : "read ") +
+                                std::to_string(size) + " bytes at " + hex(address) +
+                                ", a local address no device decodes");
+}
+
+void EmulatedCpu::vme_cycle_failed(std::uint32_t address, unsigned size, bool write,
+                                   std::uint32_t data, std::uint32_t wait) {
+    const std::string cycle = std::string(write ? "wrote " : "read ") + std::to_string(size) +
+                              " bytes at " + hex(address) + ", which no VME board answers";
+    const devices::Iv3273Model& controller = cage_.system_controller();
+    if (!controller.timer_enabled()) {
+        end(CpuState::kFaulted,
+            "the VMEbus hangs: " + where() + " " + cycle +
+                ", and the IV-3273 bus time-out is off, so no bus error ends the cycle (a "
+                "68020 waits for DTACK for ever)");
+        return;
+    }
+    // The cycle lasted until the time-out, not the answering slave's wait already charged.
+    const std::uint64_t timeout = controller.timeout_period_us() * kClocksPerMicrosecond;
+    charge_wait(static_cast<std::uint32_t>(timeout > wait ? timeout - wait : 0));
+    ++stats_.bus_timeouts;
+    if (fault_pending_) {
+        return;  // a later cycle of the same instruction: the frame names the first
+    }
+    pending_fault_ = {address, size, write, data};
+    bus_fault_ = "bus error: " + where() + " " + cycle + " (the IV-3273 timed the cycle out)";
+    refuse_data_accesses(true);
+}
+
+// Unicorn's virtual TLB asks tlb_fill_hook for every page it has no entry for; switching
+// to it and flushing makes the next data access ask, and Unicorn restores the PC of the
+// instruction it refuses. The CPU's own TLB is back once the bus error is taken.
+void EmulatedCpu::refuse_data_accesses(bool refuse) {
+    fault_pending_ = refuse;
+    check(uc_ctl_tlb_mode(uc_, refuse ? UC_TLB_VIRTUAL : UC_TLB_CPU), "switch the TLB");
+    check(uc_ctl_flush_tlb(uc_), "flush the TLB");
+}
+
+void EmulatedCpu::take_bus_error(std::uint32_t stacked_pc) {
+    refuse_data_accesses(false);
+    settle(exceptions_->take_bus_error(pending_fault_, stacked_pc));
 }
 
 void EmulatedCpu::on_unmapped(std::uint32_t address, unsigned size, bool write, bool fetch) {

@@ -26,6 +26,13 @@ inline constexpr std::uint32_t kLocalDpram = kLocalDram;
 // clocks, over the three-clock cycle.
 inline constexpr std::uint32_t kVmeDpram = 8;
 
+// The 2 MB memory board over VMEbus (A24, D32; board/cage/cage_table.hpp: a plain memory
+// slave, no manual known). The master's part is the same as for a DPRAM window (bus won
+// in about 100 ns, 35 ns set-up, about 60 ns to synchronise DTACK), but the slave has no
+// processor of its own to arbitrate against: its decode and DRAM access take about
+// 150-200 ns. About 370 ns, six clocks.
+inline constexpr std::uint32_t kVmeMemoryBoard = 6;
+
 // Device registers over VMEbus: A24 (the DT1401 and DT1406 converters, the MVME340) and
 // A16 short I/O (the Whedco encoder cards, the mailboxes). Register slaves of that
 // generation answer DTACK 150-250 ns after the strobe; with the master's arbitration and

@@ -20,27 +20,39 @@ constexpr std::uint32_t kTraceBits = 0xC000;
 constexpr std::uint32_t kIplMask = 0x0700;
 constexpr unsigned kIplShift = 8;
 constexpr unsigned kIllegalInstruction = 4;
+constexpr unsigned kBusErrorVector = 2;
 constexpr std::uint32_t kPage = 0x1000;
+constexpr unsigned kFormatShift = 12;
+constexpr std::uint16_t kVectorOffsetMask = 0x0FFF;
+constexpr std::uint32_t kFormatZeroBytes = 8;
 
 // The stubs sit in two pages above the monitor's ROM: code page, then data page.
 // Data page: what the entry stub stacks and where it goes.
-constexpr std::uint32_t kSlotSr = 0x0;       // word: the interrupted SR, stored by the CPU
-constexpr std::uint32_t kSlotFormat = 0x2;   // word: format 0 and the vector offset
-constexpr std::uint32_t kSlotPc = 0x4;       // long: where to return
-constexpr std::uint32_t kSlotNewSr = 0x8;    // word: supervisor, no trace, the new mask
-constexpr std::uint32_t kSlotHandler = 0xC;  // long: the vector's handler
-constexpr std::uint32_t kReturnStub = 0x40;  // in the code page
+constexpr std::uint32_t kSlotSr = 0x0;          // word: the interrupted SR, stored by the CPU
+constexpr std::uint32_t kSlotFormat = 0x2;      // word: format 0 and the vector offset
+constexpr std::uint32_t kSlotPc = 0x4;          // long: where to return
+constexpr std::uint32_t kSlotNewSr = 0x8;       // word: supervisor, no trace, the new mask
+constexpr std::uint32_t kSlotHandler = 0xC;     // long: the vector's handler
+constexpr std::uint32_t kSlotFrameRest = 0x10;  // long: a longer frame's bytes past 8
+constexpr std::uint32_t kReturnStub = 0x40;     // in the code page
+constexpr std::uint32_t kBusFaultStub = 0x80;   // in the code page
 
 // Entry: move.w sr, (sr).l (MOVE from SR leaves the condition codes alone);
 // move.w (format).l, -(sp); move.l (pc).l, -(sp); move.w (sr).l, -(sp); move.w
 // (new sr).l, sr; move.l (handler).l, -(sp); rts.
-std::vector<std::uint16_t> entry_stub(std::uint32_t data) {
+// The bus fault entry is the same after suba.l (frame rest).l, sp (SUBA leaves the
+// condition codes alone), which steps over the rest of the frame, written beforehand.
+std::vector<std::uint16_t> entry_stub(std::uint32_t data, bool longer_frame) {
     std::vector<std::uint16_t> code;
     const auto op = [&](std::uint16_t opcode, std::uint32_t slot) {
-        code.insert(code.end(), {opcode, static_cast<std::uint16_t>((data + slot) >> 16),
-                                 static_cast<std::uint16_t>(data + slot)});
+        code.push_back(opcode);
+        code.push_back(static_cast<std::uint16_t>((data + slot) >> 16));
+        code.push_back(static_cast<std::uint16_t>(data + slot));
     };
     op(0x40F9, kSlotSr);
+    if (longer_frame) {
+        op(0x9FF9, kSlotFrameRest);
+    }
     op(0x3F39, kSlotFormat);
     op(0x2F39, kSlotPc);
     op(0x3F39, kSlotSr);
@@ -125,7 +137,12 @@ ExceptionUnit::ExceptionUnit(uc_struct* uc, std::uint32_t monitor_rom, const cha
                   "map monitor ROM");
     check_unicorn(uc_mem_map(uc_, stub_code_, 2 * kPage, UC_PROT_ALL), who, "map exception stubs");
     std::uint32_t at = stub_code_;
-    for (const std::uint16_t word : entry_stub(stub_data_)) {
+    for (const std::uint16_t word : entry_stub(stub_data_, false)) {
+        write_u16(uc_, at, word);
+        at += 2;
+    }
+    at = stub_code_ + kBusFaultStub;
+    for (const std::uint16_t word : entry_stub(stub_data_, true)) {
         write_u16(uc_, at, word);
         at += 2;
     }
@@ -174,7 +191,7 @@ ExceptionEvent ExceptionUnit::on_interrupt_hook(std::uint32_t vector) {
     const std::uint32_t handler = read_u32(uc_, vbr_ + 4 * vector);
     ExceptionEvent event;
     if (!in_monitor(handler)) {
-        if (take(vector, pc, 0, event)) {
+        if (take(vector, pc, 0, event, stub_code_)) {
             ++counts_.exceptions_taken;
         }
         return event;
@@ -187,13 +204,31 @@ ExceptionEvent ExceptionUnit::on_interrupt_hook(std::uint32_t vector) {
     return event;
 }
 
-// The unit stacks only format-0 frames, so that is all an RTE here returns through.
+// The unit stacks format-0 frames and the bus cycle fault frames; RTE through a bus
+// fault frame continues at its PC (take_bus_error), so the frame's top is rewritten as a
+// format-0 frame with the same SR and PC, which the return stub then takes.
 ExceptionEvent ExceptionUnit::return_from_exception() {
-    const unsigned format = read_u16(uc_, reg(UC_M68K_REG_A7) + 6) >> 12;
-    if (format != 0) {
+    const std::uint32_t sp = reg(UC_M68K_REG_A7);
+    const std::uint16_t format_word = read_u16(uc_, sp + 6);
+    const unsigned format = format_word >> kFormatShift;
+    std::uint32_t frame_bytes = kFormatZeroBytes;
+    if (format == bus_fault_frame::kShortFormat) {
+        frame_bytes = bus_fault_frame::kShortBytes;
+    } else if (format == bus_fault_frame::kLongFormat) {
+        frame_bytes = bus_fault_frame::kLongBytes;
+    } else if (format != 0) {
         return {ExceptionOutcome::kError, 0,
                 "RTE through a format " + std::to_string(format) +
                     " frame, which the emulation does not model"};
+    }
+    if (frame_bytes != kFormatZeroBytes) {
+        const std::uint16_t sr = read_u16(uc_, sp);
+        const std::uint32_t pc = read_u32(uc_, sp + 2);
+        const std::uint32_t top = sp + frame_bytes - kFormatZeroBytes;
+        write_u16(uc_, top, sr);
+        write_u32(uc_, top + 2, pc);
+        write_u16(uc_, top + 6, format_word & kVectorOffsetMask);
+        set_reg(UC_M68K_REG_A7, top);
     }
     set_reg(UC_M68K_REG_PC, stub_code_ + kReturnStub);
     ExceptionEvent event;
@@ -207,10 +242,50 @@ bool ExceptionUnit::offer_interrupt(unsigned level, std::uint8_t vector, std::ui
     if (level == 0 || level <= ((sr & kIplMask) >> kIplShift)) {
         return false;
     }
-    if (take(vector, pc, level, event)) {
+    if (take(vector, pc, level, event, stub_code_)) {
         ++counts_.interrupts_taken;
     }
     return true;
+}
+
+ExceptionEvent ExceptionUnit::take_bus_error(const BusFault& fault, std::uint32_t stacked_pc) {
+    namespace frame = bus_fault_frame;
+    ExceptionEvent event;
+    event.vector = kBusErrorVector;
+    if (in_monitor(read_u32(uc_, vbr_ + 4 * kBusErrorVector))) {
+        event.outcome = ExceptionOutcome::kMonitorCaughtVector;
+        return event;
+    }
+    // Everything past the first 8 bytes, written below the stack pointer for the stub to
+    // step over; the internal registers and pipe stages are not modelled and stay zero.
+    const bool long_frame = !fault.write;
+    const std::uint32_t bytes = long_frame ? frame::kLongBytes : frame::kShortBytes;
+    const std::uint32_t frame_base = reg(UC_M68K_REG_A7) - bytes;
+    std::vector<std::uint8_t> zeros(bytes - kFormatZeroBytes, 0);
+    check_unicorn(uc_mem_write(uc_, frame_base + kFormatZeroBytes, zeros.data(), zeros.size()),
+                  "68020", "bus fault frame");
+    const std::uint16_t size = fault.size == 1   ? frame::kSizeByte
+                               : fault.size == 2 ? frame::kSizeWord
+                                                 : frame::kSizeLong;
+    const auto status =
+        static_cast<std::uint16_t>(frame::kDataFault | (fault.write ? 0 : frame::kRead) |
+                                   size << frame::kSizeShift | frame::kSupervisorData);
+    write_u16(uc_, frame_base + frame::kSpecialStatusWord, status);
+    write_u32(uc_, frame_base + frame::kFaultAddress, fault.address);
+    if (fault.write) {
+        write_u32(uc_, frame_base + frame::kDataOutputBuffer, fault.data);
+    } else {
+        write_u32(uc_, frame_base + frame::kDataInputBuffer, fault.data);
+    }
+    write_u32(uc_, stub_data_ + kSlotFrameRest, bytes - kFormatZeroBytes);
+    if (take(kBusErrorVector, stacked_pc, 0, event, stub_code_ + kBusFaultStub)) {
+        const unsigned format = long_frame ? frame::kLongFormat : frame::kShortFormat;
+        write_u16(uc_, stub_data_ + kSlotFormat,
+                  static_cast<std::uint16_t>(format << kFormatShift | kBusErrorVector * 4));
+        ++counts_.exceptions_taken;
+        ++counts_.bus_errors;
+    }
+    return event;
 }
 
 // FSAVE/FRESTORE with the address modes an interrupt entry uses; anything else stays
@@ -251,7 +326,7 @@ bool ExceptionUnit::emulate_fpu_state_frame(std::uint32_t pc) {
 }
 
 bool ExceptionUnit::take(std::uint32_t vector, std::uint32_t stacked_pc, unsigned level,
-                         ExceptionEvent& event) {
+                         ExceptionEvent& event, std::uint32_t entry) {
     const std::uint32_t sr = reg(UC_M68K_REG_SR);  // the system byte only: no condition codes
     if ((sr & kSupervisorBit) == 0) {
         event = {ExceptionOutcome::kError, vector,
@@ -268,7 +343,7 @@ bool ExceptionUnit::take(std::uint32_t vector, std::uint32_t stacked_pc, unsigne
     write_u32(uc_, stub_data_ + kSlotPc, stacked_pc);
     write_u16(uc_, stub_data_ + kSlotNewSr, static_cast<std::uint16_t>(new_sr));
     write_u32(uc_, stub_data_ + kSlotHandler, read_u32(uc_, vbr_ + 4 * vector));
-    set_reg(UC_M68K_REG_PC, stub_code_);
+    set_reg(UC_M68K_REG_PC, entry);
     event.vector = vector;
     event.transition = HandlerTransition::kEntered;
     return true;

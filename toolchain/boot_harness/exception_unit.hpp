@@ -12,6 +12,12 @@
 // block hook offers it, and it is taken when its level is above the SR mask (format-0
 // frame, the mask raised to the level). Level 7's edge is not modelled.
 //
+// Bus errors: the caller says which data cycle failed and where execution is to go on
+// (take_bus_error); the unit stacks the bus cycle fault frame the 68020 stacks for it
+// (MC68020 User's Manual section 6.4): the long frame (format $B) for a read, which the
+// 68020 takes inside the instruction, the short one (format $A) for a write. RTE through
+// either continues at the stacked PC (see take_bus_error).
+//
 // Unicorn's 68020 has no FSAVE/FRESTORE (QEMU implements them for the 68040 only): the
 // unit stands in for the 68881's through the illegal-instruction vector. FSAVE -(An)/(An)
 // writes a null frame until the 68881 has run an instruction (the caller notes it), then
@@ -71,9 +77,41 @@ struct ExceptionEvent {
 struct ExceptionCounts {
     unsigned exceptions_taken = 0;  // vectored into the image's own table
     unsigned interrupts_taken = 0;  // device interrupts, likewise
+    unsigned bus_errors = 0;        // bus cycle fault frames stacked for the image
     unsigned fsaves = 0;            // FSAVE / FRESTORE stood in for
     unsigned frestores = 0;
 };
+
+// A data cycle that ended in a bus error, as the bus fault frame describes it.
+struct BusFault {
+    std::uint32_t address = 0;  // the data cycle fault address
+    unsigned size = 4;          // bytes: 1, 2 or 4
+    bool write = false;
+    std::uint32_t data = 0;  // a write's data (the data output buffer); a read's, as it came
+};
+
+// The bus cycle fault frames (MC68020 User's Manual section 6.4, Table 6-5): the format
+// word's high nibble, the frame's size and the fields the unit fills.
+namespace bus_fault_frame {
+inline constexpr unsigned kShortFormat = 0xA;
+inline constexpr unsigned kLongFormat = 0xB;
+inline constexpr std::uint32_t kShortBytes = 32;  // 16 words
+inline constexpr std::uint32_t kLongBytes = 92;   // 46 words
+inline constexpr std::uint32_t kSpecialStatusWord = 0x0A;
+inline constexpr std::uint32_t kFaultAddress = 0x10;
+inline constexpr std::uint32_t kDataOutputBuffer = 0x18;
+inline constexpr std::uint32_t kDataInputBuffer = 0x2C;  // long frame only
+// Special status word: DF (a data cycle faulted; rerun it), RW (it was a read), the
+// cycle's size (SIZ1-SIZ0 as the bus carries them: long 00, byte 01, word 10) and its
+// function code.
+inline constexpr std::uint16_t kDataFault = 0x0100;
+inline constexpr std::uint16_t kRead = 0x0040;
+inline constexpr unsigned kSizeShift = 4;
+inline constexpr std::uint16_t kSizeByte = 1;
+inline constexpr std::uint16_t kSizeWord = 2;
+inline constexpr std::uint16_t kSizeLong = 0;
+inline constexpr std::uint16_t kSupervisorData = 5;  // FC2-FC0
+}  // namespace bus_fault_frame
 
 class ExceptionUnit {
   public:
@@ -106,14 +144,22 @@ class ExceptionUnit {
     // above the SR mask; `event` says if that ended the run.
     bool offer_interrupt(unsigned level, std::uint8_t vector, std::uint32_t pc,
                          ExceptionEvent& event);
+    // A bus error on `fault`, taken where the instruction at stacked_pc is next to run:
+    // the bus cycle fault frame with that PC, then the image's vector 2 handler (or the
+    // monitor's, which ends the run). The caller takes it at an instruction boundary, with
+    // the faulted cycle already finished (a read with the data the caller names); so RTE
+    // through the frame continues at the stacked PC, with DF set or not, as the 68020
+    // goes on when a handler has finished the cycle itself. A handler that returns without
+    // changing the PC runs that instruction again, faulted one included.
+    ExceptionEvent take_bus_error(const BusFault& fault, std::uint32_t stacked_pc);
 
     const ExceptionCounts& counts() const { return counts_; }
 
   private:
     static constexpr std::uint32_t kPageSize = 0x1000;
 
-    bool take(std::uint32_t vector, std::uint32_t stacked_pc, unsigned level,
-              ExceptionEvent& event);
+    bool take(std::uint32_t vector, std::uint32_t stacked_pc, unsigned level, ExceptionEvent& event,
+              std::uint32_t entry);
     ExceptionEvent return_from_exception();
     bool emulate_fpu_state_frame(std::uint32_t pc);
     std::uint32_t reg(int id) { return read_register(uc_, id); }

@@ -19,7 +19,6 @@
 
 #include "board/cage/cage_table.hpp"
 #include "board/ironics_iv3201a/board_table.hpp"
-#include "host_sim/emulated/memory_wait_states.hpp"
 #include "host_sim/plant/presets.hpp"
 #include "tests/host_sim/emulated/product_images.hpp"
 
@@ -113,11 +112,12 @@ TEST(EmulatedCage, TheThreeImagesBootTogetherTalkThroughTheDpramAndTheServoEnabl
         const CpuStats& stats = cell.cpu(board).stats();
         std::printf(
             "  %-8s %10llu instructions %11llu cycles %8llu blocks %7llu device accesses "
-            "%6u interrupts %6u FSAVEs %6llu untimed\n",
+            "%7llu VME memory accesses %6u interrupts %6u FSAVEs %6llu untimed\n",
             hal::to_string(board), static_cast<unsigned long long>(stats.instructions),
             static_cast<unsigned long long>(stats.cycles),
             static_cast<unsigned long long>(stats.blocks),
             static_cast<unsigned long long>(stats.device_accesses),
+            static_cast<unsigned long long>(stats.vme_memory_accesses),
             stats.exceptions.interrupts_taken, stats.exceptions.fsaves,
             static_cast<unsigned long long>(stats.unknown_instructions));
         const EmulatedCpu& cpu = cell.cpu(board);
@@ -211,8 +211,9 @@ TEST(EmulatedCage, TheProfileAccountsForEveryBlockAndClockTheServoRan) {
     }
     const CpuStats& stats = cell.cpu(BoardId::kServo).stats();
     EXPECT_EQ(runs, stats.blocks);
-    // A device access adds at most the A16 window's wait states, on top of the blocks.
-    EXPECT_GE(cycles, stats.cycles - stats.device_accesses * wait_states::kVmeA16Device);
+    // On top of the blocks' clocks come only the accesses' wait states (a fall-through
+    // credit takes clocks back) and the time in STOP.
+    EXPECT_GE(cycles, stats.cycles - stats.wait_cycles - stats.idle_cycles);
     EXPECT_TRUE(cell.cpu(BoardId::kLearner).profile().empty());
     std::sort(by_cycles.rbegin(), by_cycles.rend());
     std::printf("servo: the blocks with the most clocks over 400 ms (%llu clocks in all)\n",
@@ -224,6 +225,52 @@ TEST(EmulatedCage, TheProfileAccountsForEveryBlockAndClockTheServoRan) {
                     static_cast<unsigned long long>(block_cycles),
                     static_cast<unsigned long long>(servo.profile().at(address).runs));
     }
+}
+
+// An interrupt whose vector the image never installed reaches the image's own default
+// handler (board/ironics_iv3201a/exceptions.cpp), which names it on the console and goes
+// back to the monitor: the learner's mailbox answering its acknowledge with a user vector
+// the learner has no handler for, and with vector 24, the spurious interrupt's.
+void expect_learner_reports_vector(unsigned vector, const std::string& name) {
+    namespace mb = board::iv3201a::mailbox;
+    EmulatedCage cell(plant::preset("coke_can"), 1);
+    boot_all(cell);
+    // Until the learner's prompt: its start-up, mailbox included, is done.
+    const EmulatedCpu& learner = cell.cpu(BoardId::kLearner);
+    const auto prompted = [&] {
+        return cell.console(BoardId::kLearner).find("learner> ") != std::string::npos;
+    };
+    while (!prompted() && cell.now() < kAmplifiersBy) {
+        cell.run_for(kMillisecond);
+    }
+    ASSERT_TRUE(prompted()) << cell.console(BoardId::kLearner);
+    cell.cage()
+        .bus(BoardId::kLearner)
+        .write8(mb::kLocalBase + mb::kLane.offset_of(mb::reg::kVector),
+                static_cast<std::uint8_t>(vector));
+    cell.cage()
+        .bus(BoardId::kServo)
+        .write8(board::cage::local_a16(
+                    board::cage::kMailboxA16Address[hal::index_of(BoardId::kLearner)]),
+                mb::kRingValue);
+    cell.run_for(20 * kMillisecond);
+    const std::string& console = cell.console(BoardId::kLearner);
+    EXPECT_NE(
+        console.find("unhandled exception: vector " + std::to_string(vector) + " (" + name + ")"),
+        std::string::npos)
+        << console;
+    EXPECT_EQ(learner.state(), CpuState::kReturnedToMonitor) << learner.fault();
+}
+
+TEST(EmulatedCage, AnInterruptTheImageHasNoHandlerForReachesItsDefaultHandler) {
+    ASSERT_TRUE(images_built());
+    constexpr unsigned kUninstalledUserVector = board::iv3201a::mailbox::kVector + 1;
+    expect_learner_reports_vector(kUninstalledUserVector, "user vector");
+}
+
+TEST(EmulatedCage, ASpuriousInterruptReachesTheImagesDefaultHandler) {
+    ASSERT_TRUE(images_built());
+    expect_learner_reports_vector(board::iv3201a::vector::kSpurious, "spurious interrupt");
 }
 
 }  // namespace
