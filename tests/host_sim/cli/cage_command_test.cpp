@@ -150,7 +150,9 @@ std::string pty_of(const std::string& board_line) {
 }
 
 TEST(CageCommand, TheLoaderDownloadsEveryImageAndAssembliesTypedAtTheLearnerRun) {
-    CageProcess cage({"cage", "--speed", "max"});
+    // A bound in simulated time: a cage whose assemblies never finish ends, and the test
+    // fails on its stderr's end instead of waiting for ever.
+    CageProcess cage({"cage", "--speed", "max", "--seconds", "600"});
     const std::vector<std::string> lines = board_lines(cage);
     const char* images[] = {"servo", "force_io", "learner"};
     for (int i = 0; i < 3; ++i) {
