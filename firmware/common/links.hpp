@@ -42,9 +42,9 @@ class RingLink {
         if (!attached_) {
             return hal::Status::kNotReady;
         }
-        hal::messaging::Message wire;
+        protocol::Words<M> wire;
         protocol::encode(message, wire);
-        return sender_.send(wire);
+        return sender_.send(wire.kType, wire.payload, wire.kLength);
     }
     const hal::messaging::Sender& sender() const { return sender_; }
 
@@ -64,9 +64,9 @@ class TopicOut {
         if (!attached_) {
             return hal::Status::kNotReady;
         }
-        hal::messaging::Message wire;
+        protocol::Words<M> wire;
         protocol::encode(message, wire);
-        return writer_.publish(wire.type, wire.payload, wire.length);
+        return writer_.publish(wire.kType, wire.payload, wire.kLength);
     }
 
   private:
@@ -143,6 +143,19 @@ class PeerLinks {
             }
         }
     }
+    // Tries one link not attached yet, the links taking turns: an attach reads and checks
+    // the peer's directory, so a tick that retries does one such read, not N. True when
+    // that link attached.
+    bool try_attach_next() {
+        for (std::size_t k = 0; k < N; ++k) {
+            PeerLink& link = links_[(next_ + k) % N];
+            if (!link.attached()) {
+                next_ = (next_ + k + 1) % N;
+                return link.attach(peer_dpram_, mailbox_) == hal::Status::kOk;
+            }
+        }
+        return false;
+    }
     bool attached() const {
         for (const PeerLink& link : links_) {
             if (!link.attached()) {
@@ -156,6 +169,7 @@ class PeerLinks {
     const hal::SharedWindow (&peer_dpram_)[hal::kBoardCount];
     hal::Mailbox& mailbox_;
     std::array<PeerLink, N> links_;
+    std::size_t next_ = 0;  // where try_attach_next() looks first
 };
 
 // A heartbeat topic's liveness as a reader sees it: the counter must change within

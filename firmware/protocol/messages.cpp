@@ -14,19 +14,20 @@ using hal::messaging::Message;
 namespace {
 
 // One field list per message (fields() below) drives both directions: WordWriter takes
-// const fields, WordReader fills them and checks enum ranges.
+// const fields, WordReader fills them and checks enum ranges. Their one-word steps are
+// always inlined: a call per word costs more than the word (the senders run on the ticks).
 class WordWriter {
   public:
-    explicit WordWriter(Message& out) : out_(out) {}
-    void u32(std::uint32_t value) { out_.payload[at_++] = value; }
-    void f32(float value) { u32(std::bit_cast<std::uint32_t>(value)); }
-    void i32(std::int32_t value) { u32(static_cast<std::uint32_t>(value)); }
-    void u64(std::uint64_t value) {
+    explicit WordWriter(std::uint32_t* out) : out_(out) {}
+    [[gnu::always_inline]] void u32(std::uint32_t value) { out_[at_++] = value; }
+    [[gnu::always_inline]] void f32(float value) { u32(std::bit_cast<std::uint32_t>(value)); }
+    [[gnu::always_inline]] void i32(std::int32_t value) { u32(static_cast<std::uint32_t>(value)); }
+    [[gnu::always_inline]] void u64(std::uint64_t value) {
         u32(static_cast<std::uint32_t>(value >> 32));
         u32(static_cast<std::uint32_t>(value));
     }
     template <typename E>
-    void enumeration(const E& value, std::uint32_t, std::uint32_t) {
+    [[gnu::always_inline]] void enumeration(const E& value, std::uint32_t, std::uint32_t) {
         u32(static_cast<std::uint32_t>(value));
     }
     template <std::size_t N>
@@ -41,22 +42,26 @@ class WordWriter {
     std::size_t words() const { return at_; }
 
   private:
-    Message& out_;
+    std::uint32_t* out_;
     std::size_t at_ = 0;
 };
 
 class WordReader {
   public:
     explicit WordReader(const Message& in) : in_(in) {}
-    void u32(std::uint32_t& value) { value = in_.payload[at_++]; }
-    void f32(float& value) { value = std::bit_cast<float>(in_.payload[at_++]); }
-    void i32(std::int32_t& value) { value = static_cast<std::int32_t>(in_.payload[at_++]); }
-    void u64(std::uint64_t& value) {
+    [[gnu::always_inline]] void u32(std::uint32_t& value) { value = in_.payload[at_++]; }
+    [[gnu::always_inline]] void f32(float& value) {
+        value = std::bit_cast<float>(in_.payload[at_++]);
+    }
+    [[gnu::always_inline]] void i32(std::int32_t& value) {
+        value = static_cast<std::int32_t>(in_.payload[at_++]);
+    }
+    [[gnu::always_inline]] void u64(std::uint64_t& value) {
         const std::uint64_t high = in_.payload[at_++];
         value = (high << 32) | in_.payload[at_++];
     }
     template <typename E>
-    void enumeration(E& value, std::uint32_t lowest, std::uint32_t highest) {
+    [[gnu::always_inline]] void enumeration(E& value, std::uint32_t lowest, std::uint32_t highest) {
         const std::uint32_t word = in_.payload[at_++];
         ok_ = ok_ && word >= lowest && word <= highest;
         value = static_cast<E>(static_cast<std::underlying_type_t<E>>(word));
@@ -239,7 +244,7 @@ void fields(Io& io, M& m) requires std::is_same_v<std::remove_const_t<M>, Branch
 template <typename M>
 void encode_fields(const M& in, Message& out) {
     static_assert(M::kWords <= kChannelPayloadWords);
-    WordWriter writer(out);
+    WordWriter writer(out.payload);
     fields(writer, in);
     out.type = static_cast<std::uint16_t>(M::kType);
     out.length = static_cast<std::uint16_t>(writer.words());
@@ -306,6 +311,26 @@ void encode(const OffsetResetDone& in, Message& out) {
 void encode(const ProbeRecord& in, Message& out) {
     encode_fields(in, out);
 }
+
+template <typename M>
+void encode(const M& in, Words<M>& out) {
+    static_assert(M::kWords <= kChannelPayloadWords);
+    WordWriter writer(out.payload);
+    fields(writer, in);
+}
+template void encode(const SetPoint&, Words<SetPoint>&);
+template void encode(const ServoStatus&, Words<ServoStatus>&);
+template void encode(const ForceSample&, Words<ForceSample>&);
+template void encode(const Settled&, Words<Settled>&);
+template void encode(const Abort&, Words<Abort>&);
+template void encode(const Heartbeat&, Words<Heartbeat>&);
+template void encode(const AssemblyRecord&, Words<AssemblyRecord>&);
+template void encode(const TableChunk&, Words<TableChunk>&);
+template void encode(const BranchPointRecord&, Words<BranchPointRecord>&);
+template void encode(const OffsetResetDone&, Words<OffsetResetDone>&);
+template void encode(const ForceCommand&, Words<ForceCommand>&);
+template void encode(const MoveDone&, Words<MoveDone>&);
+template void encode(const ProbeRecord&, Words<ProbeRecord>&);
 
 Status decode(const Message& in, SetPoint& out) {
     return decode_fields(in, out);

@@ -322,6 +322,19 @@ void encode(const OffsetResetDone& in, hal::messaging::Message& out);
 void encode(const ForceCommand& in, hal::messaging::Message& out);
 void encode(const MoveDone& in, hal::messaging::Message& out);
 void encode(const ProbeRecord& in, hal::messaging::Message& out);
+// A message's payload in a buffer of exactly its size: what a sender hands a ring or a
+// topic, without a whole Message's room to clear on every send (encode(in, Message&)
+// writes the same words).
+template <typename M>
+struct Words {
+    static constexpr std::uint16_t kType = static_cast<std::uint16_t>(M::kType);
+    static constexpr std::uint16_t kLength = M::kWords;
+    std::uint32_t payload[M::kWords];
+};
+// Defined for every message above.
+template <typename M>
+void encode(const M& in, Words<M>& out);
+
 hal::Status decode(const hal::messaging::Message& in, SetPoint& out);
 hal::Status decode(const hal::messaging::Message& in, ServoStatus& out);
 hal::Status decode(const hal::messaging::Message& in, ForceSample& out);

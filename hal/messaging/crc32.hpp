@@ -14,6 +14,10 @@ class Crc32 {
     void add_bytes(const std::uint8_t* bytes, std::size_t count);
     void add_word(std::uint32_t word);
     void add_words(const std::uint32_t* words, std::size_t count);
+    // `first`, `second`, then the `count` words: an envelope's header, sequence and payload
+    // in one pass.
+    void add_words(std::uint32_t first, std::uint32_t second, const std::uint32_t* words,
+                   std::size_t count);
     std::uint32_t value() const { return ~state_; }
 
   private:

@@ -22,9 +22,7 @@ bool decode_header(std::uint32_t header, std::uint16_t& type, std::uint16_t& len
 std::uint32_t envelope_crc(std::uint32_t header, std::uint32_t sequence,
                            const std::uint32_t* payload, std::size_t length) {
     Crc32 crc;
-    crc.add_word(header);
-    crc.add_word(sequence);
-    crc.add_words(payload, length);
+    crc.add_words(header, sequence, payload, length);
     return crc.value();
 }
 
@@ -116,7 +114,13 @@ Status read_envelope(SharedWindow envelope, Message& out, VerifiedEnvelope& last
     last.valid = true;
     last.header = header;
     last.crc = stored_crc;
-    last.message = out;
+    // The words same_envelope() compares, not the whole Message's room.
+    last.message.type = out.type;
+    last.message.length = out.length;
+    last.message.sequence = out.sequence;
+    for (std::size_t i = 0; i < out.length; ++i) {
+        last.message.payload[i] = out.payload[i];
+    }
     return Status::kOk;
 }
 

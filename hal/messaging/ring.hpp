@@ -122,19 +122,18 @@ class RingConsumer : public RingEnd {
     // handler(const Message&) and returns how many it handed over.
     template <typename Handler>
     unsigned drain(Handler&& handler, unsigned budget) {
-        // Mostly there is nothing new: settle that before building a message buffer.
+        // Mostly there is nothing new: settle that first.
         if (budget == 0 || !has_news()) {
             return 0;
         }
         unsigned delivered = 0;
-        Message message;
         for (unsigned i = 0; i < budget; ++i) {
-            const Status status = pop(message);
+            const Status status = pop(drained_);
             if (status == Status::kNotReady || (status == Status::kCorrupt && head_damaged_)) {
                 break;
             }
             if (status == Status::kOk) {
-                handler(static_cast<const Message&>(message));
+                handler(static_cast<const Message&>(drained_));
                 ++delivered;
             }
         }
@@ -156,6 +155,9 @@ class RingConsumer : public RingEnd {
     bool synced_ = false;
     bool head_damaged_ = false;
     ConsumerStats stats_{};
+    // drain()'s buffer, kept, not rebuilt (zeroed) on every drain: clearing a Message's
+    // room costs more than most messages it carries.
+    Message drained_{};
 };
 
 }  // namespace mitpar::hal::messaging

@@ -68,6 +68,35 @@ TEST(PeerLinks, AttachWhatIsFormattedAndTheRestOnALaterTry) {
     EXPECT_TRUE(peers.attached());
 }
 
+TEST(PeerLinks, TryAttachNextTriesOneLinkATimeTakingTurns) {
+    ServoView view;
+    RingLink to_learner;
+    TopicOut status;
+    RingLink to_force_io;
+    PeerLinks<3> peers(view.peer_dpram, view.bus.port(BoardId::kServo),
+                       {PeerLink::ring(to_learner, BoardId::kLearner, protocol::kServoEvents),
+                        PeerLink::topic(status, BoardId::kLearner, protocol::kServoStatus),
+                        PeerLink::ring(to_force_io, BoardId::kForceIo, protocol::kMoveEvents)});
+
+    // The learner has not formatted its block: its two links fail in turn, and force_io's
+    // is not held up behind them.
+    view.format_force_io();
+    EXPECT_FALSE(peers.try_attach_next());
+    EXPECT_FALSE(peers.try_attach_next());
+    EXPECT_FALSE(to_force_io.attached());
+    EXPECT_TRUE(peers.try_attach_next());
+    EXPECT_TRUE(to_force_io.attached());
+    EXPECT_FALSE(to_learner.attached());
+
+    view.format_learner();
+    EXPECT_TRUE(peers.try_attach_next());
+    EXPECT_TRUE(to_learner.attached());
+    EXPECT_FALSE(status.attached()) << "one link a try";
+    EXPECT_TRUE(peers.try_attach_next());
+    EXPECT_TRUE(peers.attached());
+    EXPECT_FALSE(peers.try_attach_next()) << "nothing left to attach";
+}
+
 TEST(PeerLinks, ARingRingsThePeerWhoseBlockItIsIn) {
     ServoView view;
     view.format_learner();

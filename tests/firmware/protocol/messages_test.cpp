@@ -18,6 +18,14 @@ T round_trip(const T& in) {
     encode(in, wire);
     EXPECT_EQ(wire.type, static_cast<std::uint16_t>(T::kType));
     EXPECT_EQ(wire.length, T::kWords);
+    // A sender's exact-size encoding writes the same words.
+    Words<T> words;
+    encode(in, words);
+    EXPECT_EQ(words.kType, wire.type);
+    EXPECT_EQ(words.kLength, wire.length);
+    for (std::size_t i = 0; i < T::kWords; ++i) {
+        EXPECT_EQ(words.payload[i], wire.payload[i]) << "word " << i;
+    }
     T out{};
     EXPECT_EQ(decode(wire, out), Status::kOk);
     return out;

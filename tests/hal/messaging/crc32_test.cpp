@@ -46,6 +46,22 @@ TEST(Crc32, WordAtOnceEqualsItsFourBytesForEveryByteValue) {
     }
 }
 
+TEST(Crc32, TwoLeadingWordsThenMoreEqualWordAtATime) {
+    const std::uint32_t words[] = {0xDEADBEEFu, 0x01234567u, 0x89ABCDEFu, 0u, 0xFFFFFFFFu};
+    Crc32 one_pass;
+    one_pass.add_byte(0x5A);  // continues a state, not only a fresh one
+    one_pass.add_words(words[0], words[1], words + 2, 3);
+    Crc32 word_at_a_time;
+    word_at_a_time.add_byte(0x5A);
+    for (const std::uint32_t w : words) {
+        word_at_a_time.add_word(w);
+    }
+    EXPECT_EQ(one_pass.value(), word_at_a_time.value());
+    Crc32 none_after;
+    none_after.add_words(words[0], words[1], nullptr, 0);
+    EXPECT_EQ(none_after.value(), crc32_words(words, 2));
+}
+
 TEST(Crc32, IncrementalEqualsOneShot) {
     const std::uint8_t bytes[] = {1, 2, 3, 4, 5, 6, 7, 8, 9, 10};
     Crc32 crc;
