@@ -1,8 +1,11 @@
 # The servo image's control services: six-axis PD with velocity estimation, set-point
-# slewing, the safety supervisor and the `status` text. Knows hal/ interfaces only.
+# slewing, the safety supervisor, move-done detection and the `status` text. Knows hal/
+# interfaces only.
 mitpar_firmware_library(mitpar_servo
   axis_config.cpp
   dac_scale.cpp
+  frozen_encoder_detector.cpp
+  move_done_detector.cpp
   pd_law.cpp
   servo_controller.cpp
   servo_status.cpp

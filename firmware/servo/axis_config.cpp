@@ -1,5 +1,7 @@
 #include "firmware/servo/axis_config.hpp"
 
+#include "firmware/servo/fixed_point.hpp"
+
 namespace mitpar::firmware::servo {
 
 namespace {
@@ -84,9 +86,10 @@ ServoConfig default_servo_config() {
 
 namespace {
 
-// A float holds integers exactly up to 2^24; keeping set points below 2^22 counts
-// leaves them a resolution of 1/2 count or better.
-constexpr float kMaxSetPointCounts = 4194304.0f;
+// The tick's Q8 sums stay in 32 bits within these (fixed_point.hpp); a float target
+// there resolves a quarter count or better.
+constexpr auto kMaxTravel = static_cast<float>(kMaxTravelCounts);
+constexpr auto kMaxFollowingError = static_cast<float>(kMaxFollowingErrorCounts);
 
 bool axis_valid(const AxisConfig& axis, float tick_hz) {
     const AxisLimits& l = axis.limits;
@@ -95,9 +98,10 @@ bool axis_valid(const AxisConfig& axis, float tick_hz) {
                           axis.gains.rate_weight <= 1.0f && l.max_rate > 0.0f &&
                           l.following_error > 0.0f && l.dac_volts > 0.0f && l.in_position > 0.0f &&
                           axis.frozen.drive_volts > 0.0f && axis.frozen.ticks > 0;
-    const float max_counts = kMaxSetPointCounts / axis.counts_per_unit;
-    const bool travel =
-        l.travel_min < l.travel_max && l.travel_min >= -max_counts && l.travel_max <= max_counts;
+    const float max_travel = kMaxTravel / axis.counts_per_unit;
+    const bool travel = l.travel_min < l.travel_max && l.travel_min >= -max_travel &&
+                        l.travel_max <= max_travel &&
+                        l.following_error * axis.counts_per_unit <= kMaxFollowingError;
     // A frozen-encoder threshold above the saturation could never be reached, and a
     // set-point step per tick beyond the following-error limit would trip every move.
     const bool consistent = axis.frozen.drive_volts < l.dac_volts &&

@@ -64,8 +64,8 @@ struct ServoConfig {
 ServoConfig default_servo_config();
 
 // kInvalidArgument when a value cannot work: non-positive scale, gains or limits, a
-// tick slower than 1 kHz, travel beyond what a float set point resolves to a fraction of
-// a count.
+// tick slower than 1 kHz, travel beyond kMaxTravelCounts or a following-error limit beyond
+// kMaxFollowingErrorCounts (what the tick's 32-bit sums hold, fixed_point.hpp).
 hal::Status validate(const ServoConfig& config);
 
 // The first axis whose target is outside its travel (a NaN is), or kAxisCount if none.

@@ -1,46 +1,46 @@
 // Set-point slewing: the set point moves toward the target by at most a fixed step per
-// tick, so a step in the target becomes a ramp and the set point never jumps.
+// tick, so a step in the target becomes a ramp and the set point never jumps. Q8 counts
+// (fixed_point.hpp), kept as the slew left from the set point to the target: the caller
+// keeps the set point itself (relative to its reading) and adds each step to it.
 #pragma once
+
+#include <cstdint>
+
+#include "firmware/servo/fixed_point.hpp"
 
 namespace mitpar::firmware::servo {
 
 class RateLimiter {
   public:
-    void configure(float max_step_per_tick) { max_step_ = max_step_per_tick; }
+    // 1 .. kMaxFollowingErrorCounts in Q8 (validate() keeps a step below the limit).
+    void configure(std::int32_t max_step_q8) { max_step_q8_ = max_step_q8; }
 
-    // Set point and target both at `position` (bumpless start).
-    void reset(float position) {
-        set_point_ = position;
-        target_ = position;
-        step_ = 0.0f;
+    // The set point on its target (bumpless start).
+    void reset() {
+        remaining_q8_ = 0;
+        step_q8_ = 0;
     }
 
-    void set_target(float target) { target_ = target; }
+    // A new target, `remaining_q8` from the set point: |remaining_q8| <= kMaxSlewQ8.
+    void set_remaining(std::int32_t remaining_q8) { remaining_q8_ = remaining_q8; }
 
-    // Advances one tick; returns the new set point.
-    float step() {
-        float d = target_ - set_point_;
-        if (d > max_step_) {
-            d = max_step_;
-        } else if (d < -max_step_) {
-            d = -max_step_;
-        }
-        set_point_ += d;
-        step_ = d;
-        return set_point_;
+    // Advances one tick; returns the set point's step.
+    std::int32_t step() {
+        step_q8_ = saturate(remaining_q8_, -max_step_q8_, max_step_q8_);
+        remaining_q8_ -= step_q8_;
+        return step_q8_;
     }
 
-    float set_point() const { return set_point_; }
-    float target() const { return target_; }
-    // The set point's velocity over the last step, units per tick.
-    float rate() const { return step_; }
-    bool at_target() const { return set_point_ == target_; }
+    // Target - set point.
+    std::int32_t remaining_q8() const { return remaining_q8_; }
+    // The set point's velocity over the last step, Q8 counts per tick.
+    std::int32_t rate_q8() const { return step_q8_; }
+    bool at_target() const { return remaining_q8_ == 0; }
 
   private:
-    float max_step_ = 0.0f;
-    float set_point_ = 0.0f;
-    float target_ = 0.0f;
-    float step_ = 0.0f;
+    std::int32_t max_step_q8_ = 0;
+    std::int32_t remaining_q8_ = 0;
+    std::int32_t step_q8_ = 0;
 };
 
 }  // namespace mitpar::firmware::servo

@@ -2,13 +2,18 @@
 // points, runs the PD laws, writes the DACs and lets the safety supervisor trip to the
 // safe state (amplifiers off, every axis DAC at 0 V) on the same tick.
 //
-// REQUIREMENT, 68881 context: tick() uses the FPU. On the IV-3201A it runs from the
-// timer interrupt, and an interrupt entry saves only the integer registers unless it is
-// installed with FpuContext::kSaved (board/ironics_iv3201a/interrupts.hpp). The
-// tick's ISR entry MUST save the 68881 state before calling tick() (FSAVE; if the frame
-// is not null, FMOVEM.X FP0-FP7 and FMOVEM.L FPCR/FPSR/FPIAR) and restore it on the way
+// Arithmetic: the tick is integer (fixed_point.hpp): encoder counts, Q8 set points and
+// errors, Q16 velocities, the PD law straight in DAC counts; every limit is converted to
+// those units once, in init(). Floats are in init(), set_target() (units to counts) and
+// the conversions back to units (status(), position(), following_error()).
+//
+// REQUIREMENT, 68881 context: those conversions use the FPU, and they run on the tick (a
+// move's end, a trip, a publish). On the IV-3201A the tick runs from the timer interrupt,
+// and an interrupt entry saves only the integer registers unless it is installed with
+// FpuContext::kSaved (board/ironics_iv3201a/interrupts.hpp). The tick's ISR entry MUST
+// save the 68881 state before calling tick() (FSAVE; if the frame is not null, FMOVEM.X
+// of the call-clobbered FP0-FP1 and FMOVEM.L FPCR/FPSR/FPIAR) and restore it on the way
 // out (FMOVEM, FRESTORE), or the interrupted code's floating-point state is corrupted.
-// The alternative is to run tick() outside the interrupt, signalled by it.
 //
 // Context: set_target, note_heartbeat, note_overload, enable, disable, reset_trip and
 // status run in the tick's context (the messaging receivers are polled on the tick,
@@ -25,6 +30,7 @@
 
 #include "firmware/servo/axis_config.hpp"
 #include "firmware/servo/dac_scale.hpp"
+#include "firmware/servo/fixed_point.hpp"
 #include "firmware/servo/frozen_encoder_detector.hpp"
 #include "firmware/servo/pd_law.hpp"
 #include "firmware/servo/rate_limiter.hpp"
@@ -40,24 +46,25 @@
 namespace mitpar::firmware::servo {
 
 // Where one axis is wired, as the composition binds it (board/cage/cage_table.hpp on the
-// boards): its channel on ServoDevices::encoders, its amplifier-command DAC channel and
-// its amplifier-enable lines on ServoDevices::dio (active high).
-template <class Dac>
+// boards): its encoder channel, its amplifier-command DAC channel and its amplifier-enable
+// lines on ServoDevices::dio (active high). Each axis holds its own devices, so the tick
+// reaches a channel in one call.
+template <class Encoders, class Dac>
 struct AxisDrive {
+    Encoders* encoder = nullptr;
+    unsigned encoder_channel = 0;
     Dac* dac = nullptr;
     unsigned dac_channel = 0;
-    unsigned encoder_channel = 0;
     std::uint16_t amplifier_enable = 0;
 };
 
-template <class Dac>
-using AxisDrives = std::array<AxisDrive<Dac>, kAxisCount>;
+template <class Encoders, class Dac>
+using AxisDrives = std::array<AxisDrive<Encoders, Dac>, kAxisCount>;
 
 template <class Encoders, class Dac, class Dio>
 struct ServoDevices {
-    Encoders& encoders;
     Dio& dio;  // amplifier enables
-    AxisDrives<Dac> axes;
+    AxisDrives<Encoders, Dac> axes;
 };
 
 template <class Encoders, class Dac, class Dio>
@@ -92,26 +99,58 @@ class BasicServoController {
     void tick(hal::Microseconds now);
 
     ServoState state() const { return state_; }
+    AmplifierState amplifiers() const { return amplifiers_; }
     const Trip& trip() const { return supervisor_.trip_record(); }
     std::uint32_t tick_count() const { return tick_; }
+    std::uint32_t move_id() const { return move_id_; }
+    hal::Microseconds heartbeat_age() const { return supervisor_.heartbeat_age(now_); }
+    // Every axis in engineering units: for the console and tests, not for every tick.
     ServoStatus status() const;
+
+    // One axis as the tick sees it, in counts (cheap: for a check on every tick).
+    AxisMotion motion(unsigned axis) const {
+        const Axis& a = axes_[axis];
+        return {a.counts, a.estimator.velocity_q16(), a.following_error_q8, a.limiter.at_target()};
+    }
+    // One axis in units, from the latest reading (a few 68881 operations each).
+    float position(unsigned axis) const {
+        return static_cast<float>(axes_[axis].counts) * axes_[axis].unit_per_count;
+    }
+    // Set point - position; a tripped axis shows how far it has drifted (up to kMaxErrorQ8).
+    float following_error(unsigned axis) const {
+        return static_cast<float>(axes_[axis].following_error_q8) * axes_[axis].unit_per_q8;
+    }
+    // Every axis's position and following error in units (kAxisCount each), in one pass:
+    // what a published status carries. A reading or an error the same as at the last call
+    // reuses that call's float (a conversion is three 68881 operations; an idle axis's
+    // values do not change between publishes).
+    void positions_and_errors(float* position, float* following_error);
+    // The targets as last accepted (or held at enable()), units.
+    const AxisPositions& targets() const { return targets_; }
 
   private:
     struct Axis {
-        AxisDrive<Dac> io;
+        AxisDrive<Encoders, Dac> io;
         std::uint8_t index = 0;
         PdCoefficients pd{};
         DacScale scale{};
-        float following_limit = 0.0f;  // counts
-        float in_position = 0.0f;      // counts
-        float unit_per_count = 0.0f;   // 1 / counts_per_unit, once, not per status
+        std::int32_t following_limit_q8 = 0;  // |error| above trips
+        std::int32_t in_position_q8 = 0;      // |error| at or below is in position
+        float q8_per_unit = 0.0f;             // targets to Q8 counts
+        float unit_per_count = 0.0f;          // 1 / counts_per_unit, once, not per status
+        float unit_per_q8 = 0.0f;
         VelocityEstimator estimator;
         RateLimiter limiter;
         FrozenEncoderDetector frozen;
         std::int32_t counts = 0;
-        float following_error = 0.0f;  // counts
-        float drive = 0.0f;
+        // Set point - the latest reading, saturated at +-kMaxErrorQ8: the set point itself.
+        std::int32_t following_error_q8 = 0;
         std::int16_t dac_counts = 0;
+        // positions_and_errors()'s last conversions (0 is 0.0 at any scale).
+        std::int32_t converted_counts = 0;
+        float converted_position = 0.0f;
+        std::int32_t converted_error_q8 = 0;
+        float converted_error = 0.0f;
     };
 
     hal::Status check_wiring();
@@ -122,9 +161,9 @@ class BasicServoController {
     void trip_on_error(hal::Status status, const Axis& axis);
 
     ServoConfig config_;
-    Encoders& encoders_;
     Dio& dio_;
     std::array<Axis, kAxisCount> axes_{};
+    AxisPositions targets_{};
     SafetySupervisor supervisor_;
     float tick_hz_ = 0.0f;
     std::uint16_t enable_mask_ = 0;
@@ -138,6 +177,7 @@ class BasicServoController {
 
 using ServoController = BasicServoController<hal::EncoderBank, hal::AnalogOutput, hal::DigitalIo>;
 using HalServoDevices = ServoDevices<hal::EncoderBank, hal::AnalogOutput, hal::DigitalIo>;
+using HalAxisDrives = AxisDrives<hal::EncoderBank, hal::AnalogOutput>;
 
 extern template class BasicServoController<hal::EncoderBank, hal::AnalogOutput, hal::DigitalIo>;
 

@@ -2,17 +2,21 @@
 // servo_controller.cpp, devirtualised ones in benchmarks).
 #pragma once
 
+#include <math.h>
+
+#include <array>
+
 #include "firmware/servo/servo_controller.hpp"
 
 namespace mitpar::firmware::servo {
 
+static_assert(VelocityEstimator::kMaxStateQ16 <= kMaxLawVelocityQ16,
+              "the estimator's velocity must be within the PD law's bound");
+
 template <class E, class D, class I>
 BasicServoController<E, D, I>::BasicServoController(const ServoConfig& config,
                                                     const Devices& devices)
-    : config_(config),
-      encoders_(devices.encoders),
-      dio_(devices.dio),
-      supervisor_(config.heartbeat_timeout_us) {
+    : config_(config), dio_(devices.dio), supervisor_(config.heartbeat_timeout_us) {
     for (unsigned i = 0; i < kAxisCount; ++i) {
         axes_[i].io = devices.axes[i];
         axes_[i].index = static_cast<std::uint8_t>(i);
@@ -23,16 +27,17 @@ template <class E, class D, class I>
 hal::Status BasicServoController<E, D, I>::check_wiring() {
     std::uint16_t enables = 0;
     for (const Axis& axis : axes_) {
-        const AxisDrive<D>& io = axis.io;
+        const AxisDrive<E, D>& io = axis.io;
         if (io.dac == nullptr || io.dac_channel >= io.dac->channel_count() ||
-            io.encoder_channel >= encoders_.channel_count() || io.amplifier_enable == 0 ||
-            (enables & io.amplifier_enable) != 0) {
+            io.encoder == nullptr || io.encoder_channel >= io.encoder->channel_count() ||
+            io.amplifier_enable == 0 || (enables & io.amplifier_enable) != 0) {
             return hal::Status::kInvalidArgument;
         }
         enables = static_cast<std::uint16_t>(enables | io.amplifier_enable);
         for (const Axis& other : axes_) {
             const bool same_dac = other.io.dac == io.dac && other.io.dac_channel == io.dac_channel;
-            const bool same_encoder = other.io.encoder_channel == io.encoder_channel;
+            const bool same_encoder =
+                other.io.encoder == io.encoder && other.io.encoder_channel == io.encoder_channel;
             if (other.index != axis.index && (same_dac || same_encoder)) {
                 return hal::Status::kInvalidArgument;
             }
@@ -51,19 +56,29 @@ hal::Status BasicServoController<E, D, I>::init() {
     enable_mask_ = 0;
     for (Axis& axis : axes_) {
         const AxisConfig& c = config_.axes[axis.index];
-        if (dac_scale_for(axis.io.dac->range(), axis.scale) != hal::Status::kOk) {
+        std::int16_t frozen_counts = 0;
+        if (dac_scale_for(axis.io.dac->range(), axis.scale) != hal::Status::kOk ||
+            pd_coefficients(c, tick_hz_, axis.scale, axis.pd) != hal::Status::kOk ||
+            frozen_drive_counts(c.frozen, axis.scale, axis.pd.max_counts, frozen_counts) !=
+                hal::Status::kOk) {
             return hal::Status::kInvalidArgument;
         }
-        axis.pd = pd_coefficients(c, tick_hz_);
-        if (axis.pd.limit_volts > axis.scale.max_volts) {
-            axis.pd.limit_volts = axis.scale.max_volts;
-        }
-        axis.following_limit = c.limits.following_error * c.counts_per_unit;
-        axis.in_position = c.limits.in_position * c.counts_per_unit;
+        // validate() bounds both by kMaxFollowingErrorCounts, so Q8 they fit 32 bits.
+        const auto q8_per_count = static_cast<float>(kPositionOne);
+        axis.following_limit_q8 =
+            round_to_int32(floorf(c.limits.following_error * c.counts_per_unit * q8_per_count));
+        axis.in_position_q8 =
+            round_to_int32(floorf(c.limits.in_position * c.counts_per_unit * q8_per_count));
+        axis.q8_per_unit = c.counts_per_unit * q8_per_count;
         axis.unit_per_count = 1.0f / c.counts_per_unit;
+        axis.unit_per_q8 = axis.unit_per_count / q8_per_count;
         axis.estimator.configure(gains);
-        axis.limiter.configure(c.limits.max_rate * c.counts_per_unit / tick_hz_);
-        axis.frozen.configure(c.frozen);
+        // validate() keeps a step below the following-error limit (so within the law's
+        // bound); at least 1/256 count.
+        const std::int32_t step =
+            round_to_int32(c.limits.max_rate * c.counts_per_unit / tick_hz_ * q8_per_count);
+        axis.limiter.configure(saturate(step, 1, kMaxLawRateQ8));
+        axis.frozen.configure(frozen_counts, c.frozen.ticks);
         enable_mask_ = static_cast<std::uint16_t>(enable_mask_ | axis.io.amplifier_enable);
     }
     state_ = ServoState::kDisabled;
@@ -78,7 +93,7 @@ hal::Status BasicServoController<E, D, I>::enable(hal::Microseconds now) {
     }
     for (Axis& axis : axes_) {
         std::int32_t counts = 0;
-        const hal::Status s = encoders_.read(axis.io.encoder_channel, counts);
+        const hal::Status s = axis.io.encoder->read(axis.io.encoder_channel, counts);
         if (s != hal::Status::kOk) {
             trip_on_error(s, axis);
             go_safe();
@@ -86,9 +101,10 @@ hal::Status BasicServoController<E, D, I>::enable(hal::Microseconds now) {
         }
         axis.counts = counts;
         axis.estimator.reset(counts);
-        axis.limiter.reset(static_cast<float>(counts));
+        axis.limiter.reset();
         axis.frozen.reset(counts);
-        axis.following_error = 0.0f;
+        axis.following_error_q8 = 0;
+        targets_[axis.index] = position(axis.index);
     }
     const hal::Status s = dio_.write_outputs(enable_mask_, enable_mask_);
     if (s != hal::Status::kOk) {
@@ -128,9 +144,24 @@ hal::Status BasicServoController<E, D, I>::set_target(const AxisPositions& targe
     if (first_axis_outside_travel(config_, target) != kAxisCount) {
         return hal::Status::kInvalidArgument;
     }
-    for (Axis& axis : axes_) {
-        axis.limiter.set_target(target[axis.index] * config_.axes[axis.index].counts_per_unit);
+    // Inside travel, within kMaxTravelCounts (validate()): Q8 fits 32 bits, rounded to the
+    // nearest 1/256 count with no range checks. The slew from the set point: a set point as
+    // far from the travel as the travel's span is refused.
+    std::array<std::int32_t, kAxisCount> remaining{};
+    for (const Axis& axis : axes_) {
+        const float q8 = target[axis.index] * axis.q8_per_unit;
+        const auto target_q8 = static_cast<std::int32_t>(q8 >= 0.0f ? q8 + 0.5f : q8 - 0.5f);
+        const std::int64_t slew =
+            std::int64_t{target_q8} - (to_position_q8(axis.counts) + axis.following_error_q8);
+        if (slew > kMaxSlewQ8 || slew < -kMaxSlewQ8) {
+            return hal::Status::kInvalidArgument;
+        }
+        remaining[axis.index] = static_cast<std::int32_t>(slew);
     }
+    for (Axis& axis : axes_) {
+        axis.limiter.set_remaining(remaining[axis.index]);
+    }
+    targets_ = target;
     move_id_ = move_id;
     return hal::Status::kOk;
 }
@@ -168,13 +199,17 @@ template <class E, class D, class I>
 void BasicServoController<E, D, I>::read_encoders() {
     for (Axis& axis : axes_) {
         std::int32_t counts = 0;
-        const hal::Status s = encoders_.read(axis.io.encoder_channel, counts);
+        const hal::Status s = axis.io.encoder->read(axis.io.encoder_channel, counts);
         if (s != hal::Status::kOk) {
             trip_on_error(s, axis);
             continue;
         }
         axis.counts = counts;
-        axis.estimator.update(counts);
+        // The set point stays where it was: its error grows by what the axis moved.
+        const std::int32_t moved =
+            saturate(axis.estimator.update(counts), -kMaxMovedCounts, kMaxMovedCounts);
+        axis.following_error_q8 =
+            saturate(axis.following_error_q8 - moved * kPositionOne, -kMaxErrorQ8, kMaxErrorQ8);
     }
 }
 
@@ -183,9 +218,10 @@ void BasicServoController<E, D, I>::servo_axes() {
     // Every check before any drive is written: a fault found on this tick never gets
     // one more tick of drive.
     for (Axis& axis : axes_) {
-        axis.following_error = axis.limiter.step() - static_cast<float>(axis.counts);
-        if (axis.following_error > axis.following_limit ||
-            axis.following_error < -axis.following_limit) {
+        // Within kMaxErrorQ8 + a step (fixed_point.hpp); saturated again on the next reading.
+        const std::int32_t error = axis.following_error_q8 + axis.limiter.step();
+        axis.following_error_q8 = error;
+        if (error > axis.following_limit_q8 || error < -axis.following_limit_q8) {
             supervisor_.trip(TripCause::kFollowingError, axis.index, hal::Status::kOk, tick_);
         }
         if (axis.frozen.update(axis.counts)) {
@@ -200,15 +236,14 @@ void BasicServoController<E, D, I>::servo_axes() {
 template <class E, class D, class I>
 void BasicServoController<E, D, I>::write_drives() {
     for (Axis& axis : axes_) {
-        axis.drive =
-            pd_volts(axis.pd, axis.following_error, axis.limiter.rate(), axis.estimator.velocity());
-        axis.dac_counts = axis.scale.to_counts(axis.drive);
+        axis.dac_counts = pd_counts(axis.pd, axis.following_error_q8, axis.limiter.rate_q8(),
+                                    axis.estimator.velocity_q16());
         const hal::Status s = axis.io.dac->write(axis.io.dac_channel, axis.dac_counts);
         if (s != hal::Status::kOk) {
             trip_on_error(s, axis);
             return;
         }
-        axis.frozen.note_drive(axis.drive);
+        axis.frozen.note_drive(axis.dac_counts);
     }
 }
 
@@ -219,12 +254,27 @@ void BasicServoController<E, D, I>::go_safe() {
     amplifiers_ = s == hal::Status::kOk ? AmplifierState::kOff : AmplifierState::kUnknown;
     bool all_ok = s == hal::Status::kOk;
     for (Axis& axis : axes_) {
-        axis.drive = 0.0f;
         axis.dac_counts = 0;
-        axis.frozen.note_drive(0.0f);
+        axis.frozen.note_drive(0);
         all_ok = axis.io.dac->write(axis.io.dac_channel, 0) == hal::Status::kOk && all_ok;
     }
     safe_confirmed_ = all_ok;
+}
+
+template <class E, class D, class I>
+void BasicServoController<E, D, I>::positions_and_errors(float* position, float* following_error) {
+    for (Axis& axis : axes_) {
+        if (axis.counts != axis.converted_counts) {
+            axis.converted_counts = axis.counts;
+            axis.converted_position = static_cast<float>(axis.counts) * axis.unit_per_count;
+        }
+        if (axis.following_error_q8 != axis.converted_error_q8) {
+            axis.converted_error_q8 = axis.following_error_q8;
+            axis.converted_error = static_cast<float>(axis.following_error_q8) * axis.unit_per_q8;
+        }
+        position[axis.index] = axis.converted_position;
+        following_error[axis.index] = axis.converted_error;
+    }
 }
 
 template <class E, class D, class I>
@@ -235,7 +285,7 @@ ServoStatus BasicServoController<E, D, I>::status() const {
     out.amplifiers = amplifiers_;
     out.trip = supervisor_.trip_record();
     out.move_id = move_id_;
-    out.heartbeat_age_us = supervisor_.heartbeat_age(now_);
+    out.heartbeat_age_us = heartbeat_age();
     bool done = true;
     for (const Axis& axis : axes_) {
         const AxisConfig& c = config_.axes[axis.index];
@@ -244,17 +294,20 @@ ServoStatus BasicServoController<E, D, I>::status() const {
         a.name = hal::name_of(hal::axis_at(axis.index));
         a.unit = c.unit;
         a.counts = axis.counts;
-        a.position = static_cast<float>(axis.counts) * per_count;
+        a.position = position(axis.index);
         a.velocity = axis.estimator.velocity() * tick_hz_ * per_count;
-        a.set_point = axis.limiter.set_point() * per_count;
-        a.target = axis.limiter.target() * per_count;
+        const std::int32_t error = axis.following_error_q8;
+        const float set_point =
+            static_cast<float>(axis.counts) + static_cast<float>(error) / kPositionOne;
+        a.set_point = set_point * per_count;
+        a.target = (set_point + static_cast<float>(axis.limiter.remaining_q8()) / kPositionOne) *
+                   per_count;
         // From the latest reading, so a tripped axis shows how far it has drifted.
-        const float error = axis.limiter.set_point() - static_cast<float>(axis.counts);
-        a.following_error = error * per_count;
-        a.drive_volts = axis.drive;
+        a.following_error = following_error(axis.index);
+        a.drive_volts = axis.scale.to_volts(axis.dac_counts);
         a.dac_counts = axis.dac_counts;
         a.in_position = state_ == ServoState::kRunning && axis.limiter.at_target() &&
-                        error <= axis.in_position && error >= -axis.in_position;
+                        error <= axis.in_position_q8 && error >= -axis.in_position_q8;
         done = done && a.in_position;
     }
     out.move_done = done;

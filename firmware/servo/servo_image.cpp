@@ -1,9 +1,8 @@
 #include "firmware/servo/servo_image.hpp"
 
+#include <array>
 #include <cinttypes>
 #include <cstdio>
-
-#include <math.h>
 
 #include "firmware/protocol/cell_channels.hpp"
 #include "firmware/servo/status_format.hpp"
@@ -20,10 +19,10 @@ namespace {
 constexpr unsigned kX = hal::index_of(Axis::kX);
 constexpr unsigned kZ = hal::index_of(Axis::kZ);
 constexpr unsigned kTilt = hal::index_of(Axis::kTilt);
-constexpr unsigned kPoseAxes[] = {kX, kZ, kTilt};  // the grip pose's axes, still_ order
 
-bool near(float value, float tolerance) {
-    return fabsf(value) <= tolerance;
+// A period in ticks for a countdown: at least 1.
+std::uint32_t every(std::uint32_t ticks) {
+    return ticks > 0 ? ticks : 1;
 }
 
 std::uint32_t fault_bits(TripCause cause) {
@@ -52,31 +51,15 @@ protocol::Component axis_component(std::uint8_t axis) {
 
 }  // namespace
 
-Status WiredEncoders::read(unsigned channel, std::int32_t& counts) {
-    if (channel >= kAxisCount) {
-        return Status::kInvalidArgument;
-    }
-    const hal::AxisIo& axis = platform_.axes[channel];
-    return axis.encoder->read(axis.encoder_channel, counts);
-}
-
-Status WiredEncoders::preset(unsigned channel, std::int32_t counts) {
-    if (channel >= kAxisCount) {
-        return Status::kInvalidArgument;
-    }
-    const hal::AxisIo& axis = platform_.axes[channel];
-    return axis.encoder->preset(axis.encoder_channel, counts);
-}
-
 namespace {
 
-// The controller's view of the platform's wiring: encoder channel i of WiredEncoders is
-// axis i.
-AxisDrives<hal::AnalogOutput> axis_drives(const hal::ServoPlatform& platform) {
-    AxisDrives<hal::AnalogOutput> drives{};
+// The controller's view of the platform's wiring.
+HalAxisDrives axis_drives(const hal::ServoPlatform& platform) {
+    HalAxisDrives drives{};
     for (unsigned i = 0; i < kAxisCount; ++i) {
         const hal::AxisIo& axis = platform.axes[i];
-        drives[i] = {axis.dac, axis.dac_channel, i, axis.amplifier_enable};
+        drives[i] = {axis.encoder, axis.encoder_channel, axis.dac, axis.dac_channel,
+                     axis.amplifier_enable};
     }
     return drives;
 }
@@ -86,19 +69,14 @@ AxisDrives<hal::AnalogOutput> axis_drives(const hal::ServoPlatform& platform) {
 ServoImage::ServoImage(hal::ServoPlatform& platform, const ServoImageConfig& config)
     : platform_(platform),
       config_(config),
-      encoders_(platform),
-      controller_(config_.servo,
-                  HalServoDevices{encoders_, platform.amplifier_io, axis_drives(platform)}),
+      controller_(config_.servo, HalServoDevices{platform.amplifier_io, axis_drives(platform)}),
       peers_(platform.peer_dpram, platform.mailbox,
              {PeerLink::ring(to_learner_, BoardId::kLearner, protocol::kServoEvents),
               PeerLink::topic(status_topic_, BoardId::kLearner, protocol::kServoStatus),
               PeerLink::topic(heartbeat_topic_, BoardId::kLearner, protocol::kServoHeartbeat),
               PeerLink::ring(to_force_io_, BoardId::kForceIo, protocol::kMoveEvents)}),
       console_(platform.console, "servo> ", &ServoImage::on_command, this) {
-    for (unsigned i = 0; i < 3; ++i) {
-        still_[i].configure(config_.move_done.still_band_counts /
-                            config_.servo.axes[kPoseAxes[i]].counts_per_unit);
-    }
+    move_done_.configure(config_.move_done, config_.servo);
 }
 
 Status ServoImage::start() {
@@ -124,6 +102,9 @@ Status ServoImage::start() {
         return status;
     }
     peers_.try_attach();  // the peers may not be formatted yet: retried from the tick
+    all_attached_ = peers_.attached();
+    attach_countdown_ = every(config_.attach_every);
+    publish_countdown_ = every(config_.publish_every);
     console_.begin();
     return Status::kOk;
 }
@@ -132,8 +113,10 @@ void ServoImage::on_tick() {
     const hal::Microseconds now = platform_.clock.now();
     ++ticks_;
     ++progress_;
-    if (!peers_attached() && ticks_ % config_.attach_every == 0) {
-        peers_.try_attach();
+    if (!all_attached_ && --attach_countdown_ == 0) {
+        // One link a tick while they attach; after a link that is not ready, a pause.
+        attach_countdown_ = peers_.try_attach_next() ? 1 : every(config_.attach_every);
+        all_attached_ = peers_.attached();
     }
     if (reset_requested_) {
         reset_requested_ = false;
@@ -149,18 +132,20 @@ void ServoImage::on_tick() {
     }
     controller_.tick(now);
 
-    // The status is six axes in engineering units: built only on a tick that reads it (a
-    // move to follow, a trip to report, a publish), not on the settle's idle ticks.
+    // Engineering units only for what leaves the board: a move's end, a trip, a publish.
+    // The checks are here, not in the callees, so an idle tick calls neither.
     const ServoState state = controller_.state();
-    const bool publishing = ticks_ % config_.publish_every == 0;
-    if (!following_move(state) && !trip_to_report(state) && !publishing) {
-        return;
+    if (following_move(state)) {
+        track_move();
     }
-    const ServoStatus status = controller_.status();
-    track_move(status);
-    report_trip(status);
-    if (publishing) {
-        publish(status);
+    if (trip_to_report(state)) {
+        report_trip();
+    }
+    if (--publish_countdown_ == 0) {
+        publish_countdown_ = every(config_.publish_every);
+        if (published_at_ != ticks_) {
+            publish();
+        }
     }
 }
 
@@ -226,11 +211,7 @@ void ServoImage::refuse(std::uint32_t move_id, const AxisPositions& target) {
 }
 
 void ServoImage::apply(const protocol::SetPoint& set_point) {
-    const ServoStatus now = controller_.status();
-    AxisPositions target{};
-    for (unsigned i = 0; i < kAxisCount; ++i) {
-        target[i] = now.axes[i].target;
-    }
+    AxisPositions target = controller_.targets();
     if (set_point.frame == protocol::SetPointFrame::kGrip) {
         target[kX] = set_point.grip_x_in;
         target[kZ] = set_point.grip_z_in;
@@ -251,76 +232,46 @@ void ServoImage::apply(const protocol::SetPoint& set_point) {
     move_pending_ = true;
     move_id_ = set_point.move_id;
     commanded_z_ = target[kZ];
-    arrived_ticks_ = 0;
-    at_target_ticks_ = 0;
-    for (StillDetector& still : still_) {
-        still.restart(0.0f);
-    }
+    move_done_.restart();
 }
 
-void ServoImage::track_move(const ServoStatus& status) {
-    if (!following_move(status.state)) {
-        return;
+void ServoImage::track_move() {
+    std::array<AxisMotion, kPoseAxisCount> pose;
+    for (unsigned i = 0; i < kPoseAxisCount; ++i) {
+        pose[i] = controller_.motion(kPoseAxes[i]);
     }
-    const MoveDoneConfig& limits = config_.move_done;
-    bool arrived = true;
-    bool at_targets = true;
-    std::uint32_t still_ticks = limits.stalled_ticks;
-    for (unsigned i = 0; i < 3; ++i) {
-        const AxisStatus& a = status.axes[kPoseAxes[i]];
-        const bool rotary = kPoseAxes[i] == kTilt;
-        const bool at_target = a.set_point == a.target;
-        at_targets = at_targets && at_target;
-        arrived = arrived && at_target &&
-                  near(a.velocity, rotary ? limits.rest_rad_per_s : limits.rest_in_per_s) &&
-                  near(a.target - a.position, rotary ? limits.position_rad : limits.position_in);
-        if (at_target) {
-            const std::uint32_t t = still_[i].update(a.position);
-            still_ticks = t < still_ticks ? t : still_ticks;
-        } else {
-            still_[i].restart(a.position);
-            still_ticks = 0;
-        }
-    }
-    arrived_ticks_ = arrived ? arrived_ticks_ + 1 : 0;
-    at_target_ticks_ = at_targets ? at_target_ticks_ + 1 : 0;
-    const bool in_position = arrived_ticks_ >= limits.ticks;
-    const bool timed_out = at_target_ticks_ >= limits.timeout_ticks;
-    if (!in_position && still_ticks < limits.stalled_ticks && !timed_out) {
+    const MoveVerdict verdict = move_done_.update(pose);
+    if (!verdict.done) {
         return;
     }
     move_pending_ = false;
     ++counters_.moves_done;
-    const bool only_timed_out = timed_out && !in_position && still_ticks < limits.stalled_ticks;
-    counters_.moves_timed_out += only_timed_out ? 1 : 0;
+    counters_.moves_timed_out += verdict.timed_out ? 1 : 0;
     const protocol::MoveDone done{move_id_,
                                   commanded_z_,
-                                  status.axes[kX].position,
-                                  status.axes[kZ].position,
-                                  status.axes[kTilt].position,
-                                  status.tick,
-                                  (in_position ? protocol::kMoveInPosition : 0u) |
-                                      (only_timed_out ? protocol::kMoveTimedOut : 0u)};
+                                  controller_.position(kX),
+                                  controller_.position(kZ),
+                                  controller_.position(kTilt),
+                                  controller_.tick_count(),
+                                  (verdict.in_position ? protocol::kMoveInPosition : 0u) |
+                                      (verdict.timed_out ? protocol::kMoveTimedOut : 0u)};
     // The learner takes the measured pose from the ServoStatus of this move id: publish
     // it before the Settled that the move-done starts can reach the learner.
-    publish(status);
+    publish();
     counters_.send_failures.count(to_force_io_.send(done));
     counters_.send_failures.count(to_learner_.send(done));
 }
 
-void ServoImage::report_trip(const ServoStatus& status) {
-    if (!trip_to_report(status.state)) {
-        return;
-    }
+void ServoImage::report_trip() {
     protocol::Abort abort;
     abort.source = BoardId::kServo;
-    abort.move_id = status.move_id;
-    const Trip& trip = status.trip;
+    abort.move_id = controller_.move_id();
+    const Trip& trip = controller_.trip();
     switch (trip.cause) {
         case TripCause::kHeartbeatLost:
             abort.reason = protocol::AbortReason::kHeartbeatLost;
             abort.component = protocol::Component::kLink;
-            abort.value = static_cast<float>(status.heartbeat_age_us) * 1e-6f;
+            abort.value = static_cast<float>(controller_.heartbeat_age()) * 1e-6f;
             abort.limit = static_cast<float>(config_.servo.heartbeat_timeout_us) * 1e-6f;
             break;
         case TripCause::kForceOverload:
@@ -330,7 +281,7 @@ void ServoImage::report_trip(const ServoStatus& status) {
             abort.reason = protocol::AbortReason::kServoFault;
             abort.component = axis_component(trip.axis);
             if (trip.axis < kAxisCount) {
-                abort.value = status.axes[trip.axis].following_error;
+                abort.value = controller_.following_error(trip.axis);
                 abort.limit = config_.servo.axes[trip.axis].limits.following_error;
             }
             break;
@@ -339,25 +290,26 @@ void ServoImage::report_trip(const ServoStatus& status) {
     if (to_learner_.send(abort) == Status::kOk) {
         trip_reported_ = true;
         ++counters_.aborts_sent;
-        publish(status);
+        publish();
     }
 }
 
-void ServoImage::publish(const ServoStatus& status) {
+void ServoImage::publish() {
+    published_at_ = ticks_;
     protocol::ServoStatus out;
-    out.tick = status.tick;
-    out.move_id = status.move_id;
-    for (unsigned i = 0; i < kAxisCount; ++i) {
-        out.position[i] = status.axes[i].position;
-        out.following_error[i] = status.axes[i].following_error;
-    }
-    out.amplifiers_enabled = status.amplifiers == AmplifierState::kOn ? (1u << kAxisCount) - 1 : 0;
-    out.faults = fault_bits(status.trip.cause) | extra_faults_;
+    out.tick = controller_.tick_count();
+    out.move_id = controller_.move_id();
+    controller_.positions_and_errors(out.position, out.following_error);
+    const ServoState state = controller_.state();
+    const Trip& trip = controller_.trip();
+    out.amplifiers_enabled =
+        controller_.amplifiers() == AmplifierState::kOn ? (1u << kAxisCount) - 1 : 0;
+    out.faults = fault_bits(trip.cause) | extra_faults_;
     out.trip_resets = trip_resets_;
     counters_.send_failures.count(status_topic_.publish(out));
 
-    std::uint32_t flags = status.state == ServoState::kRunning ? protocol::kHeartbeatRunning : 0;
-    flags |= status.state == ServoState::kTripped ? protocol::kHeartbeatFaulted : 0;
+    std::uint32_t flags = state == ServoState::kRunning ? protocol::kHeartbeatRunning : 0;
+    flags |= state == ServoState::kTripped ? protocol::kHeartbeatFaulted : 0;
     counters_.send_failures.count(heartbeat_topic_.publish(
         protocol::Heartbeat{BoardId::kServo, ++heartbeat_counter_, flags}));
 }

@@ -38,9 +38,8 @@
 #include "firmware/common/send_failures.hpp"
 #include "firmware/protocol/messages.hpp"
 #include "firmware/servo/axis_config.hpp"
+#include "firmware/servo/move_done_detector.hpp"
 #include "firmware/servo/servo_controller.hpp"
-#include "firmware/servo/still_detector.hpp"
-#include "hal/encoder.hpp"
 #include "hal/messaging/channel.hpp"
 #include "hal/platform.hpp"
 #include "hal/status.hpp"
@@ -48,41 +47,12 @@
 
 namespace mitpar::firmware::servo {
 
-struct MoveDoneConfig {
-    float position_in = 0.003f;    // |target - position| on X and Z
-    float position_rad = 0.003f;   // on Tilt
-    float rest_in_per_s = 0.02f;   // |velocity| on X and Z
-    float rest_rad_per_s = 0.02f;  // on Tilt
-    std::uint32_t ticks = 5;       // consecutive ticks both hold
-    // Still this long short of the tolerance (stiction, contact) is done too: every axis's
-    // position inside a band of a few counts, which a count of dither does not leave.
-    std::uint32_t stalled_ticks = 50;
-    // Wide enough for a count of dither either way, no wider: X 0.00075 in, Z 0.0024 in,
-    // Tilt 0.0003 rad with the default encoders.
-    float still_band_counts = 3.0f;
-    // Neither after this long at the set point: done anyway, flagged kMoveTimedOut.
-    std::uint32_t timeout_ticks = 2000;
-};
-
 struct ServoImageConfig {
     ServoConfig servo = default_servo_config();
     MoveDoneConfig move_done{};
     std::uint32_t publish_every = 10;  // ticks between ServoStatus / heartbeat publishes
     std::uint32_t attach_every = 10;   // ticks between attach tries of unattached links
     unsigned drain_budget = 8;         // messages per ring per tick
-};
-
-// The axes' encoders as one bank: channel i is axis i, wherever the platform says it is
-// wired.
-class WiredEncoders final : public hal::EncoderBank {
-  public:
-    explicit WiredEncoders(hal::ServoPlatform& platform) : platform_(platform) {}
-    hal::Status read(unsigned channel, std::int32_t& counts) override;
-    hal::Status preset(unsigned channel, std::int32_t counts) override;
-    unsigned channel_count() const override { return kAxisCount; }
-
-  private:
-    hal::ServoPlatform& platform_;
 };
 
 struct ServoImageCounters {
@@ -125,23 +95,24 @@ class ServoImage {
     static void on_command(void* context, const char* line, std::size_t length);
     void apply(const protocol::SetPoint& set_point);
     void read_heartbeat(hal::Microseconds now);
-    // What a tick's status is read for (on_tick builds one only then): a pending move to
-    // follow while running, a trip not yet reported.
+    // What a tick reads the controller for beyond its own loop: a pending move to follow
+    // while running, a trip not yet reported.
     bool following_move(ServoState state) const {
         return move_pending_ && state == ServoState::kRunning;
     }
     bool trip_to_report(ServoState state) const {
         return state == ServoState::kTripped && !trip_reported_;
     }
-    void track_move(const ServoStatus& status);
+    void track_move();  // while following_move()
     void refuse(std::uint32_t move_id, const AxisPositions& target);
-    void report_trip(const ServoStatus& status);
-    void publish(const ServoStatus& status);
+    void report_trip();  // while trip_to_report()
+    // The ServoStatus and heartbeat topics, at most once a tick (a move done or a trip
+    // reported publishes at once; the tick's periodic publish then has nothing newer).
+    void publish();
     void print_status();
 
     hal::ServoPlatform& platform_;
     ServoImageConfig config_;
-    WiredEncoders encoders_;
     ServoController controller_;
     hal::messaging::ReceiveEndpoint endpoint_{};
     TopicIn learner_heartbeat_{};
@@ -153,13 +124,16 @@ class ServoImage {
     CommandConsole console_;
 
     std::uint32_t ticks_ = 0;
+    // Countdowns to the next attach try and publish (a divide a tick costs more).
+    std::uint32_t attach_countdown_ = 1;
+    std::uint32_t publish_countdown_ = 1;
+    bool all_attached_ = false;
     bool heartbeat_fresh_ = false;
     bool move_pending_ = false;
     std::uint32_t move_id_ = 0;
     float commanded_z_ = 0.0f;
-    std::uint32_t arrived_ticks_ = 0;
-    StillDetector still_[3];  // X, Z, Tilt
-    std::uint32_t at_target_ticks_ = 0;
+    MoveDoneDetector move_done_;
+    std::uint32_t published_at_ = 0;  // ticks_ of the last publish
     std::uint32_t trip_resets_ = 0;
     bool trip_reported_ = false;
     bool reset_requested_ = false;  // console -> tick

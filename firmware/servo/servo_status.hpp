@@ -1,5 +1,6 @@
 // A snapshot of the servo for the `status` command and the other boards: per-axis
-// state in engineering units, the amplifiers, the latched trip and the tick count.
+// state in engineering units, the amplifiers, the latched trip and the tick count; and
+// one axis in counts, as the tick itself sees it.
 #pragma once
 
 #include <array>
@@ -21,6 +22,14 @@ enum class ServoState : std::uint8_t {
 // What the digital I/O was last told; kUnknown when that write failed (the controller
 // retries the off state every tick).
 enum class AmplifierState : std::uint8_t { kOff, kOn, kUnknown };
+
+// In the tick's own units (fixed_point.hpp), for checks that run on every tick.
+struct AxisMotion {
+    std::int32_t counts = 0;        // the latest reading
+    std::int32_t velocity_q16 = 0;  // estimated, counts per tick
+    std::int32_t error_q8 = 0;      // set point - the reading
+    bool at_target = false;         // the set point has reached the target
+};
 
 struct AxisStatus {
     const char* name = "";

@@ -119,6 +119,26 @@ TEST_F(ServoControllerTest, RateLimiterSlewsAStepInTheTarget) {
     }
 }
 
+TEST_F(ServoControllerTest, PublishedUnitsAreTheStatusAndFollowEveryChange) {
+    AxisPositions target = hold();
+    target[kX] = 0.05f;
+    ASSERT_EQ(rig_.controller().set_target(target, 3), hal::Status::kOk);
+    float position[kAxisCount];
+    float error[kAxisCount];
+    for (int i = 0; i < 40; ++i) {
+        rig_.tick();
+        // Reused where nothing changed, converted where it did: always the status's values.
+        rig_.controller().positions_and_errors(position, error);
+        const ServoStatus status = rig_.controller().status();
+        for (unsigned axis = 0; axis < kAxisCount; ++axis) {
+            ASSERT_EQ(position[axis], status.axes[axis].position) << axis << " tick " << i;
+            ASSERT_EQ(error[axis], status.axes[axis].following_error) << axis << " tick " << i;
+        }
+    }
+    EXPECT_GT(position[kX], 0.0f);
+    EXPECT_NE(error[kX], 0.0f) << "X is slewing: its set point leads it";
+}
+
 TEST_F(ServoControllerTest, DrivesGoToTheConfiguredDacBoardsAndChannels) {
     rig_.run(3);
     for (unsigned axis = 0; axis < kAxisCount; ++axis) {
@@ -194,21 +214,24 @@ TEST(ServoWiring, InitRefusesAnEncoderDacOrEnableLineSharedByTwoAxes) {
     FakeDigitalIo dio{stamp};
     FakeEncoderBank encoders{10};
     const auto init_with = [&](auto rewire) {
-        AxisDrives<hal::AnalogOutput> axes =
-            rig_wiring<hal::AnalogOutput>(two_channel, eight_channel);
+        HalAxisDrives axes =
+            rig_wiring<hal::EncoderBank, hal::AnalogOutput>(encoders, two_channel, eight_channel);
         rewire(axes);
-        ServoController controller(default_servo_config(), HalServoDevices{encoders, dio, axes});
+        ServoController controller(default_servo_config(), HalServoDevices{dio, axes});
         return controller.init();
     };
-    using Axes = AxisDrives<hal::AnalogOutput>;
+    using Axes = HalAxisDrives;
     EXPECT_EQ(init_with([](Axes& a) { a[3].encoder_channel = a[0].encoder_channel; }),
               hal::Status::kInvalidArgument);
     EXPECT_EQ(init_with([](Axes& a) { a[3].amplifier_enable = a[1].amplifier_enable; }),
               hal::Status::kInvalidArgument);
     EXPECT_EQ(init_with([](Axes& a) { a[3].amplifier_enable = 0; }), hal::Status::kInvalidArgument);
     EXPECT_EQ(init_with([](Axes& a) {
-                  a[3] = {a[2].dac, a[2].dac_channel, 3, 1u << 3};
+                  a[3] = {a[3].encoder, 3, a[2].dac, a[2].dac_channel, 1u << 3};
               }),
+              hal::Status::kInvalidArgument);
+    EXPECT_EQ(init_with([&](Axes& a) { a[1].encoder = nullptr; }), hal::Status::kInvalidArgument);
+    EXPECT_EQ(init_with([&](Axes& a) { a[2].encoder_channel = 10; }),
               hal::Status::kInvalidArgument);
     EXPECT_EQ(init_with([](Axes& a) { a[4].dac_channel = 8; }), hal::Status::kInvalidArgument);
     EXPECT_EQ(init_with([](Axes& a) { a[5].dac = nullptr; }), hal::Status::kInvalidArgument);

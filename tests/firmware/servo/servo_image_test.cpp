@@ -155,9 +155,9 @@ TEST(ServoImage, AMoveThatNeverComesToRestIsDoneAtTheTimeoutAndFlagged) {
     // Tolerances nothing can meet stand in for an axis hunting for ever: the servo still
     // reports the move done, timeout_ticks after its set point arrived, so the cell goes on.
     servo::ServoImageConfig config;
-    config.move_done.position_in = 0.0f;
-    config.move_done.position_rad = 0.0f;
-    config.move_done.still_band_counts = -1.0f;
+    config.move_done.position_in = -1.0f;
+    config.move_done.position_rad = -1.0f;
+    config.move_done.still_band_counts = -1;
     config.move_done.timeout_ticks = 500;
     ServoCell cell(config);
     cell.run_with_heartbeat(20 * kMillisecond);

@@ -16,12 +16,12 @@ namespace mitpar::firmware::servo::testing {
 // The rig's wiring: X and Y on the two-channel DAC board so both boards are used, the
 // others on the eight-channel one at their own index; encoder channel i and enable line
 // i for axis i.
-template <class Dac>
-AxisDrives<Dac> rig_wiring(Dac& two_channel, Dac& eight_channel) {
-    AxisDrives<Dac> axes{};
+template <class Encoders, class Dac>
+AxisDrives<Encoders, Dac> rig_wiring(Encoders& encoders, Dac& two_channel, Dac& eight_channel) {
+    AxisDrives<Encoders, Dac> axes{};
     for (unsigned i = 0; i < kAxisCount; ++i) {
         const bool on_two = i < 2;
-        axes[i] = {on_two ? &two_channel : &eight_channel, i, i,
+        axes[i] = {&encoders, i, on_two ? &two_channel : &eight_channel, i,
                    static_cast<std::uint16_t>(1u << i)};
     }
     return axes;
@@ -35,8 +35,8 @@ class ServoRig {
   public:
     explicit ServoRig(const ServoConfig& config = default_servo_config())
         : config_(config),
-          wiring_(rig_wiring<hal::AnalogOutput>(dt1401_, dt1406_)),
-          controller_(config, HalServoDevices{encoders_, dio_, wiring_}),
+          wiring_(rig_wiring<hal::EncoderBank, hal::AnalogOutput>(encoders_, dt1401_, dt1406_)),
+          controller_(config, HalServoDevices{dio_, wiring_}),
           plants_{make_plant(0), make_plant(1), make_plant(2),
                   make_plant(3), make_plant(4), make_plant(5)} {
         publish_encoders();
@@ -82,6 +82,12 @@ class ServoRig {
 
     // The encoder of `axis` keeps its current reading from now on.
     void freeze_encoder(unsigned axis) { frozen_[axis] = true; }
+    // The encoder of `axis` reads `counts` from now on, whatever its plant does (a
+    // counter that jumped).
+    void force_encoder(unsigned axis, std::int32_t counts) {
+        frozen_[axis] = true;
+        encoders_.preset(wiring_[axis].encoder_channel, counts);
+    }
     void fault_encoder(unsigned axis, hal::Status status) {
         encoders_.fault[wiring_[axis].encoder_channel] = status;
     }
@@ -95,7 +101,7 @@ class ServoRig {
     }
     std::uint16_t enable_mask() const {
         std::uint16_t mask = 0;
-        for (const AxisDrive<hal::AnalogOutput>& a : wiring_) {
+        for (const AxisDrive<hal::EncoderBank, hal::AnalogOutput>& a : wiring_) {
             mask = static_cast<std::uint16_t>(mask | a.amplifier_enable);
         }
         return mask;
@@ -165,8 +171,8 @@ class ServoRig {
     FakeDac dt1406_{8, stamp_};
     FakeDigitalIo dio_{stamp_};
     ServoConfig config_;
-    AxisDrives<hal::AnalogOutput> wiring_;
     FakeEncoderBank encoders_{10};
+    HalAxisDrives wiring_;
     ServoController controller_;
     std::array<AxisPlant, kAxisCount> plants_;
     std::array<bool, kAxisCount> frozen_{};

@@ -157,6 +157,27 @@ TEST_F(ServoSafetyTest, FollowingErrorTurnsTheAmplifiersOff) {
     EXPECT_EQ(rig_.controller().trip().axis, kX);
 }
 
+TEST_F(ServoSafetyTest, ACounterThatJumpsHalfItsRangeTripsWithoutOverflow) {
+    // The worst reading the 32-bit counter can give: half its range from the last, which
+    // the tick's 32-bit sums saturate (UBSan would catch an overflow) and still trip on.
+    move_x(0.3f);
+    rig_.run(40);
+    const std::int32_t counts = rig_.plant(kX).counts();
+    rig_.force_encoder(kX,
+                       static_cast<std::int32_t>(static_cast<std::uint32_t>(counts) + 0x80000000u));
+    const std::uint32_t jumped = rig_.controller().tick_count() + 1;
+    const std::uint32_t trip = run_until_trip(10);
+    EXPECT_EQ(trip, jumped);
+    expect_safe_from(trip, jumped);
+    EXPECT_EQ(rig_.controller().trip().cause, TripCause::kFollowingError);
+    EXPECT_EQ(rig_.controller().trip().axis, kX);
+    // The error shows as far as the tick keeps it: 2^21 counts, about 524 in.
+    const float error = rig_.controller().status().axes[kX].following_error;
+    EXPECT_NEAR(std::abs(error), 2097152.0f / rig_.config().axes[kX].counts_per_unit, 1.0f);
+    rig_.run(20);  // tripped, still reading the jumped counter
+    EXPECT_EQ(rig_.controller().state(), ServoState::kTripped);
+}
+
 TEST_F(ServoSafetyTest, EncoderBusErrorTurnsTheAmplifiersOff) {
     rig_.fault_encoder(kPan, hal::Status::kBusError);
     const std::uint32_t faulted = rig_.controller().tick_count() + 1;

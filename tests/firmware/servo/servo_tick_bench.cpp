@@ -21,7 +21,7 @@ using DirectServoController = BasicServoController<FakeEncoderBank, FakeDac, Fak
 
 // Holds every axis at rest while its encoder dithers by one count, so the estimator,
 // the PD laws and the DAC writes all do real work and nothing trips.
-template <class Controller, class Dac>
+template <class Controller, class Encoders, class Dac>
 void run_ticks(benchmark::State& state) {
     const std::uint32_t stamp = 0;
     FakeEncoderBank encoders(10);
@@ -33,7 +33,7 @@ void run_ticks(benchmark::State& state) {
     }
     dio.record = false;
     const ServoConfig config = default_servo_config();
-    Controller controller(config, {encoders, dio, rig_wiring<Dac>(dt1401, dt1406)});
+    Controller controller(config, {dio, rig_wiring<Encoders, Dac>(encoders, dt1401, dt1406)});
     if (controller.init() != hal::Status::kOk || controller.enable(0) != hal::Status::kOk) {
         state.SkipWithError("servo did not start");
         return;
@@ -57,12 +57,12 @@ void run_ticks(benchmark::State& state) {
 }
 
 void BM_ServoTickVirtual(benchmark::State& state) {
-    run_ticks<ServoController, hal::AnalogOutput>(state);
+    run_ticks<ServoController, hal::EncoderBank, hal::AnalogOutput>(state);
 }
 BENCHMARK(BM_ServoTickVirtual);
 
 void BM_ServoTickDevirtualised(benchmark::State& state) {
-    run_ticks<DirectServoController, FakeDac>(state);
+    run_ticks<DirectServoController, FakeEncoderBank, FakeDac>(state);
 }
 BENCHMARK(BM_ServoTickDevirtualised);
 

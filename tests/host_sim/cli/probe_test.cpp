@@ -127,7 +127,10 @@ TEST(Probe, Figure41TrendsThroughTheCell) {
         const Stats ft = stats(a.ft);
         EXPECT_LT(fx.sd, 0.2 * std::fabs(fx.mean));
         EXPECT_LT(ft.sd, 0.2 * std::fabs(ft.mean));
-        EXPECT_NEAR(ft.mean / fx.mean, -3.45, 0.35);
+        // The lever about 3.45 in; the table's rest a count either way near the limit moves
+        // the contact along the wall: about -3.3 in one rest, -3.8 in the other, and three
+        // approaches may all find the same one.
+        EXPECT_NEAR(ft.mean / fx.mean, -3.45, 0.4);
     }
     // One-point: the tip slides down the inclined wall, dF/dZ = K tan(theta).
     const double expected = std::tan(plant::deg_to_rad(1.5)) / std::tan(plant::deg_to_rad(1.0));

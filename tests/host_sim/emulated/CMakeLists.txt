@@ -14,6 +14,12 @@ mitpar_add_gtest(emulated_cage_test
   LIBS mitpar_emulated $<LINK_ONLY:mitpar_messaging>
   LABELS emulated)
 target_compile_definitions(emulated_cage_test PRIVATE MITPAR_M68K_BUILD_DIR="${MITPAR_M68K_BUILD_DIR}")
+# The servo tick's budget on the board (label emulated: about three simulated seconds).
+mitpar_add_gtest(servo_tick_budget_test
+  SOURCES servo_tick_budget_test.cpp
+  LIBS mitpar_emulated $<LINK_ONLY:mitpar_messaging>
+  LABELS emulated)
+target_compile_definitions(servo_tick_budget_test PRIVATE MITPAR_M68K_BUILD_DIR="${MITPAR_M68K_BUILD_DIR}")
 mitpar_add_benchmark(emulated_cage_bench
   SOURCES emulated_cage_bench.cpp
   LIBS mitpar_emulated $<LINK_ONLY:mitpar_messaging>)

@@ -2,10 +2,6 @@
 // banner, they find each other's DPRAM blocks, the heartbeats flow (the learner counts the
 // servo's; the servo turns the amplifiers on once it hears the learner's) and the
 // consoles answer. The images are the m68k build's (./mitpar firmware).
-//
-// The servo is asked for its status before the amplifiers come on: with them on, its
-// tick takes more than its 1 ms period in the cycle model, and the background, which
-// answers the console, gets no time.
 #include "host_sim/emulated/emulated_cage.hpp"
 
 #include <gtest/gtest.h>
