@@ -4,10 +4,11 @@
 //
 // Both entries save d0-d1/a0-a1 (what a C++ function may clobber; it keeps the other
 // integer registers itself), find the vector's slot from the format/vector word the
-// CPU stacked and call body(context). FpuContext::kSaved adds the 68881, as the RTEMS
-// m68k context switch saves it: FSAVE; unless the frame is null, FMOVEM.X FP0-FP7
-// and FMOVEM.L FPCR/FPSR/FPIAR; the body runs with FPCR 0 (round to nearest, no
-// exception traps); on the way out the same in reverse, FRESTORE last.
+// CPU stacked and call body(context). FpuContext::kSaved adds the 68881: FSAVE; unless
+// the frame is null, FMOVEM.X FP0-FP1 (the ABI's call-clobbered FP registers; the body
+// keeps FP2-FP7 as it keeps d2-d7/a2-a6) and FMOVEM.L FPCR/FPSR/FPIAR; the body runs
+// with FPCR 0 (round to nearest, no exception traps); on the way out the same in
+// reverse, FRESTORE last.
 #pragma once
 
 #include <cstdint>

@@ -19,10 +19,12 @@ board_isr_entry:
     movem.l (%sp)+, %d0-%d1/%a0-%a1
     rte
 
-    /* Bodies that use the 68881 (the servo tick's PD law): its context around the call,
-     * as the RTEMS m68k context switch saves it (MC68881 UM 6.4). The state frame's
-     * size depends on what the 68881 was doing, so it is saved first and restored last;
-     * a null frame (version byte 0) means it holds nothing of the interrupted code. */
+    /* Bodies that use the 68881 (the servo tick's conversions to units): its context
+     * around the call (MC68881 UM 6.4). The state frame's size depends on what the 68881
+     * was doing, so it is saved first and restored last; a null frame (version byte 0)
+     * means it holds nothing of the interrupted code. Of the data registers only FP0-FP1,
+     * as of the integer ones only d0-d1/a0-a1: the m68k ABI has a C++ body keep FP2-FP7
+     * itself, and six registers fewer each way is about 300 clocks a tick. */
     .globl  board_isr_entry_fpu
 board_isr_entry_fpu:
     movem.l %d0-%d1/%a0-%a1, -(%sp)
@@ -33,7 +35,7 @@ board_isr_entry_fpu:
     fsave   -(%sp)
     tst.b   (%sp)
     beq.s   1f
-    fmovem.x %fp0-%fp7, -(%sp)
+    fmovem.x %fp0-%fp1, -(%sp)
     fmovem.l %fpcr/%fpsr/%fpiar, -(%sp)
     move.l  #-1, -(%sp)             /* flag: the registers are on the stack */
     bra.s   2f
@@ -47,7 +49,7 @@ board_isr_entry_fpu:
     tst.l   (%sp)+
     beq.s   3f
     fmovem.l (%sp)+, %fpcr/%fpsr/%fpiar
-    fmovem.x (%sp)+, %fp0-%fp7
+    fmovem.x (%sp)+, %fp0-%fp1
 3:  frestore (%sp)+
     movem.l (%sp)+, %d0-%d1/%a0-%a1
     rte

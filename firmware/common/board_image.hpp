@@ -1,7 +1,7 @@
 // How an image runs on its board, from the firmware_main the board start-up calls
-// (hal/boot_info.hpp): the banner, the platform the board built
-// (hal/board_platforms.hpp), the image on it in static storage, then its start, its
-// tick and doorbell handlers and its background loop until the console's `exit`.
+// (hal/boot_info.hpp): the platform the board built (hal/board_platforms.hpp), the
+// banner, the image on it in static storage, then its start, its tick and doorbell
+// handlers and its background loop until the console's `exit`.
 // The image meets image_contract.hpp's BoardImage; host_sim/engine/image_runner.hpp runs
 // the same contract on the host's scheduler.
 // The image returns to the monitor masked: its board's safe-state hook runs on the way
@@ -63,8 +63,11 @@ int run_on_board(const char* name, Image& image, hal::ProcessorPlatform& platfor
 // hal::board_*_platform.
 template <BoardImage Image, typename Platform>
 int run_board_image(const char* name, const hal::BootInfo& boot, Platform* (*build_platform)()) {
-    print_banner(name, boot);
+    // The platform first: its builder lets the interrupts in, so the banner (hundreds of
+    // characters through the console) goes out with them open, not masked as start-up
+    // runs; an interrupt source that asks meanwhile (force_io's JR3 port) is served.
     Platform* platform = build_platform();
+    print_banner(name, boot);
     if (platform == nullptr) {
         std::printf("%s: the board's drivers did not initialise: not started\n", name);
         return 1;
