@@ -6,6 +6,7 @@
 #include <fcntl.h>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <poll.h>
 #include <signal.h>
 #include <spawn.h>
 #include <sys/stat.h>
@@ -69,6 +70,28 @@ class CageProcess {
     // The next line of stdout or stderr, without its newline; empty at end of file.
     std::string stdout_line() { return line_of(out_); }
     std::string stderr_line() { return line_of(err_); }
+    // Reads both pipes to their end (a program that writes more than a pipe holds must
+    // not block on a reader that waits for its exit), then waits; the exit status.
+    int finish(std::string& output) {
+        pollfd fds[2] = {{out_, POLLIN, 0}, {err_, POLLIN, 0}};
+        int open = 2;
+        char buffer[4096];
+        while (open > 0 && ::poll(fds, 2, -1) > 0) {
+            for (pollfd& fd : fds) {
+                if (fd.fd < 0 || fd.revents == 0) {
+                    continue;
+                }
+                const ssize_t got = ::read(fd.fd, buffer, sizeof buffer);
+                if (got <= 0) {
+                    fd.fd = -1;
+                    --open;
+                } else {
+                    output.append(buffer, static_cast<std::size_t>(got));
+                }
+            }
+        }
+        return wait();
+    }
     // Waits for the exit; the exit status, or -1 if it did not exit normally.
     int wait() {
         int status = 0;
@@ -159,8 +182,8 @@ TEST(CageCommand, TheLoaderDownloadsEveryImageAndAssembliesTypedAtTheLearnerRun)
         const std::string image =
             std::string(MITPAR_M68K_BUILD_DIR "/firmware/") + images[i] + ".srec";
         CageProcess load({"--port", pty_of(lines[i]), image, "--go"}, MITPAR_LOAD_PATH);
-        const int status = load.wait();
-        ASSERT_EQ(status, 0) << images[i] << ": " << load.all_stderr();
+        std::string said;
+        ASSERT_EQ(load.finish(said), 0) << images[i] << ": " << said;
     }
     const std::string learner = pty_of(lines[2]);
     const int pty = ::open(learner.c_str(), O_RDWR | O_NOCTTY);
@@ -171,7 +194,10 @@ TEST(CageCommand, TheLoaderDownloadsEveryImageAndAssembliesTypedAtTheLearnerRun)
     while (assemblies.size() < 2) {
         const std::string line = cage.stderr_line();
         ASSERT_FALSE(line.empty()) << "the cage ended before two assemblies finished";
-        ASSERT_THAT(line, ::testing::Not(HasSubstr(" CPU ")));  // no CPU left its image
+        // A CPU's state changes are announced; only "running" (each download's G) is good.
+        if (line.find(" CPU ") != std::string::npos) {
+            ASSERT_THAT(line, HasSubstr(" CPU running at ")) << "a CPU left its image";
+        }
         if (line.find("mitpar-sim cage: assembly ") == 0) {
             assemblies.push_back(line);
         }
