@@ -14,9 +14,8 @@ bool runner_available(const RunnerFactory& factory) {
 }
 
 SeriesResult execute_series(const series::SeriesPlan& plan, const RunnerFactory& factory,
-                            const cell::EngineFactory& engine,
-                            const std::filesystem::path& out_dir, bool plots,
-                            const SeriesStreams& s) {
+                            const cell::EngineFactory& engine, const std::filesystem::path& out_dir,
+                            bool plots, const SeriesStreams& s) {
     SeriesResult result;
     const std::unique_ptr<series::SeriesRunner> runner = factory ? factory(engine) : nullptr;
     if (!runner) {

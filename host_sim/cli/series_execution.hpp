@@ -38,8 +38,7 @@ bool runner_available(const RunnerFactory& factory);
 // emulated engine refused, a board that never booted) is reported as a series that
 // stopped at once, with no files.
 SeriesResult execute_series(const series::SeriesPlan& plan, const RunnerFactory& factory,
-                            const cell::EngineFactory& engine,
-                            const std::filesystem::path& out_dir, bool plots,
-                            const SeriesStreams& streams);
+                            const cell::EngineFactory& engine, const std::filesystem::path& out_dir,
+                            bool plots, const SeriesStreams& streams);
 
 }  // namespace mitpar::sim

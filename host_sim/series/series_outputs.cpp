@@ -36,7 +36,7 @@ SeriesSummary write_series_outputs(const fs::path& dir, const SeriesLog& log,
     }
     for (const SeriesOutcome::Console& console : outcome.consoles) {
         write_output_file(dir / "consoles" / (console.board + ".log"),
-                   [&](std::ostream& o) { o << console.text; });
+                          [&](std::ostream& o) { o << console.text; });
     }
     if (!outcome.timing_json.empty()) {
         write_output_file(dir / "timing.json", [&](std::ostream& o) { o << outcome.timing_json; });

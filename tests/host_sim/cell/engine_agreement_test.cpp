@@ -89,9 +89,10 @@ TEST(EngineAgreement, BasicSeriesSucceedAndLearnAlikeOnBothEngines) {
     }
     const Figures n = figures_of(native);
     const Figures e = figures_of(emulated);
-    std::printf("seeds 1-3 x %u: success native %.3f emulated %.3f; mean PI1 native %.3f "
-                "emulated %.3f\n",
-                kAssemblies, n.success_rate, e.success_rate, n.mean_pi1, e.mean_pi1);
+    std::printf(
+        "seeds 1-3 x %u: success native %.3f emulated %.3f; mean PI1 native %.3f "
+        "emulated %.3f\n",
+        kAssemblies, n.success_rate, e.success_rate, n.mean_pi1, e.mean_pi1);
     EXPECT_NEAR(e.success_rate, n.success_rate, 0.05);
     EXPECT_NEAR(e.mean_pi1, n.mean_pi1, 0.1);
 }
