@@ -4,7 +4,6 @@
 // label, ./mitpar test): under the sanitizers the 150 assemblies take minutes.
 #include <gtest/gtest.h>
 
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -14,25 +13,10 @@ namespace mitpar::cell {
 namespace {
 
 using series_run::basic_plan;
+using series_run::pi1_column;
 using series_run::run_to;
 using series_run::SeriesRun;
 using series_run::slurp;
-
-// assemblies.csv's PI1 column (empty where no full window starts).
-std::vector<double> pi1_column(const std::string& csv) {
-    std::vector<double> pi1;
-    std::istringstream lines(csv);
-    std::string line;
-    std::getline(lines, line);  // header
-    while (std::getline(lines, line)) {
-        std::istringstream fields(line);
-        std::string field;
-        for (int i = 0; i <= 9 && std::getline(fields, field, ','); ++i) {
-        }
-        pi1.push_back(field.empty() ? -1.0 : std::stod(field));
-    }
-    return pi1;
-}
 
 TEST(CellSystem, BasicExperimentLearnsToInsert) {
     const SeriesRun run = run_to(basic_plan(150, 1), "system");

@@ -6,7 +6,6 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -26,32 +25,6 @@ using series_run::slurp;
 constexpr std::uint32_t kAssemblies = 40;
 constexpr std::uint64_t kSeeds[] = {1, 2, 3};
 
-// The PI1 column of assemblies.csv (named in its header), the rows that have one.
-std::vector<double> pi1_windows(const std::string& csv) {
-    std::istringstream lines(csv);
-    std::string line;
-    std::getline(lines, line);
-    std::size_t column = 0;
-    {
-        std::istringstream header(line);
-        std::string name;
-        while (std::getline(header, name, ',') && name != "pi1") {
-            ++column;
-        }
-    }
-    std::vector<double> pi1;
-    while (std::getline(lines, line)) {
-        std::istringstream fields(line);
-        std::string field;
-        for (std::size_t i = 0; i <= column && std::getline(fields, field, ','); ++i) {
-        }
-        if (!field.empty()) {
-            pi1.push_back(std::stod(field));
-        }
-    }
-    return pi1;
-}
-
 struct Figures {
     double success_rate = 0.0;
     double mean_pi1 = 0.0;
@@ -62,9 +35,11 @@ Figures figures_of(const std::vector<SeriesRun>& runs) {
     std::size_t windows = 0;
     for (const SeriesRun& run : runs) {
         f.success_rate += run.summary.success_rate.value_or(0.0) / runs.size();
-        for (const double pi1 : pi1_windows(slurp(run.dir / "assemblies.csv"))) {
-            f.mean_pi1 += pi1;
-            ++windows;
+        for (const double pi1 : series_run::pi1_column(slurp(run.dir / "assemblies.csv"))) {
+            if (pi1 >= 0.0) {
+                f.mean_pi1 += pi1;
+                ++windows;
+            }
         }
     }
     f.mean_pi1 = windows == 0 ? 0.0 : f.mean_pi1 / windows;

@@ -10,6 +10,7 @@
 #include <optional>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "host_sim/cell/cell_series_runner.hpp"
 #include "host_sim/series/experiments.hpp"
@@ -57,6 +58,31 @@ inline std::string slurp(const fs::path& path) {
     std::ostringstream text;
     text << in.rdbuf();
     return text.str();
+}
+
+// assemblies.csv's PI1 column (found by its header), one value per assembly; -1 where no
+// full window starts.
+inline std::vector<double> pi1_column(const std::string& csv) {
+    std::istringstream lines(csv);
+    std::string line;
+    std::getline(lines, line);
+    std::size_t column = 0;
+    {
+        std::istringstream header(line);
+        std::string name;
+        while (std::getline(header, name, ',') && name != "pi1") {
+            ++column;
+        }
+    }
+    std::vector<double> pi1;
+    while (std::getline(lines, line)) {
+        std::istringstream fields(line);
+        std::string field;
+        for (std::size_t i = 0; i <= column && std::getline(fields, field, ','); ++i) {
+        }
+        pi1.push_back(field.empty() ? -1.0 : std::stod(field));
+    }
+    return pi1;
 }
 
 inline constexpr const char* kFiles[] = {"assemblies.csv", "branch_points.csv", "table.txt",
