@@ -154,6 +154,11 @@ std::string Cell::command(hal::BoardId board, const std::string& line, const std
             answer += out[i];
         }
     }
+    if (console_sink_) {
+        console_sink_(board, std::string_view(out).substr(0, end));
+        console.discard_transmitted(end);
+        prompt_start_[b] = 0;
+    }
     return answer;
 }
 

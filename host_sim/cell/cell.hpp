@@ -10,6 +10,8 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <string_view>
+#include <utility>
 
 #include "hal/board_id.hpp"
 #include "host_sim/cell/cell_engine.hpp"
@@ -62,6 +64,12 @@ class Cell final {
     using Done = std::function<bool()>;
     engine::RunResult run_until(engine::SimTime limit, const Done& done = {});
 
+    // Takes what the boards print, in order, once command() has read it: a cell with a
+    // sink keeps of each console only what it still reads (from the last prompt on), so
+    // a long series holds no transcript. Without one every console keeps all it printed.
+    using ConsoleSink = std::function<void(hal::BoardId, std::string_view)>;
+    void set_console_sink(ConsoleSink sink) { console_sink_ = std::move(sink); }
+
     // Receives every assembly log message (after the cell's own part change on kStarted).
     void set_log_listener(AssemblyLogListener* listener) { host_.set_log_listener(listener); }
     // The hole each probe approach's kStarted presents (PartChanger::begin_probe).
@@ -85,6 +93,7 @@ class Cell final {
     CellConfig config_;
     std::unique_ptr<CellEngine> engine_;
     CellHost host_;
+    ConsoleSink console_sink_;
 
     const Done* done_ = nullptr;
     const devices::Mc68681Model* watched_ = nullptr;

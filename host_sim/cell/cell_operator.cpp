@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "firmware/learner/names.hpp"
+
 namespace mitpar::cell {
 
 namespace fl = firmware::learner;
@@ -12,6 +14,8 @@ namespace {
 
 // How often the operator looks at the cage while something runs.
 constexpr engine::SimTime kOperatorRound = 2 * engine::kSecond;
+// How long the operator waits for the robot to stand after freeing a peg.
+constexpr engine::SimTime kStandLimit = 30 * engine::kSecond;
 
 std::string value_text(const fl::ConfigKey& key, double value) {
     char text[40];
@@ -61,10 +65,17 @@ bool learner_idle(Cell& cell) {
     return cell.command(BoardId::kLearner, "status").find("state: idle") != std::string::npos;
 }
 
-bool await_idle(Cell& cell, engine::SimTime limit, Stop& stop) {
+bool await_idle(Cell& cell, engine::SimTime limit, Stop& stop, std::string* idle_status) {
     const engine::SimTime until = cell.now() + limit;
     engine::SimTime looked = cell.now();
-    while (!learner_idle(cell)) {
+    for (;;) {
+        const std::string status = cell.command(BoardId::kLearner, "status");
+        if (status.find("state: idle") != std::string::npos) {
+            if (idle_status != nullptr) {
+                *idle_status = status;
+            }
+            return true;
+        }
         if (cell.now() - looked >= kOperatorRound) {
             looked = cell.now();
             attend_to_cell(cell);  // the last withdraw may have overloaded
@@ -80,7 +91,6 @@ bool await_idle(Cell& cell, engine::SimTime limit, Stop& stop) {
             return false;
         }
     }
-    return true;
 }
 
 bool attend_to_cell(Cell& cell) {
@@ -90,6 +100,29 @@ bool attend_to_cell(Cell& cell) {
         cell.command(BoardId::kServo, "reset");
     }
     return status.find("stopped: between assemblies") == std::string::npos;
+}
+
+bool peg_wedged(const std::string& learner_status) {
+    return learner_status.find(std::string("stopped: between assemblies (") +
+                               fl::to_string(protocol::AssemblyReason::kForceOverload) + ")") !=
+           std::string::npos;
+}
+
+void free_wedged_peg(Cell& cell) {
+    cell.cage().plant().remove_hole();
+    cell.command(BoardId::kForceIo, "ack");
+    cell.command(BoardId::kServo, "reset");
+    // The servo, running again, finishes the withdraw the trip cut short: the operator
+    // waits for the robot to stand before the next `start`, whose offset reset a late
+    // move-done would cut short in turn.
+    const engine::SimTime until = cell.now() + kStandLimit;
+    while (status_lines(cell, BoardId::kServo, "move ").find(" not done") != std::string::npos &&
+           cell.now() < until) {
+        const engine::RunResult result = cell.run_until(cell.now() + 100 * engine::kMillisecond);
+        if (result.reason != engine::StopReason::kTimeLimit) {
+            return;  // the cell stopped: the next command says so
+        }
+    }
 }
 
 engine::RunResult run_attended(Cell& cell, engine::SimTime deadline, const Cell::Done& done,

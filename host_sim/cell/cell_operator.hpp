@@ -32,7 +32,8 @@ struct Stop {
 
 // A series or probe ends when its last withdraw settled: waits (at most `limit`) for that
 // before the next `start` or `probe`.
-bool await_idle(Cell& cell, engine::SimTime limit, Stop& stop);
+// `idle_status` (if given) receives the learner's `status` that said it was idle.
+bool await_idle(Cell& cell, engine::SimTime limit, Stop& stop, std::string* idle_status = nullptr);
 
 // The operator's look at the cage: an overload tripped the servo and the learner waits to
 // withdraw. They acknowledge force_io's latched abort and reset the servo, as at the cage
@@ -40,6 +41,16 @@ bool await_idle(Cell& cell, engine::SimTime limit, Stop& stop);
 // Returns false if the learner has stopped its run between two assemblies (a refused or
 // unanswered withdraw: its status says "stopped:").
 bool attend_to_cell(Cell& cell);
+
+// Whether the learner's `status` says it stopped its series between assemblies because
+// the peg stayed wedged through its withdraws (every one overloaded): what a person at the
+// cage can fix.
+bool peg_wedged(const std::string& learner_status);
+
+// What a person at the cage does with a wedged peg, the amplifiers off: takes the part out
+// with the peg freed by hand (the hole goes; the part changer presents a new one at the
+// next start), acknowledges force_io's latched abort and resets the servo's trip.
+void free_wedged_peg(Cell& cell);
 
 // Runs the cell until `done` holds (kCondition), `deadline` (kTimeLimit) or a scheduler
 // stop, looking at the cage every couple of simulated seconds meanwhile (a withdraw can

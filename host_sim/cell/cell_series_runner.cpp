@@ -4,8 +4,10 @@
 #include <cstdio>
 #include <memory>
 #include <string>
+#include <string_view>
 
 #include "firmware/learner/config_keys.hpp"
+#include "firmware/learner/learner_service.hpp"
 #include "firmware/learner/names.hpp"
 #include "host_sim/cell/cell_operator.hpp"
 #include "host_sim/cell/native_engine.hpp"
@@ -55,16 +57,83 @@ class Forwarder final : public AssemblyLogListener {
     protocol::AssemblyRecord last_{};
 };
 
+// A peg wedged in this many assemblies in a row is no wedge a person's hands fix: the
+// series ends there.
+constexpr std::uint32_t kWedgesInARow = 3;
+// The learner's seed after the n-th restart of a phase (a stream apart from the phases').
+constexpr std::uint64_t kRestartStream = 0x57A27000;
+
+// The learner's keys for one phase and those it holds: a restart after a freed peg sets a
+// new seed, so the restarted `start`, numbering from 1 again, draws no moves it drew.
+struct PhaseSetting {
+    fl::Parameters& want;
+    fl::Parameters& held;
+    std::uint64_t seed;  // the phase's
+};
+
+// Frees wedged pegs as a person would, and keeps count.
+class WedgeTally {
+  public:
+    explicit WedgeTally(series::SeriesObserver& observer) : observer_(observer) {}
+
+    // The learner stopped with the peg wedged after assembly `last` (the last finished,
+    // series-wide). Frees it and returns true, or returns false with stop.message set if
+    // the peg wedged in kWedgesInARow assemblies in a row.
+    bool free(Cell& cell, std::uint32_t last, std::uint64_t sim_us, Stop& stop) {
+        in_a_row_ = freed_ > 0 && last == last_ + 1 ? in_a_row_ + 1 : 1;
+        last_ = last;
+        if (in_a_row_ >= kWedgesInARow) {
+            stop.message = "the peg wedged in " + std::to_string(in_a_row_) +
+                           " assemblies in a row (" + std::to_string(last + 1 - in_a_row_) +
+                           " to " + std::to_string(last) +
+                           "): freeing it by hand does not clear what wedges it (servo " +
+                           status_lines(cell, BoardId::kServo, "trip") + "; force_io " +
+                           status_lines(cell, BoardId::kForceIo, "overload") + ")";
+            return false;
+        }
+        free_wedged_peg(cell);
+        ++freed_;
+        char when[32];
+        std::snprintf(when, sizeof when, "%.3f", static_cast<double>(sim_us) / 1e6);
+        observer_.on_operator("sim " + std::string(when) + " s: after assembly " +
+                              std::to_string(last) + " the peg stayed wedged through " +
+                              std::to_string(fl::kMaxWithdrawOverloads) +
+                              " withdraws; freed by hand, force_io acknowledged, servo reset, "
+                              "a new part presented");
+        return true;
+    }
+    std::uint32_t freed() const { return freed_; }
+
+  private:
+    series::SeriesObserver& observer_;
+    std::uint32_t freed_ = 0;
+    std::uint32_t in_a_row_ = 0;
+    std::uint32_t last_ = 0;
+};
+
 bool run_phase(Cell& cell, Forwarder& forwarder, std::uint32_t count, engine::SimTime limit,
-               Stop& stop) {
+               PhaseSetting setting, WedgeTally& wedges, Stop& stop) {
     const std::uint32_t target = forwarder.results() + count;
     type(cell, "start " + std::to_string(count));
+    std::uint64_t restarts = 0;
     while (forwarder.results() < target) {
         const std::uint32_t seen = forwarder.results();
         bool learner_stopped = false;
         const engine::RunResult result = run_attended(
             cell, cell.now() + limit, [&] { return forwarder.results() != seen; },
             &learner_stopped);
+        if (learner_stopped && peg_wedged(cell.command(BoardId::kLearner, "status"))) {
+            if (!wedges.free(cell, forwarder.results(), forwarder.elapsed_us(), stop)) {
+                return false;
+            }
+            // The rest of the phase, numbered on from the assemblies done.
+            setting.want.settings.seed =
+                plant::derive_seed(setting.seed, kRestartStream + ++restarts) & 0xFFFFFFFFu;
+            configure(cell, setting.want, setting.held);
+            forwarder.set_offset(forwarder.results());
+            type(cell, "start " + std::to_string(target - forwarder.results()));
+            continue;
+        }
         if (learner_stopped) {
             stop.message = "the learner stopped the series after assembly " +
                            std::to_string(forwarder.results()) + " (" +
@@ -159,6 +228,10 @@ series::SeriesOutcome CellSeriesRunner::run(const series::SeriesPlan& plan,
     Cell cell(config);
     Forwarder forwarder(cell, observer);
     cell.set_log_listener(&forwarder);
+    cell.set_console_sink([&observer](BoardId board, std::string_view text) {
+        observer.on_console(hal::to_string(board), text);
+    });
+    WedgeTally wedges(observer);
 
     series::SeriesOutcome outcome;
     Stop stop;
@@ -178,9 +251,15 @@ series::SeriesOutcome CellSeriesRunner::run(const series::SeriesPlan& plan,
             }
             configure(cell, want, held, i == 0);
             forwarder.set_offset(offset);
+            std::string idle_status;
             if (phase.assemblies > 0) {
-                ok = run_phase(cell, forwarder, phase.assemblies, options_.assembly_limit, stop) &&
-                     await_idle(cell, options_.assembly_limit, stop);
+                ok = run_phase(cell, forwarder, phase.assemblies, options_.assembly_limit,
+                               {want, held, want.settings.seed}, wedges, stop) &&
+                     await_idle(cell, options_.assembly_limit, stop, &idle_status);
+            }
+            // The last withdraw of the phase may have left the peg wedged.
+            if (ok && peg_wedged(idle_status)) {
+                ok = wedges.free(cell, forwarder.results(), forwarder.elapsed_us(), stop);
             }
             if (ok && !phase.store_moves) {
                 forget_table(cell);
@@ -202,10 +281,12 @@ series::SeriesOutcome CellSeriesRunner::run(const series::SeriesPlan& plan,
     for (const BoardId board : hal::kBoards) {
         outcome.consoles.push_back({hal::to_string(board), cell.engine().console(board)});
     }
+    outcome.pegs_freed = wedges.freed();
     outcome.timing_json = cell.engine().timing_json(outcome.table.size());
     outcome.sim_time_us = forwarder.elapsed_us();
     last_sim_seconds_ = static_cast<double>(outcome.sim_time_us) * 1e-6;
     cell.set_log_listener(nullptr);
+    cell.set_console_sink({});
     return outcome;
 }
 

@@ -1,11 +1,12 @@
 #include "host_sim/cli/series_execution.hpp"
 
 #include <chrono>
+#include <optional>
 #include <ostream>
 
 #include "host_sim/series/plots.hpp"
 #include "host_sim/series/progress.hpp"
-#include "host_sim/series/series_outputs.hpp"
+#include "host_sim/series/series_files.hpp"
 
 namespace mitpar::sim {
 
@@ -23,8 +24,14 @@ SeriesResult execute_series(const series::SeriesPlan& plan, const RunnerFactory&
         return result;
     }
     result.runner_built = true;
-    series::SeriesLog log;
-    series::ProgressObserver progress(log, plan.total_assemblies(), s.progress,
+    std::optional<series::SeriesFiles> files;
+    try {
+        files.emplace(out_dir, plots);
+    } catch (const std::exception& e) {
+        s.err << s.who << ": " << e.what() << "\n";
+        return result;
+    }
+    series::ProgressObserver progress(*files, plan.total_assemblies(), s.progress,
                                       s.in_place_progress);
     const auto wall_start = std::chrono::steady_clock::now();
     series::SeriesOutcome outcome;
@@ -32,6 +39,7 @@ SeriesResult execute_series(const series::SeriesPlan& plan, const RunnerFactory&
         outcome = runner->run(plan, progress);
     } catch (const std::exception& e) {
         progress.finish();
+        files->discard();
         s.err << s.who << ": " << e.what() << "\n";
         return result;
     }
@@ -41,13 +49,12 @@ SeriesResult execute_series(const series::SeriesPlan& plan, const RunnerFactory&
 
     result.series_completed = outcome.completed;
     if (!outcome.completed) {
-        s.err << s.who << ": the series stopped after " << log.finished() << " of "
+        s.err << s.who << ": the series stopped after " << files->log().finished() << " of "
               << plan.total_assemblies() << " assemblies: " << outcome.error << "\n";
     }
     try {
-        series::write_series_outputs(out_dir, log, outcome,
-                                     {plan.experiment, plan.seed, outcome.completed, outcome.error},
-                                     wall);
+        files->finish(outcome, {plan.experiment, plan.seed, outcome.completed, outcome.error},
+                      wall);
     } catch (const std::exception& e) {
         s.err << s.who << ": " << e.what() << "\n";
         return result;
@@ -56,13 +63,14 @@ SeriesResult execute_series(const series::SeriesPlan& plan, const RunnerFactory&
     s.out << "wrote " << out_dir.string()
           << "/{assemblies.csv,branch_points.csv,table.txt,summary.json"
           << (outcome.consoles.empty() ? "" : ",consoles/")
+          << (outcome.pegs_freed == 0 ? "" : ",operator.log")
           << (outcome.timing_json.empty() ? "" : ",timing.json") << "}\n";
     if (!plots) {
         result.plots_written = true;
         return result;
     }
     try {
-        const auto made = series::write_plots(log, out_dir);
+        const auto made = series::render_plots(out_dir, files->plot_points());
         if (made.empty()) {
             s.err << s.who << ": no plots: no complete 20-assembly window\n";
         }

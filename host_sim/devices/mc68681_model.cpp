@@ -1,5 +1,7 @@
 #include "host_sim/devices/mc68681_model.hpp"
 
+#include <algorithm>
+
 #include "board/ironics_iv3201a/board_table.hpp"
 
 namespace mitpar::devices {
@@ -65,6 +67,12 @@ void Mc68681Model::write_register(unsigned reg, std::uint8_t value) {
         default:
             break;
     }
+}
+
+void Mc68681Model::discard_transmitted(std::size_t count) {
+    count = std::min(count, transmitted_.size());
+    transmitted_.erase(0, count);
+    discarded_ += count;
 }
 
 void Mc68681Model::command(std::uint8_t value) {

@@ -18,7 +18,13 @@ class Mc68681Model final : public ByteRegisterModel<Mc68681Model, board::iv3201a
     ~Mc68681Model() override;  // the key function: the vtable lives in the devices library
 
     void push_input(const std::string& text);
+    // What the channel sent and nobody took yet (discard_transmitted), in order.
     const std::string& transmitted() const { return transmitted_; }
+    // Drops the first `count` characters of transmitted() (all of it if fewer): whoever
+    // reads the console has them elsewhere. A long series keeps only what it still reads.
+    void discard_transmitted(std::size_t count);
+    // Characters sent and discarded since the model was made.
+    std::size_t discarded() const { return discarded_; }
     std::uint8_t mode1() const { return mode1_; }
     std::uint8_t mode2() const { return mode2_; }
     std::uint8_t clock_select() const { return clock_select_; }
@@ -36,6 +42,7 @@ class Mc68681Model final : public ByteRegisterModel<Mc68681Model, board::iv3201a
 
     std::deque<char> input_;
     std::string transmitted_;
+    std::size_t discarded_ = 0;
     bool mode_pointer_at_mr2_ = false;
     std::uint8_t mode1_ = 0;
     std::uint8_t mode2_ = 0;

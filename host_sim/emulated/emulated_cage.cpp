@@ -1,5 +1,6 @@
 #include "host_sim/emulated/emulated_cage.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 #include <utility>
 
@@ -83,9 +84,11 @@ std::string EmulatedCage::take_console_output(BoardId board) {
 }
 
 void EmulatedCage::collect_console(unsigned board) {
-    const std::string& sent = cage_.console(static_cast<BoardId>(board)).transmitted();
-    console_output_[board].append(sent, duart_collected_[board]);
-    duart_collected_[board] = sent.size();
+    // Positions count every character the DUART sent, discarded ones too.
+    const devices::Mc68681Model& duart = cage_.console(static_cast<BoardId>(board));
+    const std::size_t from = std::max(duart_collected_[board], duart.discarded());
+    console_output_[board].append(duart.transmitted(), from - duart.discarded());
+    duart_collected_[board] = duart.discarded() + duart.transmitted().size();
     if (monitors_[board]) {
         console_output_[board] += monitors_[board]->take_output();
     }

@@ -103,7 +103,7 @@ class EmulatedCage {
     std::array<bool, hal::kBoardCount> stalled_{};
     std::array<std::unique_ptr<RomMonitor>, hal::kBoardCount> monitors_;
     std::array<std::string, hal::kBoardCount> console_output_;
-    std::array<std::size_t, hal::kBoardCount> duart_collected_{};  // of transmitted()
+    std::array<std::size_t, hal::kBoardCount> duart_collected_{};  // sent by each DUART
     engine::SimTime plant_dt_;
     engine::SimTime next_plant_;
 };

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <bit>
+#include <cmath>
 #include <iterator>
 #include <stdexcept>
 #include <string>
@@ -309,7 +310,7 @@ std::uint64_t CageModel::step_plant(SimTime dt) {
         // The JR3 interface holds one sample besides the port latch; a sample that finds
         // it still full is lost, as the sensor does not wait for a slow reader.
         devices::Mc68230Model& port = pits_[cage::kJr3PortPit];
-        const Jr3SampleWords words = jr3_sample_words(plant_.jr3_words(), jr3_saturate_);
+        const Jr3SampleWords words = jr3_sample_words(plant_.jr3_words(), jr3_saturation());
         if (port.words_waiting() + words.size() <= 2 * kJr3WordsPerSample) {
             for (const std::uint16_t word : words) {
                 port.push_word(word);
@@ -321,6 +322,25 @@ std::uint64_t CageModel::step_plant(SimTime dt) {
         }
     }
     return digest;
+}
+
+std::uint8_t CageModel::jr3_saturation() {
+    if (jammed_holes_ == 0) {
+        return jr3_saturate_;
+    }
+    if (plant_.hole_present()) {
+        jammed_hole_in_place_ = true;
+        if (std::fabs(plant_.axis(hal::Axis::kZ).velocity()) <= kJamSpeed) {
+            return jr3_saturate_;
+        }
+        constexpr unsigned kFz = 2;  // the raw channels run Fx, Fy, Fz, Mx, My, Mz
+        return static_cast<std::uint8_t>(jr3_saturate_ | (1U << kFz));
+    }
+    if (jammed_hole_in_place_) {  // taken away: the jam went with it
+        jammed_hole_in_place_ = false;
+        --jammed_holes_;
+    }
+    return jr3_saturate_;
 }
 
 void CageModel::set_jr3_word_interval(SimTime interval) {

@@ -83,6 +83,13 @@ class CageModel {
     void freeze_encoder(unsigned axis, bool frozen);
     void set_jr3_saturation(std::uint8_t channel_mask) { jr3_saturate_ = channel_mask; }
     void set_jr3_connected(bool connected) { jr3_connected_ = connected; }
+    // The peg jams in the next `holes` holes (the one in place first): while a jammed hole
+    // is in place, the JR3's Fz channel reads full scale whenever the Z axis moves (faster
+    // than kJamSpeed), so every move, the withdraw included, overloads, until the hole is
+    // taken away (by the part change or by hand). Held still, the axis reads true.
+    void jam_peg(std::uint32_t holes) { jammed_holes_ = holes; }
+    static constexpr double kJamSpeed = 0.01;  // in/s
+    std::uint32_t jammed_holes() const { return jammed_holes_; }
 
     // Interrupts. Bit r set: route r (board::cage::kIrqRoutes) has its request up. The requests
     // come from the models' lines (irq_line.hpp), bit r each, so an instant with nothing
@@ -112,6 +119,8 @@ class CageModel {
     std::uint64_t jr3_words_lost() const { return jr3_words_lost_; }
 
   private:
+    // The JR3 channels that read full scale now: the saturation faults' and a jammed peg's.
+    std::uint8_t jr3_saturation();
     struct Processor;     // one IV-3201A: its bus, local devices, drivers, clock, mask
     struct ServoBoard;    // the servo driver set on the models
     struct ForceIoBoard;  // the force/IO driver set on the models
@@ -143,6 +152,8 @@ class CageModel {
     std::array<bool, hal::kAxisCount> frozen_{};
     std::uint8_t jr3_saturate_ = 0;
     bool jr3_connected_ = true;
+    std::uint32_t jammed_holes_ = 0;
+    bool jammed_hole_in_place_ = false;
     std::uint64_t jr3_words_queued_ = 0;
     std::uint64_t jr3_words_lost_ = 0;
 

@@ -39,6 +39,8 @@ const char* to_string(FaultKind kind) {
             return "disconnect JR3";
         case FaultKind::kReconnectJr3:
             return "reconnect JR3";
+        case FaultKind::kJamPeg:
+            return "jam the peg";
     }
     return "?";
 }
@@ -119,6 +121,9 @@ void FaultInjector::disconnect_jr3(SimTime at) {
 void FaultInjector::reconnect_jr3(SimTime at) {
     schedule({.at = at, .kind = FaultKind::kReconnectJr3});
 }
+void FaultInjector::jam_peg(SimTime at, std::uint32_t holes) {
+    schedule({.at = at, .kind = FaultKind::kJamPeg, .count = holes});
+}
 
 void FaultInjector::apply_due(SimTime now, CageModel& cage, bool (&stalled)[hal::kBoardCount],
                               Trace& trace) {
@@ -158,6 +163,9 @@ void FaultInjector::apply_due(SimTime now, CageModel& cage, bool (&stalled)[hal:
             case FaultKind::kDisconnectJr3:
             case FaultKind::kReconnectJr3:
                 cage.set_jr3_connected(f.kind == FaultKind::kReconnectJr3);
+                break;
+            case FaultKind::kJamPeg:
+                cage.jam_peg(static_cast<std::uint32_t>(f.count));
                 break;
         }
         trace.add(now, TraceKind::kFault, f.target, static_cast<std::uint64_t>(f.kind));

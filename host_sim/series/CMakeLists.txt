@@ -19,6 +19,7 @@ mitpar_host_library(mitpar_series
   progress.cpp
   output_file.cpp
   series_outputs.cpp
+  series_files.cpp
 )
 target_link_libraries(mitpar_series
   PUBLIC mitpar_plant

@@ -10,12 +10,21 @@
 //                      net_x/net_theta: signed increments left in place at the branch point)
 
 #include <iosfwd>
+#include <optional>
 
 #include "host_sim/series/series_log.hpp"
 
 namespace mitpar::series {
 
+// Whole files from a log that kept everything.
 void write_assemblies_csv(const SeriesLog& log, std::ostream& out);
 void write_branch_points_csv(const SeriesLog& log, std::ostream& out);
+
+// The same files a line at a time: the header, then one line per row or point.
+void write_assemblies_header(std::ostream& out);
+void write_assembly_line(const AssemblyRow& row, std::ostream& out);
+void write_branch_points_header(std::ostream& out);
+void write_branch_point_line(const protocol::BranchPointRecord& point,
+                             std::optional<protocol::AssemblyOutcome> outcome, std::ostream& out);
 
 }  // namespace mitpar::series

@@ -34,23 +34,35 @@ set output
 
 }  // namespace
 
+void write_plot_data_header(std::ostream& out) {
+    out << "# assembly pi1 pi2 (windows of 20 counted assemblies starting there)\n";
+}
+
+bool write_plot_data_line(const AssemblyRow& row, std::ostream& out) {
+    if (!row.pi1 || !row.pi2) {
+        return false;
+    }
+    char line[96];
+    std::snprintf(line, sizeof(line), "%u %.6f %.6f\n", row.record.number, *row.pi1, *row.pi2);
+    out << line;
+    return true;
+}
+
 std::vector<fs::path> write_plots(const SeriesLog& log, const fs::path& dir) {
     std::ofstream data(dir / "learning_curve.dat", std::ios::trunc);
-    data << "# assembly pi1 pi2 (windows of 20 counted assemblies starting there)\n";
+    write_plot_data_header(data);
     std::size_t points = 0;
     for (const AssemblyRow& row : log.rows()) {
-        if (row.pi1 && row.pi2) {
-            char line[96];
-            std::snprintf(line, sizeof(line), "%u %.6f %.6f\n", row.record.number, *row.pi1,
-                          *row.pi2);
-            data << line;
-            ++points;
-        }
+        points += write_plot_data_line(row, data) ? 1 : 0;
     }
     data.close();
     if (!data) {
         throw PlotError((dir / "learning_curve.dat").string() + ": cannot write");
     }
+    return render_plots(dir, points);
+}
+
+std::vector<fs::path> render_plots(const fs::path& dir, std::size_t points) {
     if (points == 0) {
         return {};
     }

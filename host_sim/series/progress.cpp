@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <ostream>
+#include <vector>
 
 #include "host_sim/series/series_log.hpp"
 
@@ -19,16 +20,21 @@ void ProgressObserver::on_assembly(const protocol::AssemblyRecord& record,
     }
     ++finished_;
     inserted_ += record.outcome == protocol::AssemblyOutcome::kInserted ? 1 : 0;
-    metrics_.push_back(metrics_of(record));
+    recent_.push_back(metrics_of(record));
+    recent_counted_ += learner::is_zero_move(recent_.back()) ? 0 : 1;
+    while (!recent_.empty() && (learner::is_zero_move(recent_.front()) ||
+                                recent_counted_ > learner::kPerformanceWindow)) {
+        recent_counted_ -= learner::is_zero_move(recent_.front()) ? 0 : 1;
+        recent_.pop_front();
+    }
     if (!in_place_ && finished_ % 10 != 0 && finished_ != total_) {
         return;
     }
     char pi1[16] = "--";
-    const std::size_t counted = learner::learning_assemblies(metrics_);
+    const std::vector<learner::AssemblyMetrics> window(recent_.begin(), recent_.end());
     learner::PerformanceWindow w;
-    if (counted >= learner::kPerformanceWindow &&
-        learner::performance_window(metrics_, counted - learner::kPerformanceWindow, &w) &&
-        w.pi1_valid) {
+    if (recent_counted_ >= learner::kPerformanceWindow &&
+        learner::performance_window(window, 0, &w) && w.pi1_valid) {
         std::snprintf(pi1, sizeof(pi1), "%.2f", w.pi1);
     }
     char line[128];
@@ -44,6 +50,16 @@ void ProgressObserver::on_assembly(const protocol::AssemblyRecord& record,
 
 void ProgressObserver::on_branch_point(const protocol::BranchPointRecord& record) {
     inner_.on_branch_point(record);
+}
+
+void ProgressObserver::on_console(const std::string& board, std::string_view text) {
+    inner_.on_console(board, text);
+}
+
+void ProgressObserver::on_operator(const std::string& line) {
+    inner_.on_operator(line);
+    finish();
+    out_ << "operator: " << line << '\n' << std::flush;
 }
 
 void ProgressObserver::finish() {

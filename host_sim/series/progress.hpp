@@ -3,11 +3,14 @@
 //   assembly 37/150  inserted 35  PI1 0.93  sim 612.4 s
 // rewritten in place (\r) on a terminal, one line per 10 assemblies (and the last)
 // otherwise. PI1 is that of the last 20 counted assemblies ("--" until there are 20).
-// It forwards every message to the observer it wraps.
+// It forwards every message to the observer it wraps, and prints the operator's lines
+// (`operator: ...`) on lines of their own.
 
 #include <cstdint>
+#include <deque>
 #include <iosfwd>
-#include <vector>
+#include <string>
+#include <string_view>
 
 #include "host_sim/series/series_runner.hpp"
 #include "learner/metrics.hpp"
@@ -19,6 +22,8 @@ class ProgressObserver : public SeriesObserver {
     ProgressObserver(SeriesObserver& inner, std::uint32_t total, std::ostream& out, bool in_place);
     void on_assembly(const protocol::AssemblyRecord& record, std::uint64_t sim_time_us) override;
     void on_branch_point(const protocol::BranchPointRecord& record) override;
+    void on_console(const std::string& board, std::string_view text) override;
+    void on_operator(const std::string& line) override;
     // Ends an in-place line.
     void finish();
 
@@ -30,7 +35,10 @@ class ProgressObserver : public SeriesObserver {
     bool pending_newline_ = false;
     std::uint32_t finished_ = 0;
     std::uint32_t inserted_ = 0;
-    std::vector<learner::AssemblyMetrics> metrics_;
+    // The last kPerformanceWindow counted assemblies' metrics, and the zero-move ones
+    // among them.
+    std::deque<learner::AssemblyMetrics> recent_;
+    std::size_t recent_counted_ = 0;
 };
 
 }  // namespace mitpar::series

@@ -33,38 +33,26 @@ void SeriesLog::on_assembly(const AssemblyRecord& record, std::uint64_t sim_time
         duration = sim_time_us - *started_at_us_;
     }
     started_at_us_.reset();
-    records_.push_back(record);
-    durations_us_.push_back(duration);
+    ++finished_;
     inserted_ += record.outcome == AssemblyOutcome::kInserted ? 1 : 0;
+    last_number_ = record.number;
+    last_outcome_ = record.outcome;
+    waiting_.push_back({record, duration, std::nullopt, std::nullopt});
+    waiting_metrics_.push_back(metrics_of(record));
+    waiting_counted_ += learner::is_zero_move(waiting_metrics_.back()) ? 0 : 1;
+    release();
 }
 
-void SeriesLog::on_branch_point(const protocol::BranchPointRecord& record) {
-    branch_points_.push_back(record);
-}
-
-std::optional<AssemblyOutcome> SeriesLog::outcome_of(std::uint32_t number) const {
-    for (auto it = records_.rbegin(); it != records_.rend(); ++it) {
-        if (it->number == number) {
-            return it->outcome;
-        }
-    }
-    return std::nullopt;
-}
-
-std::vector<AssemblyRow> SeriesLog::rows() const {
-    std::vector<learner::AssemblyMetrics> metrics;
-    metrics.reserve(records_.size());
-    for (const AssemblyRecord& r : records_) {
-        metrics.push_back(metrics_of(r));
-    }
-    std::vector<AssemblyRow> rows;
-    rows.reserve(records_.size());
-    std::size_t counted = 0;  // counted (not zero-move) assemblies before this one
-    for (std::size_t i = 0; i < records_.size(); ++i) {
-        AssemblyRow row{records_[i], durations_us_[i], std::nullopt, std::nullopt};
-        if (!learner::is_zero_move(metrics[i])) {
+void SeriesLog::release() {
+    while (!waiting_.empty()) {
+        AssemblyRow& row = waiting_.front();
+        const bool counted = !learner::is_zero_move(waiting_metrics_.front());
+        if (counted) {
+            if (waiting_counted_ < learner::kPerformanceWindow) {
+                return;  // its window is not complete yet
+            }
             learner::PerformanceWindow w;
-            if (learner::performance_window(metrics, counted, &w)) {
+            if (learner::performance_window(waiting_metrics_, 0, &w)) {
                 if (w.pi1_valid) {
                     row.pi1 = w.pi1;
                 }
@@ -72,11 +60,73 @@ std::vector<AssemblyRow> SeriesLog::rows() const {
                     row.pi2 = w.pi2;
                 }
             }
-            ++counted;
+            --waiting_counted_;
         }
-        rows.push_back(row);
+        hand_on(row);
+        waiting_.pop_front();
+        waiting_metrics_.erase(waiting_metrics_.begin());
     }
+}
+
+void SeriesLog::hand_on(const AssemblyRow& row) {
+    summary_.add_row(row);
+    if (sink_ != nullptr) {
+        sink_->on_row(row);
+    } else {
+        kept_.push_back(row);
+    }
+}
+
+void SeriesLog::finish() {
+    for (const AssemblyRow& row : waiting_) {
+        hand_on(row);
+    }
+    waiting_.clear();
+    waiting_metrics_.clear();
+    waiting_counted_ = 0;
+}
+
+void SeriesLog::on_branch_point(const protocol::BranchPointRecord& record) {
+    // Its assembly's finishing record came just before it: that row's position.
+    const bool last = finished_ > 0 && record.assembly == last_number_;
+    summary_.add_branch_point(record,
+                              last ? std::optional<std::size_t>(finished_ - 1) : std::nullopt);
+    if (sink_ != nullptr) {
+        sink_->on_branch_point(record, outcome_of(record.assembly));
+    } else {
+        branch_points_.push_back(record);
+    }
+}
+
+std::optional<AssemblyOutcome> SeriesLog::outcome_of(std::uint32_t number) const {
+    if (finished_ > 0 && number == last_number_) {
+        return last_outcome_;
+    }
+    for (auto it = waiting_.rbegin(); it != waiting_.rend(); ++it) {
+        if (it->record.number == number) {
+            return it->record.outcome;
+        }
+    }
+    for (auto it = kept_.rbegin(); it != kept_.rend(); ++it) {
+        if (it->record.number == number) {
+            return it->record.outcome;
+        }
+    }
+    return std::nullopt;
+}
+
+std::vector<AssemblyRow> SeriesLog::rows() const {
+    std::vector<AssemblyRow> rows = kept_;
+    rows.insert(rows.end(), waiting_.begin(), waiting_.end());
     return rows;
+}
+
+SeriesSummary SeriesLog::summary(std::uint64_t sim_time_us, double wall_seconds) const {
+    SummaryBuilder all = summary_;
+    for (const AssemblyRow& row : waiting_) {
+        all.add_row(row);
+    }
+    return all.finish(sim_time_us, sim_span_us(), wall_seconds);
 }
 
 }  // namespace mitpar::series

@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "firmware/protocol/messages.hpp"
@@ -22,6 +23,12 @@ class SeriesObserver {
     virtual void on_assembly(const protocol::AssemblyRecord& record, std::uint64_t sim_time_us) = 0;
     // The branch points of an assembly, after its finishing AssemblyRecord, in order.
     virtual void on_branch_point(const protocol::BranchPointRecord& record) = 0;
+    // What a board printed on its console, in order, handed on while the series runs so
+    // that the runner need not keep it; SeriesOutcome::consoles has the rest.
+    virtual void on_console(const std::string& /*board*/, std::string_view /*text*/) {}
+    // One line of what the operator did at the cage beyond the routine resets (a wedged
+    // peg freed by hand), as it happens.
+    virtual void on_operator(const std::string& /*line*/) {}
 };
 
 struct SeriesOutcome {
@@ -31,12 +38,15 @@ struct SeriesOutcome {
     // The learned table at the end, in insertion order (StateTable::entry(0..size-1)),
     // distances in ring-slot order as the learner stores them.
     std::vector<learner::StateEntry> table;
-    // Everything each board printed on its console, in board order.
+    // What each board printed on its console after what SeriesObserver::on_console
+    // received, in board order.
     struct Console {
         std::string board;  // "servo", "force_io", "learner"
         std::string text;
     };
     std::vector<Console> consoles;
+    // Pegs the operator freed by hand (the series went on each time).
+    std::uint32_t pegs_freed = 0;
     // What the images cost on the target, as timing.json holds it; empty from an engine
     // that does not model the target's time.
     std::string timing_json;

@@ -1,8 +1,8 @@
 #include "host_sim/series/series_summary.hpp"
 
 #include <algorithm>
-#include <map>
-#include <vector>
+
+#include "host_sim/series/series_log.hpp"
 
 namespace mitpar::series {
 namespace {
@@ -15,21 +15,6 @@ std::optional<double> ratio(std::size_t num, std::size_t den) {
         return std::nullopt;
     }
     return static_cast<double>(num) / static_cast<double>(den);
-}
-
-std::optional<std::uint32_t> converged_at(const std::vector<AssemblyRow>& rows) {
-    std::optional<std::uint32_t> at;
-    for (const AssemblyRow& row : rows) {
-        if (!row.pi1) {
-            continue;
-        }
-        if (*row.pi1 < kConvergedPi1) {
-            at.reset();
-        } else if (!at) {
-            at = row.record.number;
-        }
-    }
-    return at;
 }
 
 std::optional<double> median(std::vector<std::uint32_t> v) {
@@ -48,62 +33,70 @@ std::vector<std::int32_t> key_of(const BranchPointRecord& b) {
 
 }  // namespace
 
-SeriesSummary summarize(const SeriesLog& log, std::uint64_t sim_time_us, double wall_seconds) {
-    const std::vector<AssemblyRow> rows = log.rows();
+void SummaryBuilder::add_row(const AssemblyRow& row) {
+    const bool inserted = row.record.outcome == AssemblyOutcome::kInserted;
+    inserted_ += inserted ? 1 : 0;
+    inserted_after_50_ += inserted && rows_ >= kLaterThan ? 1 : 0;
+    ++rows_;
+    if (row.pi1) {
+        // The first window of the run of windows >= 0.9 that lasts to the end.
+        if (*row.pi1 < kConvergedPi1) {
+            converged_at_.reset();
+        } else if (!converged_at_) {
+            converged_at_ = row.record.number;
+        }
+        if (row.record.number >= kLaterThan) {
+            pi1_sum_ += *row.pi1;
+            ++pi1_count_;
+        }
+    }
+    state_visits_ += row.record.states_visited;
+    last_branch_points_.push_back(row.record.branch_points);
+    if (last_branch_points_.size() > kLaterThan) {
+        last_branch_points_.pop_front();
+    }
+}
+
+void SummaryBuilder::add_branch_point(const BranchPointRecord& point,
+                                      std::optional<std::size_t> position) {
+    const auto [it, fresh] = first_seen_.emplace(key_of(point), position);
+    if (!fresh && position && (!it->second || *position < *it->second)) {
+        it->second = position;
+    }
+}
+
+SeriesSummary SummaryBuilder::finish(std::uint64_t sim_time_us, std::uint64_t span_us,
+                                     double wall_seconds) const {
     SeriesSummary s;
-    s.assemblies = rows.size();
-    s.success_rate = ratio(log.inserted(), rows.size());
-    if (rows.size() > kLaterThan) {
-        std::size_t inserted = 0;
-        for (std::size_t i = kLaterThan; i < rows.size(); ++i) {
-            inserted += rows[i].record.outcome == AssemblyOutcome::kInserted ? 1 : 0;
-        }
-        s.success_rate_after_50 = ratio(inserted, rows.size() - kLaterThan);
+    s.assemblies = rows_;
+    s.success_rate = ratio(inserted_, rows_);
+    if (rows_ > kLaterThan) {
+        s.success_rate_after_50 = ratio(inserted_after_50_, rows_ - kLaterThan);
     }
-    s.converged_at = converged_at(rows);
-    double pi1_sum = 0.0;
-    std::size_t pi1_count = 0;
-    std::vector<std::uint32_t> last_branch_points;
-    std::map<std::uint32_t, std::size_t> position_of;  // assembly number -> position
-    for (std::size_t i = 0; i < rows.size(); ++i) {
-        const AssemblyRow& row = rows[i];
-        position_of.emplace(row.record.number, i);
-        s.state_visits += row.record.states_visited;
-        if (row.pi1 && row.record.number >= kLaterThan) {
-            pi1_sum += *row.pi1;
-            ++pi1_count;
-        }
-        if (i + kLaterThan >= rows.size()) {
-            last_branch_points.push_back(row.record.branch_points);
-        }
+    s.converged_at = converged_at_;
+    if (pi1_count_ > 0) {
+        s.pi1_after_50 = pi1_sum_ / static_cast<double>(pi1_count_);
     }
-    if (pi1_count > 0) {
-        s.pi1_after_50 = pi1_sum / static_cast<double>(pi1_count);
-    }
-    s.median_branch_points_last_50 = median(last_branch_points);
-
-    std::map<std::vector<std::int32_t>, std::size_t> first_seen;  // key -> position
-    for (const BranchPointRecord& b : log.branch_points()) {
-        const auto p = position_of.find(b.assembly);
-        const std::size_t position = p == position_of.end() ? rows.size() : p->second;
-        const auto [it, fresh] = first_seen.emplace(key_of(b), position);
-        if (!fresh) {
-            it->second = std::min(it->second, position);
-        }
-    }
-    s.distinct_states = first_seen.size();
+    s.state_visits = state_visits_;
+    s.median_branch_points_last_50 =
+        median({last_branch_points_.begin(), last_branch_points_.end()});
+    s.distinct_states = first_seen_.size();
     std::size_t early = 0;
-    for (const auto& [key, position] : first_seen) {
-        early += position < kFirstAssemblies ? 1 : 0;
+    for (const auto& [key, position] : first_seen_) {
+        // A point of an assembly with no row counts as after them all.
+        early += position.value_or(rows_) < kFirstAssemblies ? 1 : 0;
     }
-    s.states_first_seen_in_first_20 = ratio(early, first_seen.size());
-
-    s.sim_seconds = static_cast<double>(sim_time_us != 0 ? sim_time_us : log.sim_span_us()) / 1e6;
+    s.states_first_seen_in_first_20 = ratio(early, first_seen_.size());
+    s.sim_seconds = static_cast<double>(sim_time_us != 0 ? sim_time_us : span_us) / 1e6;
     s.wall_seconds = wall_seconds;
     if (wall_seconds > 0.0) {
         s.speedup = s.sim_seconds / wall_seconds;
     }
     return s;
+}
+
+SeriesSummary summarize(const SeriesLog& log, std::uint64_t sim_time_us, double wall_seconds) {
+    return log.summary(sim_time_us, wall_seconds);
 }
 
 }  // namespace mitpar::series

@@ -1,6 +1,8 @@
 #pragma once
-// summary.json's numbers, from a SeriesLog. Definitions (assembly numbers are the
-// records' own, 1-based; "position" is the 0-based order of finishing records):
+// summary.json's numbers, from a SeriesLog, gathered one row at a time (SummaryBuilder:
+// what it holds does not grow with the series, but for one entry per distinct state). Definitions
+// (assembly numbers are the records' own, 1-based; "position" is the 0-based order of finishing
+// records):
 //   assemblies               finished assemblies (inserted, failed or aborted)
 //   success_rate             inserted / assemblies (null if none)
 //   success_rate_after_50    the same over positions 50.. (assemblies 51..); null if the
@@ -23,11 +25,17 @@
 //                            wall is 0). The only fields that differ between two runs.
 
 #include <cstdint>
+#include <deque>
+#include <map>
 #include <optional>
+#include <vector>
 
-#include "host_sim/series/series_log.hpp"
+#include "firmware/protocol/messages.hpp"
+#include "host_sim/series/assembly_row.hpp"
 
 namespace mitpar::series {
+
+class SeriesLog;
 
 inline constexpr double kConvergedPi1 = 0.9;
 inline constexpr std::uint32_t kLaterThan = 50;
@@ -46,6 +54,32 @@ struct SeriesSummary {
     double sim_seconds = 0.0;
     double wall_seconds = 0.0;
     std::optional<double> speedup;
+};
+
+// The summary of rows and branch points handed over as a series goes. Rows come in order
+// with their windows; a branch point comes with the position of its assembly's row when
+// that is known (it follows its assembly's finishing record).
+class SummaryBuilder {
+  public:
+    void add_row(const AssemblyRow& row);
+    void add_branch_point(const protocol::BranchPointRecord& point,
+                          std::optional<std::size_t> position);
+    std::size_t rows() const { return rows_; }
+    // sim_time_us: the runner's simulated time; span_us stands in for it when it is 0.
+    SeriesSummary finish(std::uint64_t sim_time_us, std::uint64_t span_us,
+                         double wall_seconds) const;
+
+  private:
+    std::size_t rows_ = 0;
+    std::size_t inserted_ = 0;
+    std::size_t inserted_after_50_ = 0;
+    std::optional<std::uint32_t> converged_at_;
+    double pi1_sum_ = 0.0;
+    std::size_t pi1_count_ = 0;
+    std::uint64_t state_visits_ = 0;
+    std::deque<std::uint32_t> last_branch_points_;  // of the last kLaterThan rows
+    // State key -> the earliest position it was seen at; empty: an assembly with no row.
+    std::map<std::vector<std::int32_t>, std::optional<std::size_t>> first_seen_;
 };
 
 SeriesSummary summarize(const SeriesLog& log, std::uint64_t sim_time_us, double wall_seconds);

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <bit>
+#include <cmath>
 
 #include "tests/host_sim/engine/dummy_images.hpp"
 #include "tests/host_sim/engine/engine_fixture.hpp"
@@ -136,6 +137,34 @@ TEST_F(Jr3Rig, SaturatedChannelReadsFullScale) {
     rig.scheduler.faults().clear_jr3_saturation(70 * kMillisecond);
     rig.scheduler.run_until(80 * kMillisecond);
     EXPECT_EQ(force_io.last_sample().saturated, 0);
+}
+
+TEST_F(Jr3Rig, JammedPegReadsFullScaleWhileZMovesUntilItsHoleIsTakenAway) {
+    DummyServo servo(rig.cage.servo());
+    auto servo_runner = make_runner("servo", servo, rig.cage.servo());
+    rig.scheduler.attach(BoardId::kServo, servo_runner);
+    // Two holes jam: the one in place, then the next one presented.
+    rig.scheduler.faults().jam_peg(20 * kMillisecond, 2);
+    rig.scheduler.run_until(30 * kMillisecond);
+    EXPECT_EQ(force_io.last_sample().saturated, 0);  // Z at rest: the jam does not show
+    servo.drive(2, 40000);                           // Z up
+    rig.scheduler.run_until(60 * kMillisecond);
+    ASSERT_GT(std::fabs(rig.cage.plant().axis(hal::Axis::kZ).velocity()),
+              engine::CageModel::kJamSpeed);
+    EXPECT_EQ(force_io.last_sample().saturated, 1u << 2);  // Fz
+    rig.cage.plant().remove_hole();
+    rig.scheduler.run_until(70 * kMillisecond);
+    EXPECT_EQ(force_io.last_sample().saturated, 0);
+    EXPECT_EQ(rig.cage.jammed_holes(), 1u);
+    rig.cage.plant().present_hole(0.0, 0.0);
+    rig.scheduler.run_until(80 * kMillisecond);
+    EXPECT_EQ(force_io.last_sample().saturated, 1u << 2);
+    rig.cage.plant().remove_hole();
+    rig.scheduler.run_until(90 * kMillisecond);
+    rig.cage.plant().present_hole(0.0, 0.0);
+    rig.scheduler.run_until(100 * kMillisecond);
+    EXPECT_EQ(force_io.last_sample().saturated, 0);  // both jams went with their holes
+    EXPECT_EQ(rig.cage.jammed_holes(), 0u);
 }
 
 TEST_F(Jr3Rig, DisconnectedSensorSendsNoMoreWords) {
