@@ -55,6 +55,30 @@ TEST(LearnerService, SeriesRunsToCompletionAndTheTableGrows) {
     EXPECT_EQ(a, rig.table_text());
 }
 
+TEST(LearnerService, AFullTableRejectsNewStatesAndTheSeriesGoesOn) {
+    Rig rig;
+    // Full with states no measurement falls in (indices far outside every range).
+    for (std::size_t i = 0; rig.table->size() < rig.table->capacity(); ++i) {
+        lrn::StateKey key;
+        key.count = 5;
+        key.index = {static_cast<std::int16_t>(1000 + i), 1000, 1000, 1000, 1000};
+        ASSERT_EQ(rig.table->record_distance(key, 1), lrn::TableStatus::kOk);
+    }
+    const std::size_t capacity = rig.table->capacity();
+    rig.out.on_started = [&](std::uint32_t) { rig.goal = fixture::draw_goal(rig.errors); };
+    ASSERT_EQ(rig.service.start(20), hal::Status::kOk);
+    rig.pump();
+    EXPECT_FALSE(rig.service.running());
+    EXPECT_EQ(rig.out.results().size(), 20u);
+    const LearnerStatus s = rig.service.status();
+    EXPECT_EQ(s.completed, 20u);
+    EXPECT_GT(s.inserted, 0u);
+    EXPECT_GT(s.states_rejected, 0u);  // what did not fit is counted, not stored
+    EXPECT_EQ(s.table_size, capacity);
+    EXPECT_EQ(s.table_capacity, capacity);
+    EXPECT_EQ(rig.table->size(), capacity);
+}
+
 // The service adds nothing to the algorithm: the same seeds through MoveDriver and
 // backtrack() directly, with the same float rounding the messages impose, learn the
 // same table.

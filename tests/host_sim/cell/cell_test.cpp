@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <string>
+#include <string_view>
 #include <vector>
 
 #include "host_sim/cell/native_engine.hpp"
@@ -38,6 +40,26 @@ TEST(Cell, ConsoleCommandReturnsTheAnswerWithoutThePrompt) {
     Cell cell(script_config());
     EXPECT_EQ(cell.command(hal::BoardId::kLearner, "status"), "idle, 0 assemblies\n");
     EXPECT_EQ(cell.command(hal::BoardId::kLearner, "bogus"), "error: unknown command\n");
+}
+
+TEST(Cell, AConsoleSinkTakesWhatWasReadAndTheConsoleKeepsOnlyItsPrompt) {
+    Cell plain(script_config());
+    Cell sunk(script_config());
+    std::string taken;
+    sunk.set_console_sink([&](hal::BoardId board, std::string_view text) {
+        EXPECT_EQ(board, hal::BoardId::kLearner);
+        taken.append(text);
+    });
+    for (Cell* cell : {&plain, &sunk}) {
+        for (int i = 0; i < 50; ++i) {
+            EXPECT_EQ(cell->command(hal::BoardId::kLearner, "status"), "idle, 0 assemblies\n");
+        }
+    }
+    // Nothing is lost: what the sink took and what is left are all the board printed.
+    EXPECT_EQ(taken + sunk.engine().console(hal::BoardId::kLearner),
+              plain.engine().console(hal::BoardId::kLearner));
+    EXPECT_EQ(sunk.engine().console(hal::BoardId::kLearner), kDefaultPrompts[2]);
+    EXPECT_EQ(sunk.cage().console(hal::BoardId::kLearner).discarded(), taken.size());
 }
 
 TEST(Cell, BoardThatNeverAnswersIsNamed) {
