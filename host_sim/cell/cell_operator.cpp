@@ -93,11 +93,15 @@ bool await_idle(Cell& cell, engine::SimTime limit, Stop& stop, std::string* idle
     }
 }
 
-bool attend_to_cell(Cell& cell) {
+bool attend_to_cell(Cell& cell, bool* reset) {
     const std::string status = cell.command(BoardId::kLearner, "status");
-    if (status.find("awaiting the servo") != std::string::npos) {
+    const bool awaiting = status.find("awaiting the servo") != std::string::npos;
+    if (awaiting) {
         cell.command(BoardId::kForceIo, "ack");  // re-arms its overload abort
         cell.command(BoardId::kServo, "reset");
+    }
+    if (reset != nullptr) {
+        *reset = awaiting;
     }
     return status.find("stopped: between assemblies") == std::string::npos;
 }
@@ -126,16 +130,20 @@ void free_wedged_peg(Cell& cell) {
 }
 
 engine::RunResult run_attended(Cell& cell, engine::SimTime deadline, const Cell::Done& done,
-                               bool* learner_stopped) {
+                               Attention* attention) {
+    unsigned resets_in_a_row = 0;
     for (;;) {
         const engine::RunResult result =
             cell.run_until(std::min(deadline, cell.now() + kOperatorRound), done);
         if (result.reason != engine::StopReason::kTimeLimit || cell.now() >= deadline) {
             return result;
         }
-        if (!attend_to_cell(cell)) {
-            if (learner_stopped != nullptr) {
-                *learner_stopped = true;
+        bool reset = false;
+        const bool carries_on = attend_to_cell(cell, &reset);
+        resets_in_a_row = reset ? resets_in_a_row + 1 : 0;
+        if (!carries_on || resets_in_a_row >= kResetsForAStuckPeg) {
+            if (attention != nullptr) {
+                *attention = carries_on ? Attention::kPegStuck : Attention::kLearnerStopped;
             }
             return result;
         }

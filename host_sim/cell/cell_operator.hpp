@@ -40,7 +40,8 @@ bool await_idle(Cell& cell, engine::SimTime limit, Stop& stop, std::string* idle
 // once the peg is seen to be free (the amplifiers were off: the contact backdrove the axes).
 // Returns false if the learner has stopped its run between two assemblies (a refused or
 // unanswered withdraw: its status says "stopped:").
-bool attend_to_cell(Cell& cell);
+// *reset (when given) says whether it reset the servo.
+bool attend_to_cell(Cell& cell, bool* reset = nullptr);
 
 // Whether the learner's `status` says it stopped its series between assemblies because
 // the peg stayed wedged through its withdraws (every one overloaded): what a person at the
@@ -52,11 +53,23 @@ bool peg_wedged(const std::string& learner_status);
 // next start), acknowledges force_io's latched abort and resets the servo's trip.
 void free_wedged_peg(Cell& cell);
 
+// Why run_attended returned before `done`, the deadline or a scheduler stop.
+enum class Attention {
+    kNone,
+    kLearnerStopped,  // the learner stopped its run between two assemblies
+    // The learner still waited to withdraw after kResetsForAStuckPeg resets in a row: the
+    // peg, wedged, overloads the sensor even held still, so no withdraw can start. (A
+    // withdraw that overloads takes a reset too: the learner itself stops after its 30th,
+    // long before this many.)
+    kPegStuck,
+};
+inline constexpr unsigned kResetsForAStuckPeg = 90;
+
 // Runs the cell until `done` holds (kCondition), `deadline` (kTimeLimit) or a scheduler
 // stop, looking at the cage every couple of simulated seconds meanwhile (a withdraw can
-// overload too, and ends nothing to be told about). If the learner stopped between two
-// assemblies it returns at once with *learner_stopped set (when given).
+// overload too, and ends nothing to be told about). If the learner needs more than a
+// reset (Attention) it returns at once with *attention set (when given).
 engine::RunResult run_attended(Cell& cell, engine::SimTime deadline, const Cell::Done& done,
-                               bool* learner_stopped = nullptr);
+                               Attention* attention = nullptr);
 
 }  // namespace mitpar::cell

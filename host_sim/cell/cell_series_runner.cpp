@@ -79,7 +79,8 @@ class WedgeTally {
     // The learner stopped with the peg wedged after assembly `last` (the last finished,
     // series-wide). Frees it and returns true, or returns false with stop.message set if
     // the peg wedged in kWedgesInARow assemblies in a row.
-    bool free(Cell& cell, std::uint32_t last, std::uint64_t sim_us, Stop& stop) {
+    bool free(Cell& cell, std::uint32_t last, std::uint64_t sim_us, const std::string& how,
+              Stop& stop) {
         in_a_row_ = freed_ > 0 && last == last_ + 1 ? in_a_row_ + 1 : 1;
         last_ = last;
         if (in_a_row_ >= kWedgesInARow) {
@@ -96,9 +97,8 @@ class WedgeTally {
         char when[32];
         std::snprintf(when, sizeof when, "%.3f", static_cast<double>(sim_us) / 1e6);
         observer_.on_operator("sim " + std::string(when) + " s: after assembly " +
-                              std::to_string(last) + " the peg stayed wedged through " +
-                              std::to_string(fl::kMaxWithdrawOverloads) +
-                              " withdraws; freed by hand, force_io acknowledged, servo reset, "
+                              std::to_string(last) + " the peg stayed wedged (" + how +
+                              "); freed by hand, force_io acknowledged, servo reset, "
                               "a new part presented");
         return true;
     }
@@ -118,12 +118,22 @@ bool run_phase(Cell& cell, Forwarder& forwarder, std::uint32_t count, engine::Si
     std::uint64_t restarts = 0;
     while (forwarder.results() < target) {
         const std::uint32_t seen = forwarder.results();
-        bool learner_stopped = false;
+        Attention attention = Attention::kNone;
         const engine::RunResult result = run_attended(
-            cell, cell.now() + limit, [&] { return forwarder.results() != seen; },
-            &learner_stopped);
-        if (learner_stopped && peg_wedged(cell.command(BoardId::kLearner, "status"))) {
-            if (!wedges.free(cell, forwarder.results(), forwarder.elapsed_us(), stop)) {
+            cell, cell.now() + limit, [&] { return forwarder.results() != seen; }, &attention);
+        const bool learner_stopped = attention == Attention::kLearnerStopped;
+        if (attention == Attention::kPegStuck) {
+            // No withdraw can start: the operator ends the learner's wait, then frees it.
+            cell.command(BoardId::kLearner, "stop");
+        }
+        if (attention == Attention::kPegStuck ||
+            (learner_stopped && peg_wedged(cell.command(BoardId::kLearner, "status")))) {
+            const std::string how =
+                learner_stopped ? "every one of " + std::to_string(fl::kMaxWithdrawOverloads) +
+                                      " withdraws overloaded"
+                                : "the sensor overloaded again after each of " +
+                                      std::to_string(kResetsForAStuckPeg) + " servo resets";
+            if (!wedges.free(cell, forwarder.results(), forwarder.elapsed_us(), how, stop)) {
                 return false;
             }
             // The rest of the phase, numbered on from the assemblies done.
@@ -259,7 +269,10 @@ series::SeriesOutcome CellSeriesRunner::run(const series::SeriesPlan& plan,
             }
             // The last withdraw of the phase may have left the peg wedged.
             if (ok && peg_wedged(idle_status)) {
-                ok = wedges.free(cell, forwarder.results(), forwarder.elapsed_us(), stop);
+                ok = wedges.free(cell, forwarder.results(), forwarder.elapsed_us(),
+                                 "every one of " + std::to_string(fl::kMaxWithdrawOverloads) +
+                                     " withdraws overloaded",
+                                 stop);
             }
             if (ok && !phase.store_moves) {
                 forget_table(cell);

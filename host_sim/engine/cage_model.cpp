@@ -330,7 +330,7 @@ std::uint8_t CageModel::jr3_saturation() {
     }
     if (plant_.hole_present()) {
         jammed_hole_in_place_ = true;
-        if (std::fabs(plant_.axis(hal::Axis::kZ).velocity()) <= kJamSpeed) {
+        if (!jammed_at_rest_ && std::fabs(plant_.axis(hal::Axis::kZ).velocity()) <= kJamSpeed) {
             return jr3_saturate_;
         }
         constexpr unsigned kFz = 2;  // the raw channels run Fx, Fy, Fz, Mx, My, Mz

@@ -86,8 +86,12 @@ class CageModel {
     // The peg jams in the next `holes` holes (the one in place first): while a jammed hole
     // is in place, the JR3's Fz channel reads full scale whenever the Z axis moves (faster
     // than kJamSpeed), so every move, the withdraw included, overloads, until the hole is
-    // taken away (by the part change or by hand). Held still, the axis reads true.
-    void jam_peg(std::uint32_t holes) { jammed_holes_ = holes; }
+    // taken away (by the part change or by hand). Held still, the axis reads true, unless
+    // `even_at_rest` (a peg wedged so hard that it overloads the sensor standing).
+    void jam_peg(std::uint32_t holes, bool even_at_rest = false) {
+        jammed_holes_ = holes;
+        jammed_at_rest_ = even_at_rest;
+    }
     static constexpr double kJamSpeed = 0.01;  // in/s
     std::uint32_t jammed_holes() const { return jammed_holes_; }
 
@@ -154,6 +158,7 @@ class CageModel {
     bool jr3_connected_ = true;
     std::uint32_t jammed_holes_ = 0;
     bool jammed_hole_in_place_ = false;
+    bool jammed_at_rest_ = false;
     std::uint64_t jr3_words_queued_ = 0;
     std::uint64_t jr3_words_lost_ = 0;
 

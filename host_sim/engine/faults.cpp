@@ -121,8 +121,9 @@ void FaultInjector::disconnect_jr3(SimTime at) {
 void FaultInjector::reconnect_jr3(SimTime at) {
     schedule({.at = at, .kind = FaultKind::kReconnectJr3});
 }
-void FaultInjector::jam_peg(SimTime at, std::uint32_t holes) {
-    schedule({.at = at, .kind = FaultKind::kJamPeg, .count = holes});
+void FaultInjector::jam_peg(SimTime at, std::uint32_t holes, bool even_at_rest) {
+    schedule(
+        {.at = at, .kind = FaultKind::kJamPeg, .target = even_at_rest ? 1u : 0u, .count = holes});
 }
 
 void FaultInjector::apply_due(SimTime now, CageModel& cage, bool (&stalled)[hal::kBoardCount],
@@ -165,7 +166,7 @@ void FaultInjector::apply_due(SimTime now, CageModel& cage, bool (&stalled)[hal:
                 cage.set_jr3_connected(f.kind == FaultKind::kReconnectJr3);
                 break;
             case FaultKind::kJamPeg:
-                cage.jam_peg(static_cast<std::uint32_t>(f.count));
+                cage.jam_peg(static_cast<std::uint32_t>(f.count), f.target != 0);
                 break;
         }
         trace.add(now, TraceKind::kFault, f.target, static_cast<std::uint64_t>(f.kind));

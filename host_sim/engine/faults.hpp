@@ -9,7 +9,8 @@
 //   saturate the JR3   a raw channel reads full scale with its saturation flag
 //   disconnect the JR3 no more words reach the port
 //   jam the peg        the peg wedges in the next N holes: the JR3 reads full scale
-//                      while one is in place, until it is taken away (cage_model.hpp)
+//                      while one is in place and Z moves (or even at rest), until it is
+//                      taken away (cage_model.hpp)
 // Each has its end (restore, resume, thaw, clear, reconnect), also scheduled.
 #pragma once
 
@@ -81,7 +82,7 @@ class FaultInjector {
     void clear_jr3_saturation(SimTime at);
     void disconnect_jr3(SimTime at);
     void reconnect_jr3(SimTime at);
-    void jam_peg(SimTime at, std::uint32_t holes);
+    void jam_peg(SimTime at, std::uint32_t holes, bool even_at_rest = false);
 
     // For the scheduler.
     SimTime next_time() const { return next_at_; }  // asked at every instant: kept, not found

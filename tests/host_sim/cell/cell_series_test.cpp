@@ -108,6 +108,28 @@ TEST(CellSeries, APegThatWedgesInEveryAssemblyEndsTheSeriesSayingSo) {
     EXPECT_LT(w.rows.size(), 6u);
 }
 
+// A peg wedged so hard it overloads the sensor standing: every reset trips the servo
+// again and no withdraw can start; the operator ends the learner's wait, frees the peg
+// and the series goes on.
+TEST(CellSeries, APegStuckEvenAtRestIsFreedAndTheSeriesGoesOn) {
+    const Watched w =
+        run_watched(4, with_fault([](engine::FaultInjector& f) { f.jam_peg(kJamAt, 1, true); }));
+    ASSERT_TRUE(w.outcome.completed) << w.outcome.error;
+    EXPECT_EQ(w.outcome.pegs_freed, 1u);
+    ASSERT_EQ(w.operator_lines.size(), 1u);
+    EXPECT_NE(w.operator_lines[0].find("servo resets"), std::string::npos) << w.operator_lines[0];
+    EXPECT_EQ(w.rows.size(), 4u);
+}
+
+// A sensor stuck at full scale is no wedge: freeing the peg does not help, and the series
+// ends with the learner's reason.
+TEST(CellSeries, ASensorStuckAtFullScaleEndsTheSeries) {
+    const Watched w =
+        run_watched(4, with_fault([](engine::FaultInjector& f) { f.saturate_jr3(kJamAt, 2); }));
+    EXPECT_FALSE(w.outcome.completed);
+    EXPECT_NE(w.outcome.error.find("saturated"), std::string::npos) << w.outcome.error;
+}
+
 // The engine's watchdog sees the hung image; the series ends saying which.
 TEST(CellSeries, ABoardThatStopsAnsweringEndsTheSeries) {
     const Watched w = run_watched(4, with_fault([](engine::FaultInjector& f) {
