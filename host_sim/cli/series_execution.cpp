@@ -3,6 +3,7 @@
 #include <chrono>
 #include <ostream>
 
+#include "host_sim/series/learning_axes.hpp"
 #include "host_sim/series/plots.hpp"
 #include "host_sim/series/progress.hpp"
 #include "host_sim/series/series_outputs.hpp"
@@ -46,7 +47,8 @@ SeriesResult execute_series(const series::SeriesPlan& plan, const RunnerFactory&
     }
     try {
         series::write_series_outputs(out_dir, log, outcome,
-                                     {plan.experiment, plan.seed, outcome.completed, outcome.error},
+                                     {plan.experiment, plan.seed, outcome.completed, outcome.error,
+                                      series::baseline_assemblies(plan)},
                                      wall);
     } catch (const std::exception& e) {
         s.err << s.who << ": " << e.what() << "\n";
@@ -62,7 +64,7 @@ SeriesResult execute_series(const series::SeriesPlan& plan, const RunnerFactory&
         return result;
     }
     try {
-        const auto made = series::write_plots(log, out_dir);
+        const auto made = series::write_plots(log, out_dir, series::baseline_assemblies(plan));
         if (made.empty()) {
             s.err << s.who << ": no plots: no complete 20-assembly window\n";
         }

@@ -11,6 +11,7 @@ mitpar_host_library(mitpar_series
   make_plan.cpp
   series_log.cpp
   series_summary.cpp
+  learning_axes.cpp
   csv_writers.cpp
   summary_json.cpp
   table_files.cpp

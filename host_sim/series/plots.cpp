@@ -2,8 +2,10 @@
 
 #include <cstdio>
 #include <fstream>
+#include <string>
 
 #include "host_sim/series/gnuplot.hpp"
+#include "host_sim/series/learning_axes.hpp"
 
 namespace mitpar::series {
 namespace {
@@ -30,19 +32,58 @@ set xrange [0:1.05]
 plot "learning_curve.dat" using 3:2 with lines, \
      "learning_curve.dat" every 10 using 3:2 with points pointtype 3 pointsize 2
 set output
+set autoscale x
 )gp";
+
+// learning_axes.png: a 2 x 2 multiplot, the assembly axis beside the visits axis. The
+// baseline's end (the first learning assembly, and the visits before it) is a dashed line.
+std::string learning_axes_script(std::uint32_t baseline, std::uint64_t visits_at_baseline) {
+    std::string s = "set output \"learning_axes.png\"\nset multiplot layout 2,2\n";
+    const auto panel = [&](const char* title, const char* xlabel, const char* ylabel,
+                           const char* columns, bool visits_axis) {
+        s += std::string("set title \"") + title + "\"\nset xlabel \"" + xlabel +
+             "\"\nset ylabel \"" + ylabel + "\"\nunset arrow\nunset label\n";
+        if (baseline > 0) {
+            const std::string x =
+                visits_axis ? std::to_string(visits_at_baseline) : std::to_string(baseline + 1);
+            s += "set arrow from " + x + ", graph 0 to " + x +
+                 ", graph 1 nohead dashtype 2 linewidth 2\n"
+                 "set label \"baseline\" at " +
+                 x + ", graph 0.95 right offset -0.5,0\n";
+        }
+        s += std::string("plot \"learning_curve.dat\" using ") + columns +
+             " with linespoints pointtype 7 pointsize 0.4\n";
+    };
+    panel("PI1 (eq. 4.1) by assembly", "assembly number", "PI1", "1:2", false);
+    panel("PI1 (eq. 4.1) by state visits (thesis 4.2)", "state visits before the window", "PI1",
+          "4:2", true);
+    panel("PI2 (eq. 4.2) by assembly", "assembly number", "PI2", "1:3", false);
+    panel("PI2 (eq. 4.2) by state visits (thesis 4.2)", "state visits before the window", "PI2",
+          "4:3", true);
+    s += "unset multiplot\nset output\n";
+    return s;
+}
 
 }  // namespace
 
-std::vector<fs::path> write_plots(const SeriesLog& log, const fs::path& dir) {
+std::vector<fs::path> write_plots(const SeriesLog& log, const fs::path& dir,
+                                  std::uint32_t baseline) {
+    const std::vector<AssemblyRow> rows = log.rows();
+    const std::vector<std::uint64_t> before = visits_before(rows);
     std::ofstream data(dir / "learning_curve.dat", std::ios::trunc);
-    data << "# assembly pi1 pi2 (windows of 20 counted assemblies starting there)\n";
+    data << "# assembly pi1 pi2 visits_before (windows of 20 counted assemblies starting "
+            "there; state visits before that assembly)\n";
     std::size_t points = 0;
-    for (const AssemblyRow& row : log.rows()) {
+    std::uint64_t visits_at_baseline = 0;
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+        const AssemblyRow& row = rows[i];
+        if (row.record.number == baseline + 1) {
+            visits_at_baseline = before[i];
+        }
         if (row.pi1 && row.pi2) {
-            char line[96];
-            std::snprintf(line, sizeof(line), "%u %.6f %.6f\n", row.record.number, *row.pi1,
-                          *row.pi2);
+            char line[128];
+            std::snprintf(line, sizeof(line), "%u %.6f %.6f %llu\n", row.record.number, *row.pi1,
+                          *row.pi2, static_cast<unsigned long long>(before[i]));
             data << line;
             ++points;
         }
@@ -58,7 +99,8 @@ std::vector<fs::path> write_plots(const SeriesLog& log, const fs::path& dir) {
     {
         std::ofstream out(script, std::ios::trunc);
         out << "cd " << gnuplot_quoted(fs::absolute(dir).string()) << "\n"
-            << png_terminal(800, 600) << kScript;
+            << png_terminal(800, 600) << kScript << png_terminal(1200, 900)
+            << learning_axes_script(baseline, visits_at_baseline);
         if (!out) {
             throw PlotError(script.string() + ": cannot write");
         }

@@ -24,7 +24,8 @@ SeriesSummary write_series_outputs(const fs::path& dir, const SeriesLog& log,
     write_output_file(dir / "branch_points.csv",
                       [&](std::ostream& o) { write_branch_points_csv(log, o); });
     write_output_file(dir / "table.txt", [&](std::ostream& o) { o << table_text(outcome.table); });
-    const SeriesSummary summary = summarize(log, outcome.sim_time_us, wall_seconds);
+    SeriesSummary summary = summarize(log, outcome.sim_time_us, wall_seconds);
+    summary.learning = learning_axes(log.rows(), log.branch_points(), context.baseline_assemblies);
     write_output_file(dir / "summary.json",
                       [&](std::ostream& o) { write_summary_json(summary, context, o); });
     if (!outcome.consoles.empty()) {

@@ -9,6 +9,10 @@
 //                            every later PI1 window is >= 0.9; null if none (or the last
 //                            window is below 0.9). Windows: 20 counted assemblies, zero-move
 //                            ones left out; assemblies without a full window are skipped
+//   learning_assemblies_to_pi1_0_8, learning_assemblies_to_pi1_0_9, coverage_visits_90,
+//   visits_per_assembly      the learning figures (learning_axes.hpp); summarize() leaves
+//                            them empty, write_series_outputs() adds them for the plan's
+//                            baseline
 //   pi1_after_50             mean PI1 of the windows starting at assemblies numbered >= 50;
 //                            null if there are none
 //   distinct_states          distinct state keys over all branch points
@@ -25,6 +29,7 @@
 #include <cstdint>
 #include <optional>
 
+#include "host_sim/series/learning_axes.hpp"
 #include "host_sim/series/series_log.hpp"
 
 namespace mitpar::series {
@@ -38,6 +43,7 @@ struct SeriesSummary {
     std::optional<double> success_rate;
     std::optional<double> success_rate_after_50;
     std::optional<std::uint32_t> converged_at;
+    LearningAxes learning;
     std::optional<double> pi1_after_50;
     std::size_t distinct_states = 0;
     std::uint64_t state_visits = 0;

@@ -37,6 +37,10 @@ void write_summary_json(const SeriesSummary& s, const SummaryContext& context, s
     j["success_rate"] = optional(s.success_rate);
     j["success_rate_after_50"] = optional(s.success_rate_after_50);
     j["converged_at"] = optional(s.converged_at);
+    j["learning_assemblies_to_pi1_0_8"] = optional(s.learning.learning_assemblies_to_pi1_0_8);
+    j["learning_assemblies_to_pi1_0_9"] = optional(s.learning.learning_assemblies_to_pi1_0_9);
+    j["coverage_visits_90"] = optional(s.learning.coverage_visits_90);
+    j["visits_per_assembly"] = optional(s.learning.visits_per_assembly);
     j["pi1_after_50"] = optional(s.pi1_after_50);
     j["distinct_states"] = s.distinct_states;
     j["state_visits"] = s.state_visits;

@@ -13,7 +13,8 @@ struct SummaryContext {
     std::string experiment;  // the plan's experiment (name or "config:FILE")
     std::uint64_t seed = 0;
     bool completed = true;
-    std::string error;  // the runner's, when !completed
+    std::string error;                      // the runner's, when !completed
+    std::uint32_t baseline_assemblies = 0;  // baseline_assemblies(plan): where learning starts
 };
 
 void write_summary_json(const SeriesSummary& summary, const SummaryContext& context,

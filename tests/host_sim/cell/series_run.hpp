@@ -14,6 +14,7 @@
 
 #include "host_sim/cell/cell_series_runner.hpp"
 #include "host_sim/series/experiments.hpp"
+#include "host_sim/series/learning_axes.hpp"
 #include "host_sim/series/make_plan.hpp"
 #include "host_sim/series/run_config.hpp"
 #include "host_sim/series/series_log.hpp"
@@ -47,9 +48,11 @@ inline SeriesRun run_to(const series::SeriesPlan& plan, const std::string& name,
         fs::path(::testing::TempDir()) / ("cell_series_" + name + "_" + std::to_string(::getpid()));
     fs::remove_all(run.dir);
     // No wall time: the files must be a function of the plan alone.
-    run.summary = series::write_series_outputs(
-        run.dir, log, run.outcome,
-        {plan.experiment, plan.seed, run.outcome.completed, run.outcome.error}, 0.0);
+    run.summary =
+        series::write_series_outputs(run.dir, log, run.outcome,
+                                     {plan.experiment, plan.seed, run.outcome.completed,
+                                      run.outcome.error, series::baseline_assemblies(plan)},
+                                     0.0);
     return run;
 }
 

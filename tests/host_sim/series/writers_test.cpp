@@ -95,7 +95,10 @@ TEST(Writers, BranchPointsCsv) {
 }
 
 TEST(Writers, SummaryJson) {
-    const SeriesSummary s = summarize(small_series(), 4'000'000, 0.5);
+    SeriesSummary s = summarize(small_series(), 4'000'000, 0.5);
+    // Assembly 1 the baseline: learning 2 and 3, no window; one state, visited once in two
+    // assemblies.
+    s.learning = learning_axes(small_series().rows(), small_series().branch_points(), 1);
     std::ostringstream out;
     write_summary_json(s, {"basic", 7, true, ""}, out);
     EXPECT_EQ(out.str(),
@@ -108,6 +111,10 @@ TEST(Writers, SummaryJson) {
               "  \"success_rate\": 0.666667,\n"
               "  \"success_rate_after_50\": null,\n"
               "  \"converged_at\": null,\n"
+              "  \"learning_assemblies_to_pi1_0_8\": null,\n"
+              "  \"learning_assemblies_to_pi1_0_9\": null,\n"
+              "  \"coverage_visits_90\": 1,\n"
+              "  \"visits_per_assembly\": 0.5,\n"
               "  \"pi1_after_50\": null,\n"
               "  \"distinct_states\": 3,\n"
               "  \"state_visits\": 3,\n"
@@ -139,6 +146,15 @@ TEST(Writers, TableTxtIsFigure25) {
     EXPECT_EQ(slurp(dir / "table.txt"),
               "3 2 5 0 2 -5 -4 0 0 0 0 0 0 0 0 2\n"
               "3 1 5 0 3 -3 -2 -4 -1 -2 -3 -2 -5 -3 -4 13\n");
+    fs::remove_all(dir);
+}
+
+TEST(Writers, SummaryJsonTakesTheLearningFiguresFromTheContextsBaseline) {
+    const fs::path dir = fresh_dir("baseline");
+    write_series_outputs(dir, small_series(), small_outcome(), {"basic", 1, true, "", 1}, 0.0);
+    const std::string json = slurp(dir / "summary.json");
+    EXPECT_NE(json.find("\"coverage_visits_90\": 1,"), std::string::npos) << json;
+    EXPECT_NE(json.find("\"visits_per_assembly\": 0.5,"), std::string::npos) << json;
     fs::remove_all(dir);
 }
 

@@ -70,16 +70,19 @@ TEST(SweepMerge, SweepCsvHasTheParametersAndEverySummaryFieldButTheTiming) {
     std::ostringstream csv, timing;
     write_sweep_csv(c, csv);
     write_sweep_timing_csv(c, timing);
-    EXPECT_EQ(csv.str(),
-              "series,experiment,override,seed,planned_assemblies,completed,error,assemblies,"
-              "success_rate,success_rate_after_50,converged_at,pi1_after_50,distinct_states,"
-              "state_visits,states_first_seen_in_first_20,median_branch_points_last_50,"
-              "sim_seconds\n"
-              "basic_seed1,basic,,1,150,true,,150,,0.96,,0.8,100,0,,5.0,100.0\n"
-              "basic_seed2,basic,,2,150,true,,150,,1.0,,0.9,120,0,,6.0,100.0\n"
-              "basic_seed3,basic,,3,150,false,the learner stopped,150,,0.98,,,131,0,,7.5,100.0\n"
-              "basic+learner.force_limit=2.5_seed1,basic,learner.force_limit=2.5,1,150,true,,150,"
-              ",0.9,,0.7,90,0,,4.0,100.0\n");
+    EXPECT_EQ(
+        csv.str(),
+        "series,experiment,override,seed,planned_assemblies,completed,error,assemblies,"
+        "success_rate,success_rate_after_50,converged_at,learning_assemblies_to_pi1_0_8,"
+        "learning_assemblies_to_pi1_0_9,coverage_visits_90,visits_per_assembly,"
+        "pi1_after_50,distinct_states,"
+        "state_visits,states_first_seen_in_first_20,median_branch_points_last_50,"
+        "sim_seconds\n"
+        "basic_seed1,basic,,1,150,true,,150,,0.96,,,,,,0.8,100,0,,5.0,100.0\n"
+        "basic_seed2,basic,,2,150,true,,150,,1.0,,,,,,0.9,120,0,,6.0,100.0\n"
+        "basic_seed3,basic,,3,150,false,the learner stopped,150,,0.98,,,,,,,131,0,,7.5,100.0\n"
+        "basic+learner.force_limit=2.5_seed1,basic,learner.force_limit=2.5,1,150,true,,150,"
+        ",0.9,,,,,,0.7,90,0,,4.0,100.0\n");
     EXPECT_EQ(timing.str(),
               "series,wall_seconds,speedup\n"
               "basic_seed1,4.0,25.0\n"
