@@ -8,6 +8,7 @@ mitpar_host_library(mitpar_sim_cli
   cage_command.cpp
   engine_choice.cpp
   figure_4_1.cpp
+  figure_4_1_comparison.cpp
   probe_command.cpp
   series_execution.cpp
   run_command.cpp

@@ -13,6 +13,7 @@
 #include "host_sim/cell/cell.hpp"
 #include "host_sim/cli/engine_choice.hpp"
 #include "host_sim/cli/figure_4_1.hpp"
+#include "host_sim/cli/figure_4_1_comparison.hpp"
 #include "host_sim/cli/plant_choice.hpp"
 
 namespace mitpar::sim {
@@ -140,6 +141,8 @@ void print_probe_table(const ProbeResult& result, const ProbeOptions& o, std::os
             << hi[i] << "], worst sd " << worst_sd[i] << ", min bin " << bin << ", levels "
             << levels << "\n";
     }
+    out << "\n";
+    print_figure_4_1_comparison(result, out);
 }
 
 void print_probe_csv_header(std::ostream& out) {

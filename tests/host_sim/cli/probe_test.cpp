@@ -215,7 +215,7 @@ TEST(Probe, TheTableNamesApproachesWithoutAResultAndLeavesThemOutOfItsStatistics
     EXPECT_NE(text.find("   -0.600000    0.000000    2.100000"), std::string::npos) << text;
     EXPECT_NE(text.find("Fx: range [-0.6000, -0.6000], worst sd 0.0000"), std::string::npos)
         << text;
-    EXPECT_EQ(text.find("Figure 4.1"), std::string::npos);  // none at 2°
+    EXPECT_EQ(text.find("Figure 4.1 mean"), std::string::npos);  // none at 2°
 }
 
 }  // namespace
