@@ -31,6 +31,7 @@ class Collector final : public AssemblyLogListener {
         s.repeat = repeat_;
         s.step = record.step;
         s.z = record.z_in;
+        s.theta = record.theta_rad;
         s.fx = record.fx;
         s.fz = record.fz;
         s.ft = record.ftheta;

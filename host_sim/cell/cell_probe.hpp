@@ -47,6 +47,7 @@ struct ProbeSample {
     int repeat = 0;
     std::uint32_t step = 0;  // NAP increments made
     double z = 0.0;          // grip Z the servo reported, up positive (dZ < 0 going in)
+    double theta = 0.0;      // the Tilt the servo reported, rad (the table holding the hole)
     double fx = 0.0, fz = 0.0, ft = 0.0;
     double dfx = 0.0, dfz = 0.0, dft = 0.0;  // per inch of Z
     // The plant's contact when the record reached the host (the engineer looking at the

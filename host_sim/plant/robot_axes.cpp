@@ -66,14 +66,18 @@ std::array<AxisParams, hal::kAxisCount> mitpar_axes() {
             10.0,
             1.0 / 10.0,
             4000.0};
-    // Tilt: "the robot could make much finer moves in Θ than in X" (§2.4.2), i.e. well under
-    // the 0.001 rad step: 0.1 in·lb of stiction at the motor is 1.5 in·lb at the table,
-    // 0.0003 rad of dead band under the thesis's 0.5 in·lb/count.
+    // Tilt: the table holds the hole still under the §4.1 probe's contact, as Figure 4.1's
+    // 1.5° derivatives say it did (they scatter by 0.23 lb/in; a table that gives a count in
+    // the last increment takes a fifth to two fifths off that increment's dF/dZ). The
+    // contact's moment about the table's axis at the force limit grows with the tilt, to
+    // between 3 and 4.5 in·lb at 5°: 0.3 in·lb of stiction at the motor is 4.5 in·lb at the
+    // table. Its dead band, 0.0008 rad under the thesis's 0.5 in·lb/count, is still under
+    // the 0.001 rad Θ step (§2.4.2: "much finer moves in Θ than in X"), which breaks it away.
     a[5] = {hal::name_of(hal::Axis::kTilt),
             0.003 + 0.3 / 225.0,
             0.005,
-            0.07,
-            0.1,
+            0.2,
+            0.3,
             7.2,
             1.0,
             10.0,

@@ -1,6 +1,6 @@
 #pragma once
 // summary.json's learning figures on the thesis' own axes (§4.2: PI1 against the running
-// total of states visited as well as against assemblies; §5: convergence "took approximately
+// total of states visited as well as against assemblies; §5.3: convergence "took approximately
 // 20-50 assembly trials, or 500 state visits"). The learning phase is every assembly after
 // the no-learning baseline (numbers baseline+1..); a learning assembly's number is its
 // record number less the baseline, so the first one is 1. Windows are SeriesLog's (20

@@ -3,10 +3,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
 #include <sstream>
 #include <vector>
 
 #include "host_sim/cell/cell_probe.hpp"
+#include "host_sim/cli/figure_4_1.hpp"
 #include "host_sim/cli/probe_command.hpp"
 #include "host_sim/plant/presets.hpp"
 #include "host_sim/plant/units.hpp"
@@ -89,11 +91,8 @@ const ProbeSample* first_whole_contact_step(const Approach& a) {
 
 // The thesis' trends through the whole cell. The contact stiffness, dF/dZ = K tan(theta) of
 // the tip sliding down the inclined wall, is read from the learner's first step wholly in
-// one-point contact, at a moment well under the limit: nearer the limit the servoed tilt
-// table gives by about a count (1e-4 rad) once the moment about its axis breaks its
-// stiction, as §4.1 reports of the real one ("1 encoder count ... appeared as a 0.4 inch-lb
-// torque"), and the friction on the wall turns round with it, which splits the derivatives
-// of the steps there (the one over the limit among them) between two modes.
+// one-point contact, at a moment well under the limit, where nothing but the wall's slope
+// sets it (the limit step's own is the next test's).
 TEST(Probe, Figure41TrendsThroughTheCell) {
     const ProbeRun run = probe(options(1.0, 1.5, 0.5, 3));
     ASSERT_EQ(run.approaches.size(), 6u);
@@ -143,6 +142,58 @@ TEST(Probe, Figure41TrendsThroughTheCell) {
     EXPECT_LT(stats(at[0].dfx).mean, 9.0);
     EXPECT_LT(stats(at[0].dft).mean, -18.0);
     EXPECT_GT(stats(at[0].dft).mean, -30.0);
+}
+
+// Figure 4.1's 1.5° derivatives scatter by 0.23 lb/in: the table under the hole held still
+// under the contact. The contact's moment about the table's axis grows with every increment;
+// a table that gives a count in the last one (its stiction broken) turns the wall away from
+// the peg, that increment's dF/dZ falls to 60-80% of the one before, and the 1.5° mean
+// sinks towards the 1° one by the share of approaches in which it gave.
+TEST(Probe, TheTableHoldsTheHoleSoTheLimitStepKeepsFigure41sRatioAndSpread) {
+    const ProbeRun run = probe(options(1.0, 1.5, 0.5, 10));
+    ASSERT_EQ(run.approaches.size(), 20u);
+    const double count = 2.0 * std::acos(-1.0) / 60000.0;  // the table's encoder, rad
+    std::vector<double> dfx[2];
+    for (const Approach& a : run.approaches) {
+        SCOPED_TRACE(testing::Message()
+                     << a.result.angle_deg << " deg, repeat " << a.result.repeat);
+        ASSERT_TRUE(a.result.reached_limit());
+        ASSERT_FALSE(a.steps.empty());
+        EXPECT_NEAR(a.result.theta, a.steps.front().theta, 0.5 * count);
+        dfx[a.result.angle_deg < 1.25 ? 0 : 1].push_back(a.result.dfx);
+    }
+    const Stats one = stats(dfx[0]);
+    const Stats one_and_a_half = stats(dfx[1]);
+    const double expected = std::tan(plant::deg_to_rad(1.5)) / std::tan(plant::deg_to_rad(1.0));
+    EXPECT_NEAR(one_and_a_half.mean / one.mean, expected, 0.1 * expected);
+    // No more scattered than twice Figure 4.1's own.
+    const auto figure_sd = [](double deg) {
+        std::vector<double> v;
+        for (const Figure41Row& row : figure_4_1(deg)) {
+            v.push_back(row[3]);
+        }
+        return stats(v).sd;
+    };
+    EXPECT_LE(one.sd, 2.0 * figure_sd(1.0));
+    EXPECT_LE(one_and_a_half.sd, 2.0 * figure_sd(1.5));
+}
+
+// dF/dZ = K tan(theta): the steeper the wall, the larger the mean at the limit, over the
+// whole §4.1 range.
+TEST(Probe, TheLimitStepsDerivativeGrowsWithTheTilt) {
+    const ProbeRun run = probe(options(1.0, 5.0, 0.5, 10));
+    std::map<double, std::vector<double>> dfx;
+    for (const Approach& a : run.approaches) {
+        ASSERT_TRUE(a.result.reached_limit()) << a.result.angle_deg;
+        dfx[a.result.angle_deg].push_back(a.result.dfx);
+    }
+    ASSERT_EQ(dfx.size(), 9u);
+    double previous = 0.0;
+    for (const auto& [deg, values] : dfx) {
+        const double mean = stats(values).mean;
+        EXPECT_GT(mean, previous) << deg << " deg";
+        previous = mean;
+    }
 }
 
 TEST(Probe, TableCsvAndTraceComeFromTheCellAndTheSeedAlone) {
