@@ -4,6 +4,7 @@
 #include <optional>
 #include <ostream>
 
+#include "host_sim/series/learning_axes.hpp"
 #include "host_sim/series/plots.hpp"
 #include "host_sim/series/progress.hpp"
 #include "host_sim/series/series_files.hpp"
@@ -26,7 +27,7 @@ SeriesResult execute_series(const series::SeriesPlan& plan, const RunnerFactory&
     result.runner_built = true;
     std::optional<series::SeriesFiles> files;
     try {
-        files.emplace(out_dir, plots);
+        files.emplace(out_dir, plots, series::baseline_assemblies(plan));
     } catch (const std::exception& e) {
         s.err << s.who << ": " << e.what() << "\n";
         return result;
@@ -53,7 +54,9 @@ SeriesResult execute_series(const series::SeriesPlan& plan, const RunnerFactory&
               << plan.total_assemblies() << " assemblies: " << outcome.error << "\n";
     }
     try {
-        files->finish(outcome, {plan.experiment, plan.seed, outcome.completed, outcome.error},
+        files->finish(outcome,
+                      {plan.experiment, plan.seed, outcome.completed, outcome.error,
+                       series::baseline_assemblies(plan)},
                       wall);
     } catch (const std::exception& e) {
         s.err << s.who << ": " << e.what() << "\n";
@@ -70,7 +73,9 @@ SeriesResult execute_series(const series::SeriesPlan& plan, const RunnerFactory&
         return result;
     }
     try {
-        const auto made = series::render_plots(out_dir, files->plot_points());
+        const auto made =
+            series::render_plots(out_dir, files->plot_points(), series::baseline_assemblies(plan),
+                                 files->visits_at_baseline());
         if (made.empty()) {
             s.err << s.who << ": no plots: no complete 20-assembly window\n";
         }

@@ -11,11 +11,13 @@ namespace mitpar::series {
 
 namespace fs = std::filesystem;
 
-SeriesFiles::SeriesFiles(fs::path dir, bool plot_data)
+SeriesFiles::SeriesFiles(fs::path dir, bool plot_data, std::uint32_t baseline)
     : dir_(std::move(dir)),
       log_(static_cast<SeriesRowSink&>(*this)),
       assemblies_((create_output_dir(dir_), &open("assemblies.csv"))),
-      branch_points_(&open("branch_points.csv")) {
+      branch_points_(&open("branch_points.csv")),
+      baseline_(baseline),
+      learning_(baseline) {
     write_assemblies_header(*assemblies_);
     write_branch_points_header(*branch_points_);
     if (plot_data) {
@@ -53,14 +55,20 @@ void SeriesFiles::on_branch_point(const protocol::BranchPointRecord& record) {
 
 void SeriesFiles::on_row(const AssemblyRow& row) {
     write_assembly_line(row, *assemblies_);
-    if (plot_data_ != nullptr) {
-        plot_points_ += write_plot_data_line(row, *plot_data_) ? 1 : 0;
+    learning_.add_row(row);
+    if (row.record.number == baseline_ + 1) {
+        visits_at_baseline_ = visits_;
     }
+    if (plot_data_ != nullptr) {
+        plot_points_ += write_plot_data_line(row, visits_, *plot_data_) ? 1 : 0;
+    }
+    visits_ += row.record.states_visited;
 }
 
 void SeriesFiles::on_branch_point(const protocol::BranchPointRecord& point,
                                   std::optional<protocol::AssemblyOutcome> outcome) {
     write_branch_point_line(point, outcome, *branch_points_);
+    learning_.add_branch_point(point);
 }
 
 void SeriesFiles::on_console(const std::string& board, std::string_view text) {
@@ -86,7 +94,8 @@ SeriesSummary SeriesFiles::finish(const SeriesOutcome& outcome, const SummaryCon
             throw std::runtime_error((dir_ / name).string() + ": cannot write");
         }
     }
-    const SeriesSummary summary = log_.summary(outcome.sim_time_us, wall_seconds);
+    SeriesSummary summary = log_.summary(outcome.sim_time_us, wall_seconds);
+    summary.learning = learning_.finish();
     write_closing_files(dir_, summary, outcome, context);
     return summary;
 }

@@ -11,6 +11,7 @@
 #include <string>
 #include <string_view>
 
+#include "host_sim/series/learning_axes.hpp"
 #include "host_sim/series/series_log.hpp"
 #include "host_sim/series/series_runner.hpp"
 #include "host_sim/series/series_summary.hpp"
@@ -21,8 +22,9 @@ namespace mitpar::series {
 class SeriesFiles final : public SeriesObserver, private SeriesRowSink {
   public:
     // Creates `dir` and opens assemblies.csv, branch_points.csv and, with `plot_data`,
-    // learning_curve.dat (plots.hpp). Throws std::runtime_error naming what it could not.
-    SeriesFiles(std::filesystem::path dir, bool plot_data);
+    // learning_curve.dat (plots.hpp). `baseline`: the leading no-learning assemblies
+    // (learning_axes.hpp). Throws std::runtime_error naming what it could not.
+    SeriesFiles(std::filesystem::path dir, bool plot_data, std::uint32_t baseline = 0);
     SeriesFiles(const SeriesFiles&) = delete;
     SeriesFiles& operator=(const SeriesFiles&) = delete;
 
@@ -42,6 +44,8 @@ class SeriesFiles final : public SeriesObserver, private SeriesRowSink {
     const SeriesLog& log() const { return log_; }
     // learning_curve.dat's data lines so far.
     std::size_t plot_points() const { return plot_points_; }
+    // State visits before the first learning assembly (render_plots).
+    std::uint64_t visits_at_baseline() const { return visits_at_baseline_; }
 
   private:
     void on_row(const AssemblyRow& row) override;
@@ -58,6 +62,10 @@ class SeriesFiles final : public SeriesObserver, private SeriesRowSink {
     std::ofstream* plot_data_ = nullptr;
     std::ofstream* operator_log_ = nullptr;
     std::size_t plot_points_ = 0;
+    std::uint32_t baseline_;
+    LearningAxesBuilder learning_;
+    std::uint64_t visits_ = 0;  // state visits of the rows handed on
+    std::uint64_t visits_at_baseline_ = 0;
 };
 
 }  // namespace mitpar::series

@@ -37,7 +37,8 @@ SeriesSummary write_series_outputs(const fs::path& dir, const SeriesLog& log,
                       [&](std::ostream& o) { write_assemblies_csv(log, o); });
     write_output_file(dir / "branch_points.csv",
                       [&](std::ostream& o) { write_branch_points_csv(log, o); });
-    const SeriesSummary summary = summarize(log, outcome.sim_time_us, wall_seconds);
+    SeriesSummary summary = summarize(log, outcome.sim_time_us, wall_seconds);
+    summary.learning = learning_axes(log.rows(), log.branch_points(), context.baseline_assemblies);
     write_closing_files(dir, summary, outcome, context);
     if (!outcome.consoles.empty()) {
         create_output_dir(dir / "consoles");
