@@ -1,12 +1,13 @@
 #include "host_sim/cli/series_execution.hpp"
 
 #include <chrono>
+#include <optional>
 #include <ostream>
 
 #include "host_sim/series/learning_axes.hpp"
 #include "host_sim/series/plots.hpp"
 #include "host_sim/series/progress.hpp"
-#include "host_sim/series/series_outputs.hpp"
+#include "host_sim/series/series_files.hpp"
 
 namespace mitpar::sim {
 
@@ -24,8 +25,14 @@ SeriesResult execute_series(const series::SeriesPlan& plan, const RunnerFactory&
         return result;
     }
     result.runner_built = true;
-    series::SeriesLog log;
-    series::ProgressObserver progress(log, plan.total_assemblies(), s.progress,
+    std::optional<series::SeriesFiles> files;
+    try {
+        files.emplace(out_dir, plots, series::baseline_assemblies(plan));
+    } catch (const std::exception& e) {
+        s.err << s.who << ": " << e.what() << "\n";
+        return result;
+    }
+    series::ProgressObserver progress(*files, plan.total_assemblies(), s.progress,
                                       s.in_place_progress);
     const auto wall_start = std::chrono::steady_clock::now();
     series::SeriesOutcome outcome;
@@ -33,6 +40,7 @@ SeriesResult execute_series(const series::SeriesPlan& plan, const RunnerFactory&
         outcome = runner->run(plan, progress);
     } catch (const std::exception& e) {
         progress.finish();
+        files->discard();
         s.err << s.who << ": " << e.what() << "\n";
         return result;
     }
@@ -42,14 +50,14 @@ SeriesResult execute_series(const series::SeriesPlan& plan, const RunnerFactory&
 
     result.series_completed = outcome.completed;
     if (!outcome.completed) {
-        s.err << s.who << ": the series stopped after " << log.finished() << " of "
+        s.err << s.who << ": the series stopped after " << files->log().finished() << " of "
               << plan.total_assemblies() << " assemblies: " << outcome.error << "\n";
     }
     try {
-        series::write_series_outputs(out_dir, log, outcome,
-                                     {plan.experiment, plan.seed, outcome.completed, outcome.error,
-                                      series::baseline_assemblies(plan)},
-                                     wall);
+        files->finish(outcome,
+                      {plan.experiment, plan.seed, outcome.completed, outcome.error,
+                       series::baseline_assemblies(plan)},
+                      wall);
     } catch (const std::exception& e) {
         s.err << s.who << ": " << e.what() << "\n";
         return result;
@@ -58,13 +66,16 @@ SeriesResult execute_series(const series::SeriesPlan& plan, const RunnerFactory&
     s.out << "wrote " << out_dir.string()
           << "/{assemblies.csv,branch_points.csv,table.txt,summary.json"
           << (outcome.consoles.empty() ? "" : ",consoles/")
+          << (outcome.pegs_freed == 0 ? "" : ",operator.log")
           << (outcome.timing_json.empty() ? "" : ",timing.json") << "}\n";
     if (!plots) {
         result.plots_written = true;
         return result;
     }
     try {
-        const auto made = series::write_plots(log, out_dir, series::baseline_assemblies(plan));
+        const auto made =
+            series::render_plots(out_dir, files->plot_points(), series::baseline_assemblies(plan),
+                                 files->visits_at_baseline());
         if (made.empty()) {
             s.err << s.who << ": no plots: no complete 20-assembly window\n";
         }

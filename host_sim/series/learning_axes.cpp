@@ -2,56 +2,61 @@
 
 #include <algorithm>
 #include <cmath>
-#include <set>
 
 namespace mitpar::series {
 namespace {
-
-std::optional<std::uint32_t> first_window_at_or_above(const std::vector<AssemblyRow>& rows,
-                                                      std::uint32_t baseline, double pi1) {
-    for (const AssemblyRow& row : rows) {
-        if (row.record.number > baseline && row.pi1 && *row.pi1 >= pi1) {
-            return row.record.number - baseline;
-        }
-    }
-    return std::nullopt;
-}
 
 std::vector<std::int32_t> key_of(const protocol::BranchPointRecord& b) {
     const std::size_t n = std::min<std::size_t>(b.key_count, protocol::kBranchKeySlots);
     return {b.key, b.key + n};
 }
 
-std::optional<std::uint64_t> coverage_visits(
-    const std::vector<protocol::BranchPointRecord>& branch_points, std::uint32_t baseline,
-    double fraction) {
-    std::set<std::vector<std::int32_t>> all;
-    for (const protocol::BranchPointRecord& b : branch_points) {
-        if (b.assembly > baseline) {
-            all.insert(key_of(b));
-        }
+}  // namespace
+
+void LearningAxesBuilder::add_row(const AssemblyRow& row) {
+    if (row.record.number <= baseline_) {
+        return;
     }
-    if (all.empty()) {
-        return std::nullopt;
+    const std::uint32_t learning_number = row.record.number - baseline_;
+    if (row.pi1 && *row.pi1 >= 0.8 && !to_0_8_) {
+        to_0_8_ = learning_number;
     }
-    const auto wanted =
-        static_cast<std::size_t>(std::ceil(fraction * static_cast<double>(all.size()) - 1e-9));
-    std::set<std::vector<std::int32_t>> seen;
-    std::uint64_t visits = 0;
-    for (const protocol::BranchPointRecord& b : branch_points) {
-        if (b.assembly <= baseline) {
-            continue;
-        }
-        ++visits;
-        seen.insert(key_of(b));
-        if (seen.size() >= wanted) {
-            break;
-        }
+    if (row.pi1 && *row.pi1 >= 0.9 && !to_0_9_) {
+        to_0_9_ = learning_number;
     }
-    return visits;
+    row_visits_ += row.record.states_visited;
+    ++rows_;
 }
 
-}  // namespace
+void LearningAxesBuilder::add_branch_point(const protocol::BranchPointRecord& point) {
+    if (point.assembly <= baseline_) {
+        return;
+    }
+    ++point_visits_;
+    first_visit_.emplace(key_of(point), point_visits_);
+}
+
+LearningAxes LearningAxesBuilder::finish() const {
+    LearningAxes a;
+    a.learning_assemblies_to_pi1_0_8 = to_0_8_;
+    a.learning_assemblies_to_pi1_0_9 = to_0_9_;
+    if (!first_visit_.empty()) {
+        // The visit that first saw the wanted-th distinct state, in visit order.
+        const auto wanted = static_cast<std::size_t>(
+            std::ceil(kCoveredFraction * static_cast<double>(first_visit_.size()) - 1e-9));
+        std::vector<std::uint64_t> firsts;
+        firsts.reserve(first_visit_.size());
+        for (const auto& [key, visit] : first_visit_) {
+            firsts.push_back(visit);
+        }
+        std::sort(firsts.begin(), firsts.end());
+        a.coverage_visits_90 = firsts[std::max<std::size_t>(wanted, 1) - 1];
+    }
+    if (rows_ > 0) {
+        a.visits_per_assembly = static_cast<double>(row_visits_) / static_cast<double>(rows_);
+    }
+    return a;
+}
 
 std::uint32_t baseline_assemblies(const SeriesPlan& plan) {
     std::uint32_t n = 0;
@@ -67,22 +72,14 @@ std::uint32_t baseline_assemblies(const SeriesPlan& plan) {
 LearningAxes learning_axes(const std::vector<AssemblyRow>& rows,
                            const std::vector<protocol::BranchPointRecord>& branch_points,
                            std::uint32_t baseline) {
-    LearningAxes a;
-    a.learning_assemblies_to_pi1_0_8 = first_window_at_or_above(rows, baseline, 0.8);
-    a.learning_assemblies_to_pi1_0_9 = first_window_at_or_above(rows, baseline, 0.9);
-    a.coverage_visits_90 = coverage_visits(branch_points, baseline, kCoveredFraction);
-    std::uint64_t visits = 0;
-    std::size_t assemblies = 0;
+    LearningAxesBuilder builder(baseline);
     for (const AssemblyRow& row : rows) {
-        if (row.record.number > baseline) {
-            visits += row.record.states_visited;
-            ++assemblies;
-        }
+        builder.add_row(row);
     }
-    if (assemblies > 0) {
-        a.visits_per_assembly = static_cast<double>(visits) / static_cast<double>(assemblies);
+    for (const protocol::BranchPointRecord& point : branch_points) {
+        builder.add_branch_point(point);
     }
-    return a;
+    return builder.finish();
 }
 
 std::vector<std::uint64_t> visits_before(const std::vector<AssemblyRow>& rows) {

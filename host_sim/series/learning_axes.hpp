@@ -16,11 +16,12 @@
 //                                   (zero-move ones included); null if it has none
 
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <vector>
 
 #include "firmware/protocol/messages.hpp"
-#include "host_sim/series/series_log.hpp"
+#include "host_sim/series/assembly_row.hpp"
 #include "host_sim/series/series_plan.hpp"
 
 namespace mitpar::series {
@@ -36,6 +37,26 @@ struct LearningAxes {
 
 // The leading phases that store no moves (the §4.2 baseline): their assemblies.
 std::uint32_t baseline_assemblies(const SeriesPlan& plan);
+
+// The same figures gathered as a series goes: rows in order with their windows, branch
+// points as they come. Holds one entry per distinct state, nothing per assembly.
+class LearningAxesBuilder {
+  public:
+    explicit LearningAxesBuilder(std::uint32_t baseline) : baseline_(baseline) {}
+    void add_row(const AssemblyRow& row);
+    void add_branch_point(const protocol::BranchPointRecord& point);
+    LearningAxes finish() const;
+
+  private:
+    std::uint32_t baseline_;
+    std::optional<std::uint32_t> to_0_8_;
+    std::optional<std::uint32_t> to_0_9_;
+    std::uint64_t row_visits_ = 0;  // states_visited over the learning rows
+    std::size_t rows_ = 0;
+    std::uint64_t point_visits_ = 0;  // the learning phase's branch points so far
+    // Each distinct state of the learning phase: the visit (1-based) that first saw it.
+    std::map<std::vector<std::int32_t>, std::uint64_t> first_visit_;
+};
 
 LearningAxes learning_axes(const std::vector<AssemblyRow>& rows,
                            const std::vector<protocol::BranchPointRecord>& branch_points,

@@ -66,32 +66,46 @@ std::string learning_axes_script(std::uint32_t baseline, std::uint64_t visits_at
 
 }  // namespace
 
+void write_plot_data_header(std::ostream& out) {
+    out << "# assembly pi1 pi2 visits_before (windows of 20 counted assemblies starting "
+           "there; state visits before that assembly)\n";
+}
+
+bool write_plot_data_line(const AssemblyRow& row, std::uint64_t visits_before_row,
+                          std::ostream& out) {
+    if (!row.pi1 || !row.pi2) {
+        return false;
+    }
+    char line[128];
+    std::snprintf(line, sizeof(line), "%u %.6f %.6f %llu\n", row.record.number, *row.pi1, *row.pi2,
+                  static_cast<unsigned long long>(visits_before_row));
+    out << line;
+    return true;
+}
+
 std::vector<fs::path> write_plots(const SeriesLog& log, const fs::path& dir,
                                   std::uint32_t baseline) {
     const std::vector<AssemblyRow> rows = log.rows();
     const std::vector<std::uint64_t> before = visits_before(rows);
     std::ofstream data(dir / "learning_curve.dat", std::ios::trunc);
-    data << "# assembly pi1 pi2 visits_before (windows of 20 counted assemblies starting "
-            "there; state visits before that assembly)\n";
+    write_plot_data_header(data);
     std::size_t points = 0;
     std::uint64_t visits_at_baseline = 0;
     for (std::size_t i = 0; i < rows.size(); ++i) {
-        const AssemblyRow& row = rows[i];
-        if (row.record.number == baseline + 1) {
+        if (rows[i].record.number == baseline + 1) {
             visits_at_baseline = before[i];
         }
-        if (row.pi1 && row.pi2) {
-            char line[128];
-            std::snprintf(line, sizeof(line), "%u %.6f %.6f %llu\n", row.record.number, *row.pi1,
-                          *row.pi2, static_cast<unsigned long long>(before[i]));
-            data << line;
-            ++points;
-        }
+        points += write_plot_data_line(rows[i], before[i], data) ? 1 : 0;
     }
     data.close();
     if (!data) {
         throw PlotError((dir / "learning_curve.dat").string() + ": cannot write");
     }
+    return render_plots(dir, points, baseline, visits_at_baseline);
+}
+
+std::vector<fs::path> render_plots(const fs::path& dir, std::size_t points, std::uint32_t baseline,
+                                   std::uint64_t visits_at_baseline) {
     if (points == 0) {
         return {};
     }

@@ -11,6 +11,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <iosfwd>
 #include <vector>
 
 #include "host_sim/series/gnuplot.hpp"
@@ -28,5 +29,18 @@ inline constexpr const char* kPlotFiles[] = {"pi1.png", "pi2.png", "pi1_vs_pi2.p
 std::vector<std::filesystem::path> write_plots(const SeriesLog& log,
                                                const std::filesystem::path& dir,
                                                std::uint32_t baseline = 0);
+
+// learning_curve.dat a line at a time, for a series written as it runs: the header, then
+// each row's line with the state visits before its assembly (false and nothing written if
+// the row has no full window).
+void write_plot_data_header(std::ostream& out);
+bool write_plot_data_line(const AssemblyRow& row, std::uint64_t visits_before_row,
+                          std::ostream& out);
+// plots.gnuplot and gnuplot over the learning_curve.dat in `dir`, which has `points` data
+// lines: write_plots after the data. `visits_at_baseline`: the visits before the first
+// learning assembly (baseline + 1).
+std::vector<std::filesystem::path> render_plots(const std::filesystem::path& dir,
+                                                std::size_t points, std::uint32_t baseline,
+                                                std::uint64_t visits_at_baseline);
 
 }  // namespace mitpar::series
