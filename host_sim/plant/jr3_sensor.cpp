@@ -89,6 +89,7 @@ Jr3Sensor::Jr3Sensor(const Jr3Params& params, std::uint64_t seed) : p_(params), 
     }
     for (int i = 0; i < kJr3Channels; ++i) {
         offset_[i] = rng_.uniform(-p_.offset_max, p_.offset_max);
+        initial_offset_[i] = offset_[i];
         drift_[i] = rng_.uniform(-p_.drift_max_per_s, p_.drift_max_per_s);
         noise_counts_[i] = p_.noise_sigma[i] / p_.full_scale[i] * fio::kFullScaleCounts;
     }
@@ -120,6 +121,10 @@ void Jr3Sensor::step(double dt, const Wrench6& wrench) {
     }
     for (int i = 0; i < kJr3Channels; ++i) {
         offset_[i] += drift_[i] * dt;
+        if (std::fabs(offset_[i] - initial_offset_[i]) > p_.drift_band) {
+            offset_[i] = initial_offset_[i] + std::copysign(p_.drift_band, drift_[i]);
+            drift_[i] = -drift_[i];
+        }
         double raw = offset_[i] / p_.full_scale[i] * kCounts;
         for (int j = 0; j < kJr3Channels; ++j) {
             raw += coupling_[i][j] * target[j];

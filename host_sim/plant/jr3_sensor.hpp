@@ -1,7 +1,9 @@
 #pragma once
 // The JR3 six-axis force sensor (thesis §3.1.3): rated ±25 lb Fx, Fy, ±50 lb Fz, ±50 in·lb
 // moments; 15-bit converters, ±16384 counts = full scale; noise ±0.006 lb; the default
-// 163 Hz filter; offsets that the reset before each assembly removes, and a slow drift.
+// 163 Hz filter; offsets that the reset before each assembly removes, and a slow drift that
+// stays within a band about the initial offsets (a thermal drift swings back; one that grows
+// without end is a broken gauge, which no operator can reset away).
 // The sensor reports its raw, coupled strain channels: the true wrench is mixed through the
 // inverse of the decoupling matrix that the force/IO image applies
 // (firmware/force_io/decoupling.hpp), then offset, filtered, noised, converted and
@@ -33,6 +35,7 @@ struct Jr3Params {
     double cutoff_hz = 163.0;
     double offset_max = 0.5;             // initial offsets drawn uniformly in ±this (lb, in·lb)
     double drift_max_per_s = 0.01 / 60;  // drift rates drawn uniformly in ±this
+    double drift_band = 2.0;             // the drift turns back at ±this from the initial offsets
     // The calibration sheet's matrix, in the firmware's convention: decoupled counts =
     // matrix × raw counts.
     firmware::force_io::DecouplingMatrix decoupling = default_decoupling();
@@ -63,6 +66,7 @@ class Jr3Sensor {
     Rng rng_;
     Matrix6 coupling_{};  // inverse of the decoupling matrix
     Wrench6 offset_{};
+    Wrench6 initial_offset_{};
     Wrench6 drift_{};
     Wrench6 noise_counts_{};  // noise sigma in counts: (sigma / full scale) * counts
     Wrench6 filtered_{};      // counts

@@ -132,6 +132,36 @@ TEST(Jr3Sensor, TaredNoLoadReadsZeroWithinNoise) {
     }
 }
 
+// Over days of simulated time the drift wanders but stays within its band about the
+// initial offsets, turning back at its edges: a series of any length keeps a sensor the
+// firmware's tare can zero.
+TEST(Jr3Sensor, DriftStaysWithinItsBand) {
+    Jr3Params p = quiet();
+    p.decoupling = fio::identity_matrix();
+    p.offset_max = 0.5;
+    p.drift_max_per_s = 0.01;
+    Jr3Sensor sensor(p, 11);
+    const fio::Jr3Calibration cal = p.calibration();
+    Wrench6 lowest{};
+    Wrench6 highest{};
+    lowest.fill(1e9);
+    highest.fill(-1e9);
+    for (int k = 0; k < 400; ++k) {
+        sensor.step(1000.0, Wrench6{});  // 400,000 s: unbounded, 4,000 lb at the top rate
+        const fio::Wrench f = fio::decouple(cal, sensor.counts());
+        for (int i = 0; i < kJr3Channels; ++i) {
+            lowest[i] = std::fmin(lowest[i], f[i]);
+            highest[i] = std::fmax(highest[i], f[i]);
+        }
+    }
+    for (int i = 0; i < kJr3Channels; ++i) {
+        const double step = 2.0 * p.full_scale[i] / 16384.0;
+        EXPECT_LE(std::fabs(lowest[i]), p.offset_max + p.drift_band + step) << "channel " << i;
+        EXPECT_LE(std::fabs(highest[i]), p.offset_max + p.drift_band + step) << "channel " << i;
+        EXPECT_GE(highest[i] - lowest[i], p.drift_band) << "channel " << i << " did not drift";
+    }
+}
+
 TEST(Jr3Sensor, SameSeedSameWords) {
     Jr3Sensor a(Jr3Params{}, 3);
     Jr3Sensor b(Jr3Params{}, 3);
