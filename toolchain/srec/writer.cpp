@@ -59,11 +59,16 @@ std::string write_srec(const Image& image, const WriteOptions& options) {
         emit({RecordType::kHeader, 0, image.header()});
 
     std::uint32_t data_records = 0;
-    image.for_each_chunk([&](std::uint32_t address, std::span<const std::uint8_t> bytes) {
+    // A structured binding is captured by copy (clang 14, the fuzz build, refuses it by
+    // reference).
+    image.for_each_chunk([&, data_type = type](std::uint32_t address,
+                                               std::span<const std::uint8_t> bytes) {
         for (std::size_t offset = 0; offset < bytes.size(); offset += options.bytes_per_record) {
             const auto part =
                 bytes.subspan(offset, std::min(options.bytes_per_record, bytes.size() - offset));
-            emit({type, static_cast<std::uint32_t>(address + offset), {part.begin(), part.end()}});
+            emit({data_type,
+                  static_cast<std::uint32_t>(address + offset),
+                  {part.begin(), part.end()}});
             ++data_records;
         }
     });
