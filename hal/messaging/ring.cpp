@@ -159,8 +159,12 @@ Status RingConsumer::attach(SharedWindow window) {
     if (const Status status = attach_end(window); status != Status::kOk) {
         return status;
     }
+    // The slot before tail holds the last message consumed, unless the ring is full: then
+    // the producer has refilled it with the newest, and the consumer syncs on the first
+    // message it reads, as on a fresh ring.
     std::uint32_t last = 0;
-    synced_ = last_sequence(window_, geometry_, tail_, last);
+    synced_ = distance(tail_, head_) < geometry_.capacity &&
+              last_sequence(window_, geometry_, tail_, last);
     expected_sequence_ = last + 1;
     head_damaged_ = false;
     attached_ = true;

@@ -147,6 +147,34 @@ TEST_F(RingFixture, RestartedConsumerContinuesWhereItStopped) {
     EXPECT_EQ(restarted.stats().gaps + restarted.stats().duplicates, 0u);
 }
 
+// Found by tests/fuzz/hal/messaging/ring_fuzz.cpp (input 00 00 06 01 00 00 01 01 ff fc 02
+// 01 02 06: a one-slot ring, a push, the consumer restarted, a pop): the slot before tail
+// of a full ring holds the newest message, not the last one consumed.
+TEST(Ring, AConsumerRestartedOnAFullRingDeliversEveryWaitingMessage) {
+    for (const std::uint32_t capacity : {1u, 4u}) {
+        test::WordBuffer buffer(ring_words(capacity, 1));
+        ASSERT_EQ(format_ring(buffer.window(), capacity, 1), Status::kOk);
+        RingProducer producer;
+        RingConsumer consumer;
+        ASSERT_EQ(producer.attach(buffer.window()), Status::kOk);
+        ASSERT_EQ(consumer.attach(buffer.window()), Status::kOk);
+        for (std::uint32_t n = 0; n < capacity; ++n) {
+            const std::uint32_t payload = 0xFFFC0201u + n;
+            ASSERT_EQ(producer.push(1, &payload, 1), Status::kOk);
+        }
+        ASSERT_EQ(consumer.attach(buffer.window()), Status::kOk);
+        Message m;
+        for (std::uint32_t n = 0; n < capacity; ++n) {
+            ASSERT_EQ(consumer.pop(m), Status::kOk) << "capacity " << capacity << ", message " << n;
+            EXPECT_EQ(m.payload[0], 0xFFFC0201u + n);
+            EXPECT_EQ(m.sequence, n + 1);
+        }
+        EXPECT_EQ(consumer.pop(m), Status::kNotReady);
+        EXPECT_EQ(consumer.stats().duplicates, 0u);
+        EXPECT_EQ(consumer.stats().delivered, capacity);
+    }
+}
+
 TEST_F(RingFixture, DrainIsBoundedByItsBudget) {
     for (std::uint32_t n = 1; n <= 6; ++n) {
         ASSERT_EQ(push_numbered(n), Status::kOk);
