@@ -5,6 +5,7 @@ project(mitpar VERSION 0.1.0 LANGUAGES C CXX ASM)
 # (cross-compiled with toolchain/m68k-elf.cmake, which sets MITPAR_BOARD_BUILD).
 option(MITPAR_BOARD_BUILD "Cross-build the 68020 images" OFF)
 option(MITPAR_SANITIZE "Host build with AddressSanitizer and UBSan" OFF)
+option(MITPAR_FUZZ "Host build of the libFuzzer targets only (clang; tests/fuzz/)" OFF)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -19,6 +20,7 @@ enable_testing()
 if(NOT MITPAR_BOARD_BUILD)
   include(MitparTest)
   include(MitparBenchmark)
+  include(MitparFuzz)
 endif()
 
 # Layers, bottom up (who may include whom: docs/architecture.md). Each adds only what its

@@ -24,6 +24,15 @@ if(MITPAR_SANITIZE AND NOT MITPAR_BOARD_BUILD)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# The fuzz build (clang, cmake/MitparFuzz.cmake): every object carries libFuzzer's
+# coverage and both sanitizers; only the fuzz targets link libFuzzer's main. -O1 keeps
+# the executions per second up without losing the sanitizers' reports.
+if(MITPAR_FUZZ AND NOT MITPAR_BOARD_BUILD)
+  add_compile_options(-O1 -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 # mitpar_firmware_library(NAME SOURCES...): a library of firmware code (learner/, hal/,
 # board/, firmware/). Built freestanding for both the board and the host, with a test
 # that its objects reference no heap, exception or RTTI symbols.

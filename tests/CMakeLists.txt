@@ -6,6 +6,12 @@ if(MITPAR_BOARD_BUILD)
   return()
 endif()
 
+# The fuzz build has the fuzz targets only (tests/fuzz/, the same tree again).
+if(MITPAR_FUZZ)
+  add_subdirectory(fuzz)
+  return()
+endif()
+
 # The board build whose images the emulated-engine tests run (./mitpar test builds it first).
 if(NOT MITPAR_M68K_BUILD_DIR)
   set(MITPAR_M68K_BUILD_DIR ${PROJECT_SOURCE_DIR}/build/m68k)

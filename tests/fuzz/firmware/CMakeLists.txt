@@ -1,0 +1,5 @@
+add_subdirectory(common)
+add_subdirectory(protocol)
+add_subdirectory(learner)
+add_subdirectory(servo)
+add_subdirectory(force_io)

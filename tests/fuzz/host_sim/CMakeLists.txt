@@ -1,0 +1,2 @@
+add_subdirectory(series)
+add_subdirectory(sweep)

@@ -1,0 +1,2 @@
+add_subdirectory(srec)
+add_subdirectory(mitpar_load)
