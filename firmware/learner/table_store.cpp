@@ -13,6 +13,7 @@ constexpr std::size_t kGenerationWord = 1;
 constexpr std::size_t kLengthWord = 2;
 constexpr std::size_t kBodyCrcWord = 3;
 constexpr std::size_t kHeaderCrcWord = 4;
+constexpr std::uint32_t kLastGeneration = 0xFFFFFFFFu;
 
 std::uint32_t header_crc(std::uint32_t magic, std::uint32_t generation, std::uint32_t length,
                          std::uint32_t body_crc) {
@@ -91,7 +92,10 @@ hal::Status TableStore::save(const lrn::StateTable& table) {
         return hal::Status::kOverflow;
     }
     const unsigned target = generation_ == 0 ? 0 : 1 - newest_copy_;
-    const std::uint32_t generation = generation_ + 1;
+    // After the largest generation the count starts again at 1 (0 marks no copy); the other
+    // copy, numbered higher, is retired once this one is whole, so load() takes this one.
+    const bool restart = generation_ == kLastGeneration;
+    const std::uint32_t generation = restart ? 1 : generation_ + 1;
     const std::size_t base = target * copy_words();
 
     memory_.store(base + kMagicWord, 0);
@@ -111,6 +115,9 @@ hal::Status TableStore::save(const lrn::StateTable& table) {
     memory_.store(base + kHeaderCrcWord,
                   header_crc(kTableCopyMagic, generation, length32, body_crc));
     memory_.store(base + kMagicWord, kTableCopyMagic);
+    if (restart) {
+        memory_.store((1 - target) * copy_words() + kMagicWord, 0);
+    }
 
     generation_ = generation;
     newest_copy_ = target;

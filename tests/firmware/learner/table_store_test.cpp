@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "learner/crc32.hpp"
 #include "learner/table_text_format.hpp"
 
 namespace mitpar::firmware::learner {
@@ -182,6 +183,82 @@ TEST(TableStore, ASaveAfterDamageKeepsTheOnlyGoodCopy) {
     ASSERT_EQ(board.store.save(third), hal::Status::kOk);
     EXPECT_EQ(board.store.newest_copy(), damaged);
     EXPECT_EQ(board.load_text(), text_of(third));
+}
+
+// Writes copy `copy` whole, as a save would, with `generation` and `body` (bytes).
+void seal_copy(std::vector<std::uint32_t>& memory, unsigned copy, std::uint32_t generation,
+               const std::vector<std::uint8_t>& body) {
+    const std::size_t base = copy * (memory.size() / 2);
+    for (std::size_t i = 0; i < body.size(); ++i) {
+        std::uint32_t& word = memory[base + kTableCopyHeaderWords + i / 4];
+        const unsigned shift = 24 - 8 * static_cast<unsigned>(i % 4);
+        word = (word & ~(0xFFu << shift)) | static_cast<std::uint32_t>(body[i]) << shift;
+    }
+    const auto length = static_cast<std::uint32_t>(body.size());
+    const std::uint32_t body_crc = lrn::crc32(body.data(), body.size());
+    const std::uint32_t header[] = {kTableCopyMagic, generation, length, body_crc};
+    std::uint8_t bytes[16];
+    for (std::size_t i = 0; i < 16; ++i) {
+        bytes[i] = static_cast<std::uint8_t>(header[i / 4] >> (24 - 8 * (i % 4)));
+    }
+    memory[base] = kTableCopyMagic;
+    memory[base + 1] = generation;
+    memory[base + 2] = length;
+    memory[base + 3] = body_crc;
+    memory[base + 4] = lrn::crc32(bytes, sizeof bytes);
+}
+
+// Found by tests/fuzz/firmware/learner/table_store_fuzz.cpp: copy A held the table
+// (generation 1), copy B a whole copy of 1311 zero bytes numbered 0xFFFFFFFF. The boot
+// load fell back to A; the next save numbered its copy 0 (no copy) over A, and the table
+// was gone.
+TEST(TableStore, ASaveAfterTheLargestGenerationKeepsTheTable) {
+    Board board;
+    Table table;
+    fill(table, 6, 1);
+    ASSERT_EQ(board.store.save(table), hal::Status::kOk);
+    seal_copy(board.memory, 1, 0xFFFFFFFFu, std::vector<std::uint8_t>(1311, 0));
+
+    TableStore booted(board.words, board.scratch);
+    Table loaded;
+    ASSERT_EQ(booted.load(loaded), hal::Status::kOk);
+    ASSERT_EQ(text_of(loaded), text_of(table));
+    ASSERT_EQ(booted.save(loaded), hal::Status::kOk);
+    EXPECT_EQ(booted.generation(), 1u);
+    EXPECT_EQ(board.load_text(), text_of(table));
+    ASSERT_EQ(booted.save(loaded), hal::Status::kOk);
+    EXPECT_EQ(booted.generation(), 2u);
+    EXPECT_EQ(board.load_text(), text_of(table));
+}
+
+// A save after the largest generation, cut short at any byte, leaves the table before it
+// or (once whole) the new one, never none.
+TEST(TableStore, ASaveThatRestartsTheGenerationsTornAnywhereLeavesATable) {
+    Table older, newer;
+    fill(older, 6, 1);
+    fill(newer, 9, 2);
+    std::vector<std::uint8_t> binary(table_binary_capacity(64));
+    std::size_t length = 0;
+    ASSERT_EQ(lrn::write_table_binary(older, binary.data(), binary.size(), &length),
+              lrn::BinaryStatus::kOk);
+    binary.resize(length);
+    for (std::size_t budget = 0;; budget += 4) {
+        Board board;
+        seal_copy(board.memory, 1, 0xFFFFFFFFu, binary);
+        TableStore booted(board.words, board.scratch);
+        Table loaded;
+        ASSERT_EQ(booted.load(loaded), hal::Status::kOk);
+        board.words.set_budget(budget);
+        ASSERT_EQ(booted.save(newer), hal::Status::kOk);
+        const bool whole = board.words.stored() <= budget;
+        board.words.set_budget(std::numeric_limits<std::size_t>::max());
+        const std::string text = board.load_text();
+        ASSERT_TRUE(text == text_of(older) || text == text_of(newer)) << "budget " << budget;
+        if (whole) {
+            EXPECT_EQ(text, text_of(newer));
+            break;
+        }
+    }
 }
 
 TEST(TableStore, RefusesWhatDoesNotFitAndLoadsOnlyIntoAnEmptyTable) {
