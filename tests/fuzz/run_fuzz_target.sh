@@ -1,13 +1,14 @@
 #!/usr/bin/env bash
-# run_fuzz_target.sh NAME EXECUTABLE SEEDS WORK: one libFuzzer target for
-# $MITPAR_FUZZ_SECONDS seconds (3 by default), from the seeds (read only) and its corpus in
+# run_fuzz_target.sh NAME EXECUTABLE SEEDS WORK [DICT]: one libFuzzer target for
+# $MITPAR_FUZZ_SECONDS seconds (3 by default), with the dictionary DICT if that file
+# exists, from the seeds (read only) and its corpus in
 # WORK/corpus; findings go to WORK/findings/, its output to WORK/fuzz.log, one line of
 # figures to WORK/result (name, runs, seconds, executions a second, findings).
 # Fails, saying why, when the target is missing, has no seeds, does not run or finds
 # anything.
 set -euo pipefail
 
-name=$1 exe=$2 seeds=$3 work=$4
+name=$1 exe=$2 seeds=$3 work=$4 dict=${5:-}
 seconds=${MITPAR_FUZZ_SECONDS:-3}
 fail() { echo "fuzz: $name: $*" >&2; exit 1; }
 
@@ -19,9 +20,11 @@ log=$work/fuzz.log
 started=$work/.started
 touch "$started"
 
+options=(-max_total_time="$seconds" -timeout=10 -print_final_stats=1
+         -artifact_prefix="$work/findings/")
+if [ -n "$dict" ] && [ -f "$dict" ]; then options+=(-dict="$dict"); fi
 status=0
-"$exe" -max_total_time="$seconds" -timeout=10 -print_final_stats=1 \
-  -artifact_prefix="$work/findings/" "$work/corpus" "$seeds" > "$log" 2>&1 || status=$?
+"$exe" "${options[@]}" "$work/corpus" "$seeds" > "$log" 2>&1 || status=$?
 
 runs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -n1)
 rate=$(sed -n 's/^stat::average_exec_per_sec: *//p' "$log" | tail -n1)
