@@ -91,6 +91,14 @@ void flatten_vary(const toml::table& table, const std::string& prefix, const std
                   std::vector<VariedKey>& out) {
     for (const auto& [raw, node] : table) {
         const std::string key = prefix + std::string(raw.str());
+        // The varied key is found again by its dotted name (sweep_grid.cpp), so each part
+        // must be one name.
+        if (raw.str().find('.') != std::string_view::npos) {
+            throw SweepError(where(file, node) + ": key 'vary." + key + "': the quoted part '" +
+                             std::string(raw.str()) +
+                             "' holds a '.'; write each part of the key unquoted, such as "
+                             "learner.ranges.z.levels");
+        }
         if (const toml::table* sub = node.as_table()) {
             flatten_vary(*sub, key + ".", file, out);
             continue;

@@ -170,6 +170,20 @@ TEST(SweepSpec, BadFilesNameLineAndKey) {
               "no seeds: give --seeds LIST (such as 1-10) or 'seeds' in sweep.toml");
 }
 
+// Found by tests/fuzz/host_sim/sweep/sweep_spec_fuzz.cpp: a [vary] key with a quoted part
+// holding a '.' was taken, and making the grid looked it up part by part and followed a
+// null node.
+TEST(SweepSpec, AVariedKeyWithAQuotedDottedPartIsRefused) {
+    EXPECT_EQ(file_error("experiments = [\"basic\"]\nseeds = \"0-3\"\n[vary]\n"
+                         "learner.'ranges.z.levels' = [4]\n"),
+              "sweep.toml:4:29: key 'vary.learner.ranges.z.levels': the quoted part "
+              "'ranges.z.levels' holds a '.'; write each part of the key unquoted, such as "
+              "learner.ranges.z.levels");
+    EXPECT_EQ(file_error("experiments = [\"basic\"]\nseeds = 1\n[vary]\n'learner.x' = [1]\n"),
+              "sweep.toml:4:15: key 'vary.learner.x': the quoted part 'learner.x' holds a '.'; "
+              "write each part of the key unquoted, such as learner.ranges.z.levels");
+}
+
 TEST(SweepSpec, UnreadableFile) {
     try {
         read_sweep_file("/nonexistent/sweep.toml");
