@@ -44,3 +44,14 @@ function(mitpar_host_library name)
   target_link_libraries(${name} PUBLIC mitpar_warnings)
   target_include_directories(${name} PUBLIC ${PROJECT_SOURCE_DIR})
 endfunction()
+
+# mitpar_board_speed_critical(SOURCES...): on the boards these sources are optimised for
+# speed (-O3: the axis loops unrolled) rather than size (the build type's -Os): code on an
+# interrupt's path that is timed against its budget
+# (tests/host_sim/emulated/servo_tick_budget_test.cpp). Called in the directory that lists
+# the sources.
+function(mitpar_board_speed_critical)
+  if(MITPAR_BOARD_BUILD)
+    set_source_files_properties(${ARGN} PROPERTIES COMPILE_OPTIONS -O3)
+  endif()
+endfunction()

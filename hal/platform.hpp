@@ -15,6 +15,7 @@
 #include "hal/interrupts.hpp"
 #include "hal/mailbox.hpp"
 #include "hal/parallel_port.hpp"
+#include "hal/servo_axis_io.hpp"
 #include "hal/shared_window.hpp"
 #include "hal/time.hpp"
 
@@ -49,6 +50,7 @@ struct ServoPlatform : ProcessorPlatform {
     AnalogOutput& aux_dacs;  // the converters' DACs no axis drives
     AnalogInput& adc;
     DigitalIo& amplifier_io;  // amplifier enables (outputs), limit switches (inputs)
+    ServoAxisIo* axis_io;     // the axes' channels of `axes` at once; may be null
 };
 
 struct ForceIoPlatform : ProcessorPlatform {

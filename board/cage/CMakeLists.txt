@@ -12,6 +12,8 @@ endif()
 # One object per board: an image links only its own board's builder.
 mitpar_firmware_library(mitpar_cage_platforms processor_board.cpp servo_board.cpp
                         force_io_board.cpp learner_board.cpp)
+# The servo's drivers, instantiated here, run on its tick.
+mitpar_board_speed_critical(servo_board.cpp)
 target_link_libraries(mitpar_cage_platforms PUBLIC mitpar_cage_composition mitpar_iv3201a_drivers
                       mitpar_mvme340_drivers mitpar_dt1401_drivers mitpar_dt1406_drivers
                       mitpar_whedco_encoder_drivers mitpar_iv3273_drivers mitpar_hal)

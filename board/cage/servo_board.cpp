@@ -53,12 +53,13 @@ bool init_servo_board() {
     constexpr const char* kBoard = "servo";
     iv::set_safe_state_hook(&safe_state);
     iv::chain_monitor_vectors_through_safe_state();
-    // The tick's body is the PD law: the entry saves the 68881 around it.
+    // The tick's body is the integer PD law and keeps off the 68881
+    // (firmware/servo/servo_controller.hpp): the entry saves the integer registers only.
     return initialised(kBoard, servo.drivers.init()) &&
            initialised(kBoard, "mailbox", servo.cpu.init()) &&
            initialised(kBoard, "tick vector",
                        iv::install_driver_isr(kServoTickConfig.vector, servo.drivers.tick,
-                                              iv::FpuContext::kSaved));
+                                              iv::FpuContext::kUntouched));
 }
 
 }  // namespace

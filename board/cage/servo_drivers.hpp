@@ -48,6 +48,8 @@ class ServoDrivers {
           adc(buses.dt1401(), kDt1401Config),
           amplifier_io(buses.dt1401(), kDt1401Config),
           system_controller(buses.vme(), kSystemControllerConfig) {}
+    ServoDrivers(const ServoDrivers&) = delete;  // the platform points into it
+    ServoDrivers& operator=(const ServoDrivers&) = delete;
 
     // The board's order: the amplifier enables low before anything else is touched, every
     // axis DAC at 0 V, the IV-3273 bus time-out (a dead I/O board is then a bus error and
@@ -98,10 +100,46 @@ class ServoDrivers {
     iv3273::SystemController<VmeBus> system_controller;
 
   private:
+    // hal::ServoAxisIo on this set's cards and axis DACs, wired as axis_io() wires them:
+    // the drivers called directly, one virtual call a tick for all the axes.
+    class AxisBank final : public hal::ServoAxisIo {
+      public:
+        explicit AxisBank(ServoDrivers& drivers) : drivers_(drivers) {}
+        hal::Status read_encoders(std::int32_t* counts, unsigned& failed_axis) override {
+            for (unsigned i = 0; i < hal::kAxisCount; ++i) {
+                const AxisWiring& w = kAxisWiring[i];
+                const hal::Status s =
+                    drivers_.cards[w.encoder_card].read(w.encoder_channel, counts[i]);
+                if (s != hal::Status::kOk) {
+                    failed_axis = i;
+                    return s;
+                }
+            }
+            return hal::Status::kOk;
+        }
+        hal::Status write_drives(const std::int16_t* dac_counts, unsigned& failed_axis) override {
+            for (unsigned i = 0; i < hal::kAxisCount; ++i) {
+                const hal::Status s =
+                    drivers_.axis_dacs.write(kAxisWiring[i].dac_channel, dac_counts[i]);
+                if (s != hal::Status::kOk) {
+                    failed_axis = i;
+                    return s;
+                }
+            }
+            return hal::Status::kOk;
+        }
+
+      private:
+        ServoDrivers& drivers_;
+    };
+
+    AxisBank axis_bank_{*this};
+
     template <std::size_t... A>
     hal::ServoPlatform platform(const hal::ProcessorPlatform& processor,
                                 std::index_sequence<A...>) {
-        return {processor, tick, {axis_io(hal::axis_at(A))...}, aux_dacs, adc, amplifier_io};
+        return {processor,    tick,       {axis_io(hal::axis_at(A))...}, aux_dacs, adc,
+                amplifier_io, &axis_bank_};
     }
     hal::AxisIo axis_io(hal::Axis axis) {
         const AxisWiring w = axis_wiring(axis);

@@ -5,7 +5,7 @@
 // and calls the registered handler. An IV-3201A interrupt entry saves only the integer
 // registers unless it is the 68881-saving one (board/ironics_iv3201a/interrupts.hpp,
 // FpuContext::kSaved): a handler that uses floating point needs that one
-// (the servo board's tick has it).
+// (the servo board's tick does not: board/cage/servo_board.cpp).
 #pragma once
 
 #include <cstdint>

@@ -1,2 +1,4 @@
 mitpar_firmware_library(mitpar_whedco_encoder_drivers whedco_encoder.cpp)
 target_link_libraries(mitpar_whedco_encoder_drivers PUBLIC mitpar_hal)
+# Read on the servo tick.
+mitpar_board_speed_critical(whedco_encoder.cpp)

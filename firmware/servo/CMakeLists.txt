@@ -13,6 +13,8 @@ mitpar_firmware_library(mitpar_servo
   trip.cpp
   velocity_estimator.cpp)
 target_link_libraries(mitpar_servo PUBLIC mitpar_hal)
+# The tick: the control law and the move-done check.
+mitpar_board_speed_critical(servo_controller.cpp move_done_detector.cpp servo_image.cpp)
 
 # The servo image: the controller composed with the servo platform and the messaging.
 mitpar_firmware_library(mitpar_servo_image servo_image.cpp)

@@ -43,8 +43,8 @@ inline constexpr std::int32_t kMaxErrorQ8 = 2 * kMaxFollowingErrorCounts * kPosi
 // error is brought up to date (2^22 counts): still twice the error's saturation, so the
 // error saturates, and trips, as it would have.
 inline constexpr std::int32_t kMaxMovedCounts = std::int32_t{1} << 22;
-// The error's two updates in 32 bits: a step added to the saturated error (servo_axes),
-// then the next reading's move taken off it before it is saturated again (read_encoders).
+// The error's two updates in 32 bits: a step added to the saturated error (sense_axes),
+// then the next reading's move taken off it before it is saturated again (sense_axes).
 static_assert(std::int64_t{kMaxErrorQ8} + std::int64_t{kMaxFollowingErrorCounts} * kPositionOne +
                       std::int64_t{kMaxMovedCounts} * kPositionOne <
                   std::int64_t{1} << 31,

@@ -33,12 +33,18 @@ class FrozenEncoderDetector {
 
     // Call once per tick with the new count; true when the encoder is judged frozen.
     bool update(std::int32_t counts) {
-        if (counts == last_counts_ && last_drive_large_) {
+        const bool unchanged = counts == last_counts_;
+        last_counts_ = counts;
+        return update_unchanged(unchanged);
+    }
+    // The same for a caller that already knows whether the count changed since the last
+    // reading (the tick, from its velocity estimator); reset() and update() keep the count.
+    bool update_unchanged(bool unchanged) {
+        if (unchanged && last_drive_large_) {
             ++frozen_ticks_;
         } else {
             frozen_ticks_ = 0;
         }
-        last_counts_ = counts;
         return frozen_ticks_ >= ticks_;
     }
 

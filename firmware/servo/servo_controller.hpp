@@ -7,18 +7,18 @@
 // those units once, in init(). Floats are in init(), set_target() (units to counts) and
 // the conversions back to units (status(), position(), following_error()).
 //
-// REQUIREMENT, 68881 context: those conversions use the FPU, and they run on the tick (a
-// move's end, a trip, a publish). On the IV-3201A the tick runs from the timer interrupt,
-// and an interrupt entry saves only the integer registers unless it is installed with
-// FpuContext::kSaved (board/ironics_iv3201a/interrupts.hpp). The tick's ISR entry MUST
-// save the 68881 state before calling tick() (FSAVE; if the frame is not null, FMOVEM.X
-// of the call-clobbered FP0-FP1 and FMOVEM.L FPCR/FPSR/FPIAR) and restore it on the way
-// out (FMOVEM, FRESTORE), or the interrupted code's floating-point state is corrupted.
+// 68881 context: nothing the tick runs (tick(), enable(), reset_trip(), note_*, motion(),
+// readings()) touches the FPU, so the tick's ISR entry need not save it
+// (board/cage/servo_board.cpp installs it with FpuContext::kUntouched). The float
+// conversions (set_target(), status(), targets(), position(), following_error(),
+// positions_and_errors(), to_units()) run in the background with the tick masked, or in
+// init(). A float added to the tick's path needs the tick installed with
+// FpuContext::kSaved again (board/ironics_iv3201a/interrupts.hpp).
 //
-// Context: set_target, note_heartbeat, note_overload, enable, disable, reset_trip and
-// status run in the tick's context (the messaging receivers are polled on the tick,
-// hal/messaging/channel.hpp) or with the tick masked (hal::CriticalSection). The
-// constructor does no I/O; init() writes the safe state.
+// Context: set_target, note_heartbeat, note_overload, enable, disable, reset_trip,
+// targets, readings and status run in the tick's context (the messaging receivers are polled on the
+// tick, hal/messaging/channel.hpp) or with the tick masked (hal::CriticalSection). The constructor
+// does no I/O; init() writes the safe state.
 //
 // Devices are a template parameter only so that a benchmark can measure the tick with
 // the HAL calls devirtualised; the firmware uses ServoController (the HAL interfaces,
@@ -26,6 +26,7 @@
 #pragma once
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
 
 #include "firmware/servo/axis_config.hpp"
@@ -40,6 +41,7 @@
 #include "hal/analog.hpp"
 #include "hal/digital_io.hpp"
 #include "hal/encoder.hpp"
+#include "hal/servo_axis_io.hpp"
 #include "hal/status.hpp"
 #include "hal/time.hpp"
 
@@ -72,7 +74,11 @@ class BasicServoController {
   public:
     using Devices = ServoDevices<Encoders, Dac, Dio>;
 
-    BasicServoController(const ServoConfig& config, const Devices& devices);
+    // axis_io, when given, is every axis's encoder and DAC of `devices` at once (the
+    // platform's, hal/servo_axis_io.hpp): the tick reads and writes through it, one call
+    // each; init(), enable() and the safe state use the per-axis devices.
+    BasicServoController(const ServoConfig& config, const Devices& devices,
+                         hal::ServoAxisIo* axis_io = nullptr);
 
     // Checks the configuration and the wiring against the devices (channels exist, DACs
     // bipolar, no encoder channel, DAC channel or enable line shared by two axes, every
@@ -83,6 +89,10 @@ class BasicServoController {
     // Holds every axis where it is (set point = target = position) and turns the
     // amplifiers on. kNotReady when uninitialised or tripped (reset_trip() first).
     hal::Status enable(hal::Microseconds now);
+    // The same, holding every axis at the reading the last tick() took instead of reading
+    // the encoders again (kNotReady also when that tick did not read every axis): for the
+    // tick, which has just read them. The axes are servoed from the next tick on.
+    hal::Status enable_at_last_reading(hal::Microseconds now);
     // Amplifiers off and DACs to 0 V without a trip.
     void disable();
     // Clears a latched trip; the amplifiers stay off until enable().
@@ -107,6 +117,21 @@ class BasicServoController {
     // Every axis in engineering units: for the console and tests, not for every tick.
     ServoStatus status() const;
 
+    // motion() of `axes` word by word, into arrays of N (a move-done sample): bit i of the
+    // result is axes[i] at its target.
+    template <std::size_t N>
+    std::uint32_t motions(const std::array<unsigned, N>& axes, std::int32_t* counts,
+                          std::int32_t* velocity_q16, std::int32_t* error_q8) const {
+        std::uint32_t at_target = 0;
+        for (unsigned i = 0; i < N; ++i) {
+            const Axis& a = axes_[axes[i]];
+            counts[i] = a.counts;
+            velocity_q16[i] = a.estimator.velocity_q16();
+            error_q8[i] = a.following_error_q8;
+            at_target |= a.limiter.at_target() ? 1u << i : 0u;
+        }
+        return at_target;
+    }
     // One axis as the tick sees it, in counts (cheap: for a check on every tick).
     AxisMotion motion(unsigned axis) const {
         const Axis& a = axes_[axis];
@@ -115,6 +140,10 @@ class BasicServoController {
     // One axis in units, from the latest reading (a few 68881 operations each).
     float position(unsigned axis) const {
         return static_cast<float>(axes_[axis].counts) * axes_[axis].unit_per_count;
+    }
+    // A reading of the axis in units.
+    float position_at(unsigned axis, std::int32_t counts) const {
+        return static_cast<float>(counts) * axes_[axis].unit_per_count;
     }
     // Set point - position; a tripped axis shows how far it has drifted (up to kMaxErrorQ8).
     float following_error(unsigned axis) const {
@@ -125,8 +154,15 @@ class BasicServoController {
     // reuses that call's float (a conversion is three 68881 operations; an idle axis's
     // values do not change between publishes).
     void positions_and_errors(float* position, float* following_error);
-    // The targets as last accepted (or held at enable()), units.
-    const AxisPositions& targets() const { return targets_; }
+    // The targets as last accepted (or held at enable(), converted here: enable() runs on
+    // the tick, which keeps off the FPU), units.
+    AxisPositions targets() const;
+    // Every axis's latest reading and following error in counts: what a status is made of,
+    // taken with the tick masked and converted to units outside it (to_units()).
+    AxisReadings readings() const;
+    void readings(AxisReadings& out) const;
+    // `readings` in units, as positions_and_errors() converts them (kAxisCount each).
+    void to_units(const AxisReadings& readings, float* position, float* following_error) const;
 
   private:
     struct Axis {
@@ -147,6 +183,7 @@ class BasicServoController {
         std::int32_t following_error_q8 = 0;
         std::int16_t dac_counts = 0;
         // positions_and_errors()'s last conversions (0 is 0.0 at any scale).
+        std::int32_t held_counts = 0;  // the reading enable() held the target at
         std::int32_t converted_counts = 0;
         float converted_position = 0.0f;
         std::int32_t converted_error_q8 = 0;
@@ -154,22 +191,28 @@ class BasicServoController {
     };
 
     hal::Status check_wiring();
-    void read_encoders();
-    void servo_axes();
-    void write_drives();
+    hal::Status hold_and_switch_on(hal::Microseconds now);
+    // Parts of tick(), inlined there: a call and its register saves cost the tick more
+    // than they save in code.
+    [[gnu::always_inline]] inline void sense_axes(bool servoing);
+    [[gnu::always_inline]] inline void sense_axis(Axis& axis, std::int32_t counts, bool servoing);
+    [[gnu::always_inline]] inline void write_drives();
     void go_safe();
     void trip_on_error(hal::Status status, const Axis& axis);
 
     ServoConfig config_;
     Dio& dio_;
+    hal::ServoAxisIo* axis_io_;
     std::array<Axis, kAxisCount> axes_{};
     AxisPositions targets_{};
+    bool targets_held_ = false;  // targets() is held_counts: enable() ran since set_target()
     SafetySupervisor supervisor_;
     float tick_hz_ = 0.0f;
     std::uint16_t enable_mask_ = 0;
     ServoState state_ = ServoState::kUninitialised;
     AmplifierState amplifiers_ = AmplifierState::kOff;
     bool safe_confirmed_ = false;  // every safe-state write succeeded
+    bool all_read_ = false;        // the last tick read every axis
     std::uint32_t tick_ = 0;
     std::uint32_t move_id_ = 0;
     hal::Microseconds now_ = 0;

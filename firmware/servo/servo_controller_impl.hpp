@@ -15,8 +15,12 @@ static_assert(VelocityEstimator::kMaxStateQ16 <= kMaxLawVelocityQ16,
 
 template <class E, class D, class I>
 BasicServoController<E, D, I>::BasicServoController(const ServoConfig& config,
-                                                    const Devices& devices)
-    : config_(config), dio_(devices.dio), supervisor_(config.heartbeat_timeout_us) {
+                                                    const Devices& devices,
+                                                    hal::ServoAxisIo* axis_io)
+    : config_(config),
+      dio_(devices.dio),
+      axis_io_(axis_io),
+      supervisor_(config.heartbeat_timeout_us) {
     for (unsigned i = 0; i < kAxisCount; ++i) {
         axes_[i].io = devices.axes[i];
         axes_[i].index = static_cast<std::uint8_t>(i);
@@ -100,12 +104,28 @@ hal::Status BasicServoController<E, D, I>::enable(hal::Microseconds now) {
             return s;
         }
         axis.counts = counts;
-        axis.estimator.reset(counts);
-        axis.limiter.reset();
-        axis.frozen.reset(counts);
-        axis.following_error_q8 = 0;
-        targets_[axis.index] = position(axis.index);
     }
+    return hold_and_switch_on(now);
+}
+
+template <class E, class D, class I>
+hal::Status BasicServoController<E, D, I>::enable_at_last_reading(hal::Microseconds now) {
+    if (state_ != ServoState::kDisabled || supervisor_.tripped() || !all_read_) {
+        return hal::Status::kNotReady;
+    }
+    return hold_and_switch_on(now);
+}
+
+template <class E, class D, class I>
+hal::Status BasicServoController<E, D, I>::hold_and_switch_on(hal::Microseconds now) {
+    for (Axis& axis : axes_) {
+        axis.estimator.reset(axis.counts);
+        axis.limiter.reset();
+        axis.frozen.reset(axis.counts);
+        axis.following_error_q8 = 0;
+        axis.held_counts = axis.counts;
+    }
+    targets_held_ = true;
     const hal::Status s = dio_.write_outputs(enable_mask_, enable_mask_);
     if (s != hal::Status::kOk) {
         supervisor_.trip(TripCause::kHalError, kNoAxis, s, tick_);
@@ -162,6 +182,7 @@ hal::Status BasicServoController<E, D, I>::set_target(const AxisPositions& targe
         axis.limiter.set_remaining(remaining[axis.index]);
     }
     targets_ = target;
+    targets_held_ = false;
     move_id_ = move_id;
     return hal::Status::kOk;
 }
@@ -173,10 +194,12 @@ void BasicServoController<E, D, I>::tick(hal::Microseconds now) {
     if (state_ == ServoState::kUninitialised) {
         return;
     }
-    read_encoders();
+    // The board's own inputs first (heartbeat, overload): a trip there stops the slewing
+    // and the drives of this tick, as one found on an axis does.
     supervisor_.check(now, tick_);
+    sense_axes(state_ == ServoState::kRunning && !supervisor_.tripped());
     if (state_ == ServoState::kRunning && !supervisor_.tripped()) {
-        servo_axes();
+        write_drives();
     }
     if (supervisor_.tripped()) {
         if (state_ != ServoState::kTripped) {
@@ -196,45 +219,90 @@ void BasicServoController<E, D, I>::trip_on_error(hal::Status status, const Axis
 }
 
 template <class E, class D, class I>
-void BasicServoController<E, D, I>::read_encoders() {
+void BasicServoController<E, D, I>::sense_axes(bool servoing) {
+    // One pass per axis (sense_axis()). Every check is made before any drive is written
+    // (write_drives()): a fault found on this tick never gets one more tick of drive.
+    if (axis_io_ != nullptr) {
+        std::int32_t readings[kAxisCount];  // all of them, unless the read fails
+        unsigned failed = 0;
+        const hal::Status s = axis_io_->read_encoders(readings, failed);
+        if (s != hal::Status::kOk) {
+            // The tick trips: the axes are left as the last tick had them.
+            trip_on_error(s, axes_[failed < kAxisCount ? failed : 0]);
+            all_read_ = false;
+            return;
+        }
+        if (servoing) {
+#pragma GCC unroll 6
+            for (Axis& axis : axes_) {
+                sense_axis(axis, readings[axis.index], true);
+            }
+        } else {
+            for (Axis& axis : axes_) {
+                sense_axis(axis, readings[axis.index], false);
+            }
+        }
+        all_read_ = true;
+        return;
+    }
+    bool all_read = true;
     for (Axis& axis : axes_) {
         std::int32_t counts = 0;
         const hal::Status s = axis.io.encoder->read(axis.io.encoder_channel, counts);
         if (s != hal::Status::kOk) {
             trip_on_error(s, axis);
+            all_read = false;
             continue;
         }
-        axis.counts = counts;
-        // The set point stays where it was: its error grows by what the axis moved.
-        const std::int32_t moved =
-            saturate(axis.estimator.update(counts), -kMaxMovedCounts, kMaxMovedCounts);
-        axis.following_error_q8 =
-            saturate(axis.following_error_q8 - moved * kPositionOne, -kMaxErrorQ8, kMaxErrorQ8);
+        sense_axis(axis, counts, servoing);
     }
+    all_read_ = all_read;
 }
 
 template <class E, class D, class I>
-void BasicServoController<E, D, I>::servo_axes() {
-    // Every check before any drive is written: a fault found on this tick never gets
-    // one more tick of drive.
-    for (Axis& axis : axes_) {
-        // Within kMaxErrorQ8 + a step (fixed_point.hpp); saturated again on the next reading.
-        const std::int32_t error = axis.following_error_q8 + axis.limiter.step();
-        axis.following_error_q8 = error;
+void BasicServoController<E, D, I>::sense_axis(Axis& axis, std::int32_t counts, bool servoing) {
+    // The reading, the estimator, the following error brought up to date, and while
+    // servoing the set point's step and the axis's checks.
+    axis.counts = counts;
+    // The set point stays where it was: its error grows by what the axis moved.
+    const std::int32_t moved = axis.estimator.update(counts);
+    std::int32_t error = saturate(
+        axis.following_error_q8 - saturate(moved, -kMaxMovedCounts, kMaxMovedCounts) * kPositionOne,
+        -kMaxErrorQ8, kMaxErrorQ8);
+    if (servoing) {
+        // Within kMaxErrorQ8 + a step (fixed_point.hpp); saturated again on the next
+        // reading.
+        error += axis.limiter.step();
         if (error > axis.following_limit_q8 || error < -axis.following_limit_q8) {
             supervisor_.trip(TripCause::kFollowingError, axis.index, hal::Status::kOk, tick_);
         }
-        if (axis.frozen.update(axis.counts)) {
+        // An unchanged reading is no count moved (a wrap-safe difference).
+        if (axis.frozen.update_unchanged(moved == 0)) {
             supervisor_.trip(TripCause::kFrozenEncoder, axis.index, hal::Status::kOk, tick_);
         }
     }
-    if (!supervisor_.tripped()) {
-        write_drives();
-    }
+    axis.following_error_q8 = error;
 }
 
 template <class E, class D, class I>
 void BasicServoController<E, D, I>::write_drives() {
+    if (axis_io_ != nullptr) {
+        std::int16_t drives[kAxisCount];  // every axis's, below
+#pragma GCC unroll 6
+        for (Axis& axis : axes_) {
+            axis.dac_counts = pd_counts(axis.pd, axis.following_error_q8, axis.limiter.rate_q8(),
+                                        axis.estimator.velocity_q16());
+            drives[axis.index] = axis.dac_counts;
+            // Noted before the write: a write that fails trips, and the safe state notes 0.
+            axis.frozen.note_drive(axis.dac_counts);
+        }
+        unsigned failed = kAxisCount;
+        const hal::Status s = axis_io_->write_drives(drives, failed);
+        if (s != hal::Status::kOk) {
+            trip_on_error(s, axes_[failed < kAxisCount ? failed : 0]);
+        }
+        return;
+    }
     for (Axis& axis : axes_) {
         axis.dac_counts = pd_counts(axis.pd, axis.following_error_q8, axis.limiter.rate_q8(),
                                     axis.estimator.velocity_q16());
@@ -274,6 +342,43 @@ void BasicServoController<E, D, I>::positions_and_errors(float* position, float*
         }
         position[axis.index] = axis.converted_position;
         following_error[axis.index] = axis.converted_error;
+    }
+}
+
+template <class E, class D, class I>
+AxisPositions BasicServoController<E, D, I>::targets() const {
+    if (!targets_held_) {
+        return targets_;
+    }
+    AxisPositions held{};
+    for (const Axis& axis : axes_) {
+        held[axis.index] = static_cast<float>(axis.held_counts) * axis.unit_per_count;
+    }
+    return held;
+}
+
+template <class E, class D, class I>
+AxisReadings BasicServoController<E, D, I>::readings() const {
+    AxisReadings out;
+    readings(out);
+    return out;
+}
+
+template <class E, class D, class I>
+void BasicServoController<E, D, I>::readings(AxisReadings& out) const {
+    for (const Axis& axis : axes_) {
+        out.counts[axis.index] = axis.counts;
+        out.following_error_q8[axis.index] = axis.following_error_q8;
+    }
+}
+
+template <class E, class D, class I>
+void BasicServoController<E, D, I>::to_units(const AxisReadings& readings, float* position,
+                                             float* following_error) const {
+    for (const Axis& axis : axes_) {
+        const unsigned i = axis.index;
+        position[i] = static_cast<float>(readings.counts[i]) * axis.unit_per_count;
+        following_error[i] = static_cast<float>(readings.following_error_q8[i]) * axis.unit_per_q8;
     }
 }
 

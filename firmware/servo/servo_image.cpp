@@ -16,6 +16,10 @@ using hal::Status;
 
 namespace {
 
+// A pass waits for at most this many characters of the console's answers: about 8 ms at
+// 9600 baud, well inside the heartbeat timeout the background's heartbeat read is bound by.
+constexpr std::size_t kConsoleCharsPerPass = 8;
+
 constexpr unsigned kX = hal::index_of(Axis::kX);
 constexpr unsigned kZ = hal::index_of(Axis::kZ);
 constexpr unsigned kTilt = hal::index_of(Axis::kTilt);
@@ -69,13 +73,15 @@ HalAxisDrives axis_drives(const hal::ServoPlatform& platform) {
 ServoImage::ServoImage(hal::ServoPlatform& platform, const ServoImageConfig& config)
     : platform_(platform),
       config_(config),
-      controller_(config_.servo, HalServoDevices{platform.amplifier_io, axis_drives(platform)}),
+      controller_(config_.servo, HalServoDevices{platform.amplifier_io, axis_drives(platform)},
+                  platform.axis_io),
       peers_(platform.peer_dpram, platform.mailbox,
              {PeerLink::ring(to_learner_, BoardId::kLearner, protocol::kServoEvents),
               PeerLink::topic(status_topic_, BoardId::kLearner, protocol::kServoStatus),
               PeerLink::topic(heartbeat_topic_, BoardId::kLearner, protocol::kServoHeartbeat),
               PeerLink::ring(to_force_io_, BoardId::kForceIo, protocol::kMoveEvents)}),
-      console_(platform.console, "servo> ", &ServoImage::on_command, this) {
+      paced_console_(platform.console),
+      console_(paced_console_, "servo> ", &ServoImage::on_command, this) {
     move_done_.configure(config_.move_done, config_.servo);
 }
 
@@ -89,68 +95,127 @@ Status ServoImage::start() {
     if (!formatted.ok()) {
         return formatted.status;
     }
-    for (const std::uint16_t id : {protocol::kSetPoints, protocol::kServoAborts}) {
-        const Status status =
-            receive_channel(endpoint_, platform_.own_dpram, id, &ServoImage::on_message, this);
+    {
+        hal::SharedWindow ring;
+        Status status = find_channel(platform_.own_dpram, protocol::kServoAborts,
+                                     msg::ChannelKind::kRing, ring);
+        if (status == Status::kOk) {
+            status = aborts_.attach(ring);
+        }
         if (status != Status::kOk) {
             return status;
         }
+    }
+    if (const Status status =
+            receive_channel(set_points_, platform_.own_dpram, protocol::kSetPoints,
+                            &ServoImage::on_set_point, this);
+        status != Status::kOk) {
+        return status;
     }
     if (const Status status =
             learner_heartbeat_.attach(platform_.own_dpram, protocol::kLearnerHeartbeat);
         status != Status::kOk) {
         return status;
     }
-    peers_.try_attach();  // the peers may not be formatted yet: retried from the tick
+    peers_.try_attach();  // the peers may not be formatted yet: retried by the background
     all_attached_ = peers_.attached();
-    attach_countdown_ = every(config_.attach_every);
     publish_countdown_ = every(config_.publish_every);
     console_.begin();
     return Status::kOk;
 }
 
 void ServoImage::on_tick() {
-    const hal::Microseconds now = platform_.clock.now();
-    ++ticks_;
-    ++progress_;
-    if (!all_attached_ && --attach_countdown_ == 0) {
-        // One link a tick while they attach; after a link that is not ready, a pause.
-        attach_countdown_ = peers_.try_attach_next() ? 1 : every(config_.attach_every);
-        all_attached_ = peers_.attached();
+    // The servo's clock counts this tick's expiries (board/mvme340/tick_clock.hpp; the
+    // host's runs with the tick's own period): read once, then counted on, it is the same
+    // time without a masked read of the clock's driver on every tick.
+    if (tick_time_ == 0) {
+        tick_time_ = platform_.clock.now();
+    } else {
+        tick_time_ += config_.servo.tick_period_us;
     }
+    const hal::Microseconds now = tick_time_;
+    ++progress_;
     if (reset_requested_) {
         reset_requested_ = false;
         controller_.reset_trip();
         ++trip_resets_;
-        trip_reported_ = false;
-        extra_faults_ = 0;
     }
-    endpoint_.on_tick(config_.drain_budget);
-    read_heartbeat(now);
-    if (controller_.state() == ServoState::kDisabled && heartbeat_fresh_) {
-        counters_.send_failures.count(controller_.enable(now));
+    // force_io rings the mailbox after each abort it sends: a tick drains the ring when a
+    // doorbell came since its last drain; the background drains it too (tick masked), so an
+    // abort whose doorbell was lost waits a background pass, not for ever.
+    if (counters_.doorbells != doorbells_drained_) {
+        doorbells_drained_ = counters_.doorbells;
+        drain_aborts();
     }
     controller_.tick(now);
+    // After a fresh heartbeat the amplifiers come on holding the readings this tick took;
+    // the axes are servoed from the next tick.
+    const bool heartbeat_fresh = counters_.heartbeats_heard != heartbeats_used_;
+    heartbeats_used_ = counters_.heartbeats_heard;
+    if (heartbeat_fresh && controller_.state() == ServoState::kDisabled &&
+        controller_.enable_at_last_reading(now) != Status::kOk) {
+        ++counters_.enable_failures;
+    }
 
-    // Engineering units only for what leaves the board: a move's end, a trip, a publish.
-    // The checks are here, not in the callees, so an idle tick calls neither.
     const ServoState state = controller_.state();
-    if (following_move(state)) {
-        track_move();
+    if (move_pending_ && state == ServoState::kRunning) {
+        sample_pose();
     }
-    if (trip_to_report(state)) {
-        report_trip();
+    if (state == ServoState::kTripped && last_state_ != ServoState::kTripped) {
+        ++trips_;
     }
+    last_state_ = state;
     if (--publish_countdown_ == 0) {
         publish_countdown_ = every(config_.publish_every);
-        if (published_at_ != ticks_) {
-            publish();
-        }
+        publish_due_ = true;
     }
 }
 
-void ServoImage::read_heartbeat(hal::Microseconds now) {
-    heartbeat_fresh_ = false;
+void ServoImage::drain_aborts() {
+    aborts_.drain(
+        [this](const msg::Message& message) {
+            protocol::Abort abort;
+            if (static_cast<protocol::MessageType>(message.type) == protocol::MessageType::kAbort &&
+                protocol::decode(message, abort) == Status::kOk) {
+                ++counters_.overloads;
+                controller_.note_overload();
+                return;
+            }
+            ++counters_.bad_messages;
+        },
+        config_.drain_budget);
+}
+
+void ServoImage::snapshot(TickSnapshot& out) const {
+    out.tick = controller_.tick_count();
+    out.move_id = controller_.move_id();
+    out.state = controller_.state();
+    out.amplifiers = controller_.amplifiers();
+    out.trip_cause = controller_.trip().cause;
+    out.trip_resets = trip_resets_;
+    controller_.readings(out.readings);
+}
+
+void ServoImage::sample_pose() {
+    if (poses_head_ - poses_tail_ >= kMaxPoseSamples) {
+        ++counters_.poses_lost;
+        return;
+    }
+    PoseSample& sample = pose_samples_[poses_head_ % kMaxPoseSamples];
+    sample.tick = controller_.tick_count();
+    sample.at_target =
+        controller_.motions(kPoseAxes, sample.counts, sample.velocity_q16, sample.error_q8);
+    ++poses_head_;
+}
+
+void ServoImage::run_background_once() {
+    ++progress_;
+    run_bottom_half();
+    console_.poll();
+    paced_console_.drain(kConsoleCharsPerPass);
+}
+
+void ServoImage::read_heartbeat() {
     if (!learner_heartbeat_.has_news()) {
         return;  // a beat already heard is not fresh again
     }
@@ -160,36 +225,165 @@ void ServoImage::read_heartbeat(hal::Microseconds now) {
         heartbeat.board != BoardId::kLearner) {
         return;
     }
-    heartbeat_fresh_ = true;
+    hal::CriticalSection masked(platform_.interrupts);
+    controller_.note_heartbeat(heartbeat.counter, platform_.clock.now());
     ++counters_.heartbeats_heard;
-    controller_.note_heartbeat(heartbeat.counter, now);
 }
 
-void ServoImage::on_message(void* context, const msg::Message& message) {
-    auto& self = *static_cast<ServoImage*>(context);
-    switch (static_cast<protocol::MessageType>(message.type)) {
-        case protocol::MessageType::kSetPoint: {
-            protocol::SetPoint set_point;
-            if (protocol::decode(message, set_point) == Status::kOk) {
-                self.apply(set_point);
-                return;
-            }
-            ++self.counters_.set_points_rejected;
-            break;
-        }
-        case protocol::MessageType::kAbort: {
-            protocol::Abort abort;
-            if (protocol::decode(message, abort) == Status::kOk) {
-                ++self.counters_.overloads;
-                self.controller_.note_overload();
-                return;
-            }
-            break;
-        }
-        default:
-            break;
+void ServoImage::run_bottom_half() {
+    {
+        hal::CriticalSection masked(platform_.interrupts);
+        drain_aborts();
     }
-    ++self.counters_.bad_messages;
+    read_heartbeat();
+    if (!all_attached_) {
+        peers_.try_attach();
+        all_attached_ = peers_.attached();
+    }
+    track_move();
+    report_trip();
+    bool due = false;
+    TickSnapshot now;
+    {
+        hal::CriticalSection masked(platform_.interrupts);
+        if (publish_due_) {
+            publish_due_ = false;
+            due = true;
+            snapshot(now);
+        }
+    }
+    if (due) {
+        publish(now);
+    }
+    set_points_.on_tick(config_.drain_budget);
+}
+
+void ServoImage::track_move() {
+    for (;;) {
+        PoseSample sample;
+        bool lost = false;
+        {
+            hal::CriticalSection masked(platform_.interrupts);
+            if (!move_pending_ || poses_tail_ == poses_head_) {
+                return;
+            }
+            sample = pose_samples_[poses_tail_ % kMaxPoseSamples];
+            ++poses_tail_;
+            lost = counters_.poses_lost != poses_lost_seen_;
+            poses_lost_seen_ = counters_.poses_lost;
+        }
+        if (lost) {
+            move_done_.restart();  // the ticks counted no longer follow each other
+        }
+        std::array<AxisMotion, kPoseAxisCount> pose;
+        for (unsigned i = 0; i < kPoseAxisCount; ++i) {
+            pose[i] = {sample.counts[i], sample.velocity_q16[i], sample.error_q8[i],
+                       (sample.at_target & (1u << i)) != 0};
+        }
+        const MoveVerdict verdict = move_done_.update(pose);
+        if (verdict.done) {
+            send_move_done(sample, verdict);
+            return;
+        }
+    }
+}
+
+void ServoImage::send_move_done(const PoseSample& at, const MoveVerdict& verdict) {
+    TickSnapshot now;
+    {
+        hal::CriticalSection masked(platform_.interrupts);
+        move_pending_ = false;
+        poses_tail_ = poses_head_;  // the rest were this move's
+        snapshot(now);
+    }
+    ++counters_.moves_done;
+    counters_.moves_timed_out += verdict.timed_out ? 1 : 0;
+    const protocol::MoveDone done{move_id_,
+                                  commanded_z_,
+                                  controller_.position_at(kX, at.counts[0]),
+                                  controller_.position_at(kZ, at.counts[1]),
+                                  controller_.position_at(kTilt, at.counts[2]),
+                                  at.tick,
+                                  (verdict.in_position ? protocol::kMoveInPosition : 0u) |
+                                      (verdict.timed_out ? protocol::kMoveTimedOut : 0u)};
+    // The learner takes the measured pose from the ServoStatus of this move id: publish
+    // it before the Settled that the move-done starts can reach the learner.
+    publish(now);
+    counters_.send_failures.count(to_force_io_.send(done));
+    counters_.send_failures.count(to_learner_.send(done));
+}
+
+void ServoImage::report_trip() {
+    protocol::Abort abort;
+    std::uint32_t trips = 0;
+    TickSnapshot at;
+    {
+        hal::CriticalSection masked(platform_.interrupts);
+        if (trips_ == trips_reported_) {
+            return;
+        }
+        trips = trips_;
+        if (controller_.state() != ServoState::kTripped) {
+            trips_reported_ = trips;  // reset before it was reported: nothing to tell
+            return;
+        }
+        snapshot(at);
+        abort.source = BoardId::kServo;
+        abort.move_id = controller_.move_id();
+        const Trip& trip = controller_.trip();
+        switch (trip.cause) {
+            case TripCause::kHeartbeatLost:
+                abort.reason = protocol::AbortReason::kHeartbeatLost;
+                abort.component = protocol::Component::kLink;
+                abort.value = static_cast<float>(controller_.heartbeat_age()) * 1e-6f;
+                abort.limit = static_cast<float>(config_.servo.heartbeat_timeout_us) * 1e-6f;
+                break;
+            case TripCause::kForceOverload:
+                abort.reason = protocol::AbortReason::kForceOverload;
+                break;
+            default:
+                abort.reason = protocol::AbortReason::kServoFault;
+                abort.component = axis_component(trip.axis);
+                if (trip.axis < kAxisCount) {
+                    abort.value = controller_.following_error(trip.axis);
+                    abort.limit = config_.servo.axes[trip.axis].limits.following_error;
+                }
+                break;
+        }
+    }
+    // Until the learner's ring is attached and takes it, tried again on the next pass.
+    if (to_learner_.send(abort) == Status::kOk) {
+        trips_reported_ = trips;
+        ++counters_.aborts_sent;
+        publish(at);
+    }
+}
+
+void ServoImage::publish(const TickSnapshot& at) {
+    protocol::ServoStatus out;
+    out.tick = at.tick;
+    out.move_id = at.move_id;
+    controller_.to_units(at.readings, out.position, out.following_error);
+    out.amplifiers_enabled = at.amplifiers == AmplifierState::kOn ? (1u << kAxisCount) - 1 : 0;
+    out.faults = fault_bits(at.trip_cause) | extra_faults_;
+    out.trip_resets = at.trip_resets;
+    counters_.send_failures.count(status_topic_.publish(out));
+
+    std::uint32_t flags = at.state == ServoState::kRunning ? protocol::kHeartbeatRunning : 0;
+    flags |= at.state == ServoState::kTripped ? protocol::kHeartbeatFaulted : 0;
+    counters_.send_failures.count(heartbeat_topic_.publish(
+        protocol::Heartbeat{BoardId::kServo, ++heartbeat_counter_, flags}));
+}
+
+void ServoImage::on_set_point(void* context, const msg::Message& message) {
+    auto& self = *static_cast<ServoImage*>(context);
+    protocol::SetPoint set_point;
+    if (static_cast<protocol::MessageType>(message.type) == protocol::MessageType::kSetPoint &&
+        protocol::decode(message, set_point) == Status::kOk) {
+        self.apply(set_point);
+        return;
+    }
+    ++self.counters_.set_points_rejected;
 }
 
 // Tells the learner at once that a move will never be done, and why: the first axis whose
@@ -211,17 +405,27 @@ void ServoImage::refuse(std::uint32_t move_id, const AxisPositions& target) {
 }
 
 void ServoImage::apply(const protocol::SetPoint& set_point) {
-    AxisPositions target = controller_.targets();
-    if (set_point.frame == protocol::SetPointFrame::kGrip) {
-        target[kX] = set_point.grip_x_in;
-        target[kZ] = set_point.grip_z_in;
-        target[kTilt] = set_point.grip_theta_rad;
-    } else {
-        for (unsigned i = 0; i < kAxisCount; ++i) {
-            target[i] = set_point.axis[i];
+    AxisPositions target{};
+    Status accepted = Status::kNotReady;
+    {
+        hal::CriticalSection masked(platform_.interrupts);
+        target = controller_.targets();
+        if (set_point.frame == protocol::SetPointFrame::kGrip) {
+            target[kX] = set_point.grip_x_in;
+            target[kZ] = set_point.grip_z_in;
+            target[kTilt] = set_point.grip_theta_rad;
+        } else {
+            for (unsigned i = 0; i < kAxisCount; ++i) {
+                target[i] = set_point.axis[i];
+            }
+        }
+        accepted = controller_.set_target(target, set_point.move_id);
+        if (accepted == Status::kOk) {
+            move_pending_ = true;
+            poses_tail_ = poses_head_;  // the last move's, if any
         }
     }
-    if (controller_.set_target(target, set_point.move_id) != Status::kOk) {
+    if (accepted != Status::kOk) {
         ++counters_.set_points_rejected;
         extra_faults_ |= protocol::kFaultSetPointRejected;
         refuse(set_point.move_id, target);
@@ -229,94 +433,9 @@ void ServoImage::apply(const protocol::SetPoint& set_point) {
     }
     ++counters_.set_points;
     extra_faults_ &= ~protocol::kFaultSetPointRejected;
-    move_pending_ = true;
     move_id_ = set_point.move_id;
     commanded_z_ = target[kZ];
     move_done_.restart();
-}
-
-void ServoImage::track_move() {
-    std::array<AxisMotion, kPoseAxisCount> pose;
-    for (unsigned i = 0; i < kPoseAxisCount; ++i) {
-        pose[i] = controller_.motion(kPoseAxes[i]);
-    }
-    const MoveVerdict verdict = move_done_.update(pose);
-    if (!verdict.done) {
-        return;
-    }
-    move_pending_ = false;
-    ++counters_.moves_done;
-    counters_.moves_timed_out += verdict.timed_out ? 1 : 0;
-    const protocol::MoveDone done{move_id_,
-                                  commanded_z_,
-                                  controller_.position(kX),
-                                  controller_.position(kZ),
-                                  controller_.position(kTilt),
-                                  controller_.tick_count(),
-                                  (verdict.in_position ? protocol::kMoveInPosition : 0u) |
-                                      (verdict.timed_out ? protocol::kMoveTimedOut : 0u)};
-    // The learner takes the measured pose from the ServoStatus of this move id: publish
-    // it before the Settled that the move-done starts can reach the learner.
-    publish();
-    counters_.send_failures.count(to_force_io_.send(done));
-    counters_.send_failures.count(to_learner_.send(done));
-}
-
-void ServoImage::report_trip() {
-    protocol::Abort abort;
-    abort.source = BoardId::kServo;
-    abort.move_id = controller_.move_id();
-    const Trip& trip = controller_.trip();
-    switch (trip.cause) {
-        case TripCause::kHeartbeatLost:
-            abort.reason = protocol::AbortReason::kHeartbeatLost;
-            abort.component = protocol::Component::kLink;
-            abort.value = static_cast<float>(controller_.heartbeat_age()) * 1e-6f;
-            abort.limit = static_cast<float>(config_.servo.heartbeat_timeout_us) * 1e-6f;
-            break;
-        case TripCause::kForceOverload:
-            abort.reason = protocol::AbortReason::kForceOverload;
-            break;
-        default:
-            abort.reason = protocol::AbortReason::kServoFault;
-            abort.component = axis_component(trip.axis);
-            if (trip.axis < kAxisCount) {
-                abort.value = controller_.following_error(trip.axis);
-                abort.limit = config_.servo.axes[trip.axis].limits.following_error;
-            }
-            break;
-    }
-    // Until the learner's ring is attached and takes it, try again on the next tick.
-    if (to_learner_.send(abort) == Status::kOk) {
-        trip_reported_ = true;
-        ++counters_.aborts_sent;
-        publish();
-    }
-}
-
-void ServoImage::publish() {
-    published_at_ = ticks_;
-    protocol::ServoStatus out;
-    out.tick = controller_.tick_count();
-    out.move_id = controller_.move_id();
-    controller_.positions_and_errors(out.position, out.following_error);
-    const ServoState state = controller_.state();
-    const Trip& trip = controller_.trip();
-    out.amplifiers_enabled =
-        controller_.amplifiers() == AmplifierState::kOn ? (1u << kAxisCount) - 1 : 0;
-    out.faults = fault_bits(trip.cause) | extra_faults_;
-    out.trip_resets = trip_resets_;
-    counters_.send_failures.count(status_topic_.publish(out));
-
-    std::uint32_t flags = state == ServoState::kRunning ? protocol::kHeartbeatRunning : 0;
-    flags |= state == ServoState::kTripped ? protocol::kHeartbeatFaulted : 0;
-    counters_.send_failures.count(heartbeat_topic_.publish(
-        protocol::Heartbeat{BoardId::kServo, ++heartbeat_counter_, flags}));
-}
-
-void ServoImage::run_background_once() {
-    ++progress_;
-    console_.poll();
 }
 
 void ServoImage::on_command(void* context, const char* line, std::size_t length) {
@@ -326,6 +445,7 @@ void ServoImage::on_command(void* context, const char* line, std::size_t length)
     } else if (CommandConsole::is(line, length, "reset")) {
         hal::CriticalSection masked(self.platform_.interrupts);
         self.reset_requested_ = true;
+        self.extra_faults_ = 0;
         self.console_.write(
             "trip cleared at the next tick; amplifiers on with the next "
             "learner heartbeat\n");

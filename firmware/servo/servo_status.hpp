@@ -31,6 +31,12 @@ struct AxisMotion {
     bool at_target = false;         // the set point has reached the target
 };
 
+// Every axis's latest reading and following error (set point - reading, Q8 counts).
+struct AxisReadings {
+    std::array<std::int32_t, kAxisCount> counts{};
+    std::array<std::int32_t, kAxisCount> following_error_q8{};
+};
+
 struct AxisStatus {
     const char* name = "";
     const char* unit = "";

@@ -55,6 +55,43 @@ class Writer {
     bool full_ = size_ == 0;
 };
 
+// `value` right-aligned in `width` with `decimals` (at most 9) places, as %*.*f prints it
+// but from integers: newlib's float conversion takes its big integers from the heap, which
+// the board seals after start-up (board/ironics_iv3201a/syscalls.cpp), and asserts when a
+// value needs more than its free list holds. A magnitude of 2^32 or more prints as
+// "range", a NaN as "nan".
+void print_fixed(Writer& w, float value, int width, int decimals) {
+    char text[24];
+    const double magnitude = value < 0.0f ? -static_cast<double>(value) : value;
+    if (!(magnitude == magnitude)) {
+        w.print("%*s", width, "nan");
+        return;
+    }
+    if (magnitude >= 4294967296.0) {
+        w.print("%*s", width, "range");
+        return;
+    }
+    std::uint32_t one = 1;
+    for (int i = 0; i < decimals; ++i) {
+        one *= 10;
+    }
+    auto whole = static_cast<std::uint32_t>(magnitude);
+    auto fraction =
+        static_cast<std::uint32_t>((magnitude - static_cast<double>(whole)) * one + 0.5);
+    if (fraction >= one) {
+        fraction -= one;
+        whole += 1;  // 2^32 - 1 rounding up wraps: within the "range" margin of a float
+    }
+    const char* sign = value < 0.0f ? "-" : "";
+    if (decimals > 0) {
+        std::snprintf(text, sizeof text, "%s%" PRIu32 ".%0*" PRIu32, sign, whole, decimals,
+                      fraction);
+    } else {
+        std::snprintf(text, sizeof text, "%s%" PRIu32, sign, whole);
+    }
+    w.print("%*s", width, text);
+}
+
 void print_trip(Writer& w, const Trip& trip, const ServoStatus& status) {
     if (trip.cause == TripCause::kNone) {
         w.print("trip: none\n");
@@ -85,11 +122,14 @@ FormatResult format_status(const ServoStatus& status, char* buffer, std::size_t 
         "axis  unit    position   set point      target   following error   velocity"
         "    drive V  dac\n");
     for (const AxisStatus& a : status.axes) {
-        w.print("%-5s %-4s %11.5f %11.5f %11.5f %17.5f %10.4f %10.3f %4d%s\n", a.name, a.unit,
-                static_cast<double>(a.position), static_cast<double>(a.set_point),
-                static_cast<double>(a.target), static_cast<double>(a.following_error),
-                static_cast<double>(a.velocity), static_cast<double>(a.drive_volts),
-                static_cast<int>(a.dac_counts), a.in_position ? " in position" : "");
+        w.print("%-5s %-4s", a.name, a.unit);
+        print_fixed(w, a.position, 12, 5);
+        print_fixed(w, a.set_point, 12, 5);
+        print_fixed(w, a.target, 12, 5);
+        print_fixed(w, a.following_error, 18, 5);
+        print_fixed(w, a.velocity, 11, 4);
+        print_fixed(w, a.drive_volts, 11, 3);
+        w.print(" %4d%s\n", static_cast<int>(a.dac_counts), a.in_position ? " in position" : "");
     }
     return w.finish();
 }

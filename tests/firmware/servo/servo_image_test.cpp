@@ -264,14 +264,23 @@ TEST(ServoImage, ConsoleAnswersStatusAndReset) {
     ServoCell cell;
     cell.run_with_heartbeat(20 * kMillisecond);
     auto& duart = cell.cage.console(BoardId::kServo);
-    duart.push_input("status\n");
-    cell.run_with_heartbeat(40 * kMillisecond);
+    // The answers are paced, a few characters a background pass (paced_console.hpp):
+    // each within a tenth of a second of simulated time.
+    auto answered = [&](const char* line, const char* answer) {
+        const std::size_t from = duart.transmitted().size();
+        duart.push_input(line);
+        const SimTime by = cell.scheduler.now() + 100 * kMillisecond;
+        while (cell.scheduler.now() < by &&
+               duart.transmitted().find(answer, from) == std::string::npos) {
+            cell.run_with_heartbeat(cell.scheduler.now() + kMillisecond);
+        }
+        return duart.transmitted().find(answer, from) != std::string::npos;
+    };
+    EXPECT_TRUE(answered("status\n", "moves: ")) << duart.transmitted();
     const std::string text = duart.transmitted();
     EXPECT_NE(text.find("servo> "), std::string::npos);
     EXPECT_NE(text.find("running"), std::string::npos) << text;
-    duart.push_input("bogus\n");
-    cell.run_with_heartbeat(50 * kMillisecond);
-    EXPECT_NE(duart.transmitted().find("error: unknown command"), std::string::npos);
+    EXPECT_TRUE(answered("bogus\n", "error: unknown command")) << duart.transmitted();
 }
 
 // What the board's loop does on `exit` (firmware/common/board_image.hpp): the tick

@@ -14,7 +14,7 @@ target_compile_definitions(emulated_cage_test PRIVATE MITPAR_M68K_BUILD_DIR="${M
 # The servo tick's budget on the board (label emulated: about three simulated seconds).
 mitpar_add_gtest(servo_tick_budget_test
   SOURCES servo_tick_budget_test.cpp
-  LIBS mitpar_emulated $<LINK_ONLY:mitpar_messaging>
+  LIBS mitpar_emulated mitpar_servo $<LINK_ONLY:mitpar_messaging>
   LABELS emulated)
 target_compile_definitions(servo_tick_budget_test PRIVATE MITPAR_M68K_BUILD_DIR="${MITPAR_M68K_BUILD_DIR}")
 mitpar_add_benchmark(emulated_cage_bench

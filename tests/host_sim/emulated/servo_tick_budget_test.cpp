@@ -1,12 +1,12 @@
 // The servo tick on the board through an assembly and a trip, in the cycle model's clocks
-// (simulated, never wall time): holding before the series, following the set points, the
-// ticks that find a move done (MoveDone to two boards and a status publish), every tenth
-// tick's publish, and the tick that trips when the learner's heartbeat stops (the learner
-// typed `exit`). The servo must take every tick of its 1 kHz timer: no handler may run two
-// periods (32,000 clocks at 16 MHz), past which the timer's next request is lost while one
-// is still pending, and the ticks taken must be the milliseconds that passed. The clocks of
-// each phase are printed against the budget of half a period. The images are the m68k
-// build's (./mitpar firmware).
+// (simulated, never wall time): holding before the series, following the set points (the
+// ticks whose pose ends a move among them), the ticks a status and heartbeat publish is
+// due on (every publish_every-th), and the tick that trips when the learner's heartbeat
+// stops (the learner typed `exit`). Every kind of tick must fit half its period (8,000
+// clocks at 16 MHz) at the manual's worst case: what leaves the board is the background's
+// (firmware/servo/servo_image.hpp). And the servo must take every tick of its 1 kHz timer:
+// the ticks taken must be the milliseconds that passed. The images are the m68k build's
+// (./mitpar firmware).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -17,6 +17,7 @@
 #include <string>
 
 #include "board/cage/cage_table.hpp"
+#include "firmware/servo/servo_image.hpp"
 #include "host_sim/emulated/emulated_cage.hpp"
 #include "host_sim/plant/presets.hpp"
 #include "tests/host_sim/emulated/product_images.hpp"
@@ -44,19 +45,33 @@ constexpr SimTime kTripBy = 200 * kMillisecond;  // the heartbeat timeout is 50 
 // The servo's `status` is about a kilobyte at 9600 baud, written by its background.
 constexpr SimTime kAnswerBy = 2000 * kMillisecond;
 
-// The tick handler's clocks, phase by phase: a tick's clocks are added to the handler's
-// total at its RTE, so running the cage a quantum (800 clocks) at a time sees each tick end.
+// A publish is due on the image's publish_every-th tick and every publish_every-th after.
+const std::uint32_t kPublishEvery = firmware::servo::ServoImageConfig{}.publish_every;
+
+// The tick handler's clocks, phase by phase, at the cache case and the worst case: a
+// tick's clocks are added to the handler's totals at its RTE, so running the cage a quantum
+// (800 clocks) at a time sees each tick end on its own.
 class TickLog {
   public:
-    struct Phase {
+    struct Clocks {
         std::uint64_t ticks = 0;
-        std::uint64_t clocks = 0;
+        std::uint64_t total = 0;
         std::uint64_t max = 0;
-        std::uint64_t mean() const { return ticks == 0 ? 0 : clocks / ticks; }
+        std::uint64_t mean() const { return ticks == 0 ? 0 : total / ticks; }
+        void add(std::uint64_t ended, std::uint64_t clocks) {
+            ticks += ended;
+            total += clocks;
+            max = std::max(max, clocks / ended);
+        }
+    };
+    struct Phase {
+        Clocks cache;
+        Clocks worst;
     };
 
     explicit TickLog(const EmulatedCpu& servo) : servo_(servo) {}
 
+    // Ticks on which a publish was due go to `publishing` as well.
     void run(EmulatedCage& cell, SimTime duration, Phase& phase) {
         const SimTime end = cell.now() + duration;
         while (cell.now() < end) {
@@ -64,20 +79,28 @@ class TickLog {
             const InterruptTiming::Handler& h = servo_.interrupt_timing().handler(kTickVector);
             if (h.runs != runs_) {
                 const std::uint64_t ended = h.runs - runs_;
-                const std::uint64_t clocks = h.cycles - cycles_;
-                phase.ticks += ended;
-                phase.clocks += clocks;
-                phase.max = std::max(phase.max, clocks / ended);
+                const std::uint64_t cache = h.cycles - cycles_;
+                const std::uint64_t worst = h.worst_case_cycles - worst_cycles_;
+                phase.cache.add(ended, cache);
+                phase.worst.add(ended, worst);
+                if (ended == 1 && h.runs % kPublishEvery == 0) {
+                    publishing.cache.add(ended, cache);
+                    publishing.worst.add(ended, worst);
+                }
                 runs_ = h.runs;
                 cycles_ = h.cycles;
+                worst_cycles_ = h.worst_case_cycles;
             }
         }
     }
+
+    Phase publishing;
 
   private:
     const EmulatedCpu& servo_;
     std::uint64_t runs_ = 0;
     std::uint64_t cycles_ = 0;
+    std::uint64_t worst_cycles_ = 0;
 };
 
 // Types `status` at the servo and runs the cage until its answer shows `pattern` (at most
@@ -98,9 +121,13 @@ long answer(EmulatedCage& cell, TickLog& log, const char* pattern, TickLog::Phas
 }
 
 void print(const char* what, const TickLog::Phase& p) {
-    std::printf("  %-36s %5llu ticks, clocks mean %5llu max %5llu\n", what,
-                static_cast<unsigned long long>(p.ticks), static_cast<unsigned long long>(p.mean()),
-                static_cast<unsigned long long>(p.max));
+    std::printf(
+        "  %-34s %5llu ticks, clocks mean / max: cache %5llu / %5llu, worst %5llu / %5llu\n", what,
+        static_cast<unsigned long long>(p.cache.ticks),
+        static_cast<unsigned long long>(p.cache.mean()),
+        static_cast<unsigned long long>(p.cache.max),
+        static_cast<unsigned long long>(p.worst.mean()),
+        static_cast<unsigned long long>(p.worst.max));
 }
 
 TEST(ServoTickBudget, TheServoTakesEveryTickThroughAnAssemblyAndATrip) {
@@ -147,12 +174,13 @@ TEST(ServoTickBudget, TheServoTakesEveryTickThroughAnAssemblyAndATrip) {
                 static_cast<unsigned long long>(kBudgetClocks));
     print("booting, amplifiers off", booting);
     print("holding, amplifiers on", holding);
-    print("series (set points, moves done)", series);
+    print("series (following, moves done)", series);
+    print("a publish due (every phase)", log.publishing);
     print("learner gone (trip, then tripped)", tripping);
-    std::printf("  all: %llu ticks, clocks mean %llu max %llu\n",
+    std::printf("  all: %llu ticks, clocks max: cache %llu, worst %llu\n",
                 static_cast<unsigned long long>(tick.runs),
-                static_cast<unsigned long long>(tick.runs == 0 ? 0 : tick.cycles / tick.runs),
-                static_cast<unsigned long long>(tick.max_cycles));
+                static_cast<unsigned long long>(tick.max_cycles),
+                static_cast<unsigned long long>(tick.max_worst_case_cycles));
 
     const std::string& console = cell.console(BoardId::kServo);
     SCOPED_TRACE("servo console:\n" + console + "\nlearner console:\n" +
@@ -163,11 +191,16 @@ TEST(ServoTickBudget, TheServoTakesEveryTickThroughAnAssemblyAndATrip) {
     EXPECT_GT(trip_tick, 0);
     EXPECT_NE(console.find("servo tripped, amplifiers off"), std::string::npos);
     EXPECT_FALSE(amplifiers_on(cell.cage()));
-    EXPECT_GT(tripping.ticks, 20u);
+    EXPECT_GT(tripping.worst.ticks, 20u);
 
-    // Every tick taken: no handler as long as two periods, and a tick every millisecond
-    // (one may be under way at either end of the count).
-    EXPECT_LT(tick.max_cycles, 2 * kPeriodClocks);
+    // Every kind of tick within half its period at the worst case, and so every tick
+    // taken: a tick every millisecond (one may be under way at either end of the count).
+    EXPECT_LE(holding.worst.max, kBudgetClocks);
+    EXPECT_LE(series.worst.max, kBudgetClocks);
+    EXPECT_GT(log.publishing.worst.ticks, ticks_taken / kPublishEvery / 2);
+    EXPECT_LE(log.publishing.worst.max, kBudgetClocks);
+    EXPECT_LE(tripping.worst.max, kBudgetClocks);
+    EXPECT_LE(tick.max_worst_case_cycles, kBudgetClocks);
     EXPECT_GE(ticks_taken + 2, elapsed_ms);
 }
 
