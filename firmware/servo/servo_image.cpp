@@ -208,6 +208,10 @@ void ServoImage::sample_pose() {
     ++poses_head_;
 }
 
+bool ServoImage::exit_requested() const {
+    return exit_requested_ && paced_console_.queued() == 0;
+}
+
 void ServoImage::run_background_once() {
     ++progress_;
     run_bottom_half();

@@ -107,7 +107,8 @@ class ServoImage {
     void on_doorbell() { ++counters_.doorbells; }
     void run_background_once();
     std::uint64_t progress() const { return progress_; }
-    bool exit_requested() const { return exit_requested_; }
+    // After `exit`, once the console's answers are out (the board leaves its loop then).
+    bool exit_requested() const;
     void stop() { controller_.disable(); }
 
     // For tests and the cell: read with the tick masked, or between scheduler instants.

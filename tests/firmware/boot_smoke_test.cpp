@@ -171,14 +171,14 @@ std::vector<unsigned long> reported_ticks(const std::string& console) {
     return ticks;
 }
 
-TEST(ServoImage, TickInterruptRunsThePdLawWithThe68881SavedAroundIt) {
+TEST(ServoImage, TickInterruptRunsThePdLawWithoutThe68881) {
     BoardRun run(BoardId::kServo, engine::kMillisecond);
     const BootResult result = run.run("servo", {{20 * kInstructionsPerMs, "status"},
                                                 {40 * kInstructionsPerMs, "status"},
                                                 {50 * kInstructionsPerMs, "exit"}});
     ASSERT_EQ(result.stop, BootStop::kReturnedToMonitor) << result.console;
-    // The answers take the background tens of ms to print (float formatting on the
-    // 68881): the tick ran on meanwhile.
+    // The answers take the background tens of ms to print (paced, a few characters a
+    // pass): the tick ran on meanwhile.
     const std::vector<unsigned long> ticks = reported_ticks(result.console);
     ASSERT_EQ(ticks.size(), 2u) << result.console;
     EXPECT_GT(ticks[0], 0u);
@@ -190,11 +190,12 @@ TEST(ServoImage, TickInterruptRunsThePdLawWithThe68881SavedAroundIt) {
               1000u);  // the 1 kHz tick the servo asks for
     const std::uint64_t expiries = timer.zero_detects();
     EXPECT_GE(expiries, ticks[1]);
-    // Every tick came through the FPU entry: one FSAVE and one FRESTORE each, and the
-    // mailbox (the other servo interrupt) was never rung.
+    // Every tick came through the integer entry (the tick keeps off the 68881:
+    // firmware/servo/servo_controller.hpp), no FSAVE or FRESTORE, and the mailbox (the
+    // other servo interrupt) was never rung.
     EXPECT_EQ(result.interrupts_taken, expiries);
-    EXPECT_EQ(result.fsaves, expiries);
-    EXPECT_EQ(result.frestores, expiries);
+    EXPECT_EQ(result.fsaves, 0u);
+    EXPECT_EQ(result.frestores, 0u);
     // `exit` stopped the timer.
     EXPECT_EQ(timer.clocks_to_zero_detect(), devices::Mc68230Model::kNever);
 }

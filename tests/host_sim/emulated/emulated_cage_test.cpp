@@ -77,13 +77,13 @@ TEST(EmulatedCage, TheThreeImagesBootTogetherTalkThroughTheDpramAndTheServoEnabl
     EXPECT_NE(learner.find("state: idle"), std::string::npos) << learner;
     EXPECT_GT(learner_heartbeats(learner), 0) << learner;  // the servo's, through the DPRAM
     EXPECT_NE(servo.find("heartbeat age "), std::string::npos) << servo;
-    // The servo's tick comes through its 68881 entry: an FSAVE and an FRESTORE each, stood
-    // in for through the illegal-instruction vector (the last tick may be under way).
+    // The servo's tick keeps off the 68881 (firmware/servo/servo_controller.hpp): its entry
+    // is the integer one, no FSAVE or FRESTORE (stood in for through the
+    // illegal-instruction vector) on any of its interrupts.
     const toolchain::ExceptionCounts& servo_cpu = cell.cpu(BoardId::kServo).stats().exceptions;
     EXPECT_GT(servo_cpu.interrupts_taken, 100u);
-    EXPECT_GT(servo_cpu.fsaves, 100u);
-    EXPECT_LE(servo_cpu.frestores, servo_cpu.fsaves);
-    EXPECT_GE(servo_cpu.frestores + 1, servo_cpu.fsaves);
+    EXPECT_EQ(servo_cpu.fsaves, 0u);
+    EXPECT_EQ(servo_cpu.frestores, 0u);
     // What the board costs: the servo tick's handler timed entry to RTE, its stack used
     // and painted no further than the stack's size, and no handler left open twice over.
     const EmulatedCpu& servo_board = cell.cpu(BoardId::kServo);
