@@ -4,8 +4,11 @@
 # board/cage).
 add_subdirectory(protocol)
 
+# Real values as decimal text without the heap, for every image's console and status.
+mitpar_firmware_library(mitpar_decimal_text common/decimal_text.cpp)
+
 mitpar_firmware_library(mitpar_firmware_common common/banner.cpp common/line_reader.cpp common/command_console.cpp common/links.cpp)
-target_link_libraries(mitpar_firmware_common PUBLIC mitpar_protocol mitpar_messaging mitpar_hal)
+target_link_libraries(mitpar_firmware_common PUBLIC mitpar_decimal_text mitpar_protocol mitpar_messaging mitpar_hal)
 target_compile_definitions(mitpar_firmware_common PRIVATE MITPAR_VERSION="${MITPAR_VERSION_STRING}")
 
 add_subdirectory(force_io)

@@ -33,12 +33,12 @@ bool initialised(const char* board, const char* what, hal::Status status) {
         return true;
     }
     iv::BoardConsole& console = iv::console();
-    console.write(board);
-    console.write(" board: ");
-    console.write(what);
-    console.write(" failed (");
-    console.write(hal::to_string(status));
-    console.write(")\n");
+    console.write_now(board);
+    console.write_now(" board: ");
+    console.write_now(what);
+    console.write_now(" failed (");
+    console.write_now(hal::to_string(status));
+    console.write_now(")\n");
     return false;
 }
 

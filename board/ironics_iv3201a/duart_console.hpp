@@ -1,16 +1,28 @@
 // Polled console on channel A of an MC68681-class DUART (the IV-3201A console is
 // modelled on one; the register map is in board_table.hpp).
+//
+// The hal::Console side never waits for the transmitter: write() queues (dropping and
+// counting what does not fit), service() sends while the DUART reports TX ready. Each
+// '\n' goes out as "\r\n", translated as it is sent, so room() counts characters as the
+// writer gave them. write_now() is for start-up, stdio and fatal messages only: it
+// queues behind what is waiting and waits until the transmitter has taken all of it.
 #pragma once
 
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 
 #include "board/common/bus.hpp"
 #include "board/common/byte_registers.hpp"
+#include "board/common/transmit_queue.hpp"
 #include "board/ironics_iv3201a/board_table.hpp"
 #include "hal/console.hpp"
 
 namespace mitpar::board::iv3201a {
+
+// Room for the longest reply a command console writes at once (the servo's status
+// text, 2,048 characters, and its prompt) with half as much again to spare.
+inline constexpr std::size_t kConsoleTransmitCapacity = 4096;
 
 template <Bus B>
 class DuartConsole final : public hal::Console {
@@ -33,19 +45,33 @@ class DuartConsole final : public hal::Console {
         set(reg::kCommandA, kCommandEnableRx | kCommandEnableTx);
     }
 
-    // Waits for the transmitter without a bound: the console is the last resort for
-    // fatal messages, and a DUART that never drains leaves nothing better to do.
-    void put(char c) {
-        while ((get(duart::reg::kStatusA) & duart::kStatusTxReady) == 0) {
-        }
-        set(duart::reg::kDataA, static_cast<std::uint8_t>(c));
+    void write(const char* text, std::size_t length) override {
+        dropped_ += static_cast<std::uint32_t>(length - queue_.push(text, length));
     }
+    std::size_t room() const override { return queue_.room(); }
+    void service() override {
+        while (!queue_.empty() && transmitter_ready()) {
+            send_next();
+        }
+    }
+    std::uint32_t dropped() const override { return dropped_; }
+    bool read_char(char& c) override { return try_get(c); }
 
-    void write(const char* text) {
-        for (; *text != '\0'; ++text) {
-            put_translated(*text);
+    // Waits for the transmitter without a bound: the last resort for fatal messages (a
+    // DUART that never drains leaves nothing better to do) and what stdio and start-up
+    // print before the background runs.
+    void write_now(const char* text, std::size_t length) {
+        for (std::size_t i = 0; i < length;) {
+            i += queue_.push(text + i, length - i);
+            if (i < length) {
+                send_waiting();
+            }
+        }
+        while (!queue_.empty()) {
+            send_waiting();
         }
     }
+    void write_now(const char* text) { write_now(text, std::strlen(text)); }
 
     // Returns false at once when no character is waiting.
     bool try_get(char& c) {
@@ -56,24 +82,32 @@ class DuartConsole final : public hal::Console {
         return true;
     }
 
-    void write(const char* text, std::size_t length) override {
-        for (std::size_t i = 0; i < length; ++i) {
-            put_translated(text[i]);
-        }
-    }
-    bool read_char(char& c) override { return try_get(c); }
-
   private:
-    void put_translated(char c) {
-        if (c == '\n') {
-            put('\r');
+    bool transmitter_ready() { return (get(duart::reg::kStatusA) & duart::kStatusTxReady) != 0; }
+    // The queue's oldest character to the DUART, "\r\n" for '\n'; only when TX is ready.
+    void send_next() {
+        const char c = queue_.front();
+        if (c == '\n' && !return_sent_) {
+            set(duart::reg::kDataA, static_cast<std::uint8_t>('\r'));
+            return_sent_ = true;
+            return;
         }
-        put(c);
+        set(duart::reg::kDataA, static_cast<std::uint8_t>(c));
+        return_sent_ = false;
+        queue_.pop();
+    }
+    void send_waiting() {
+        while (!transmitter_ready()) {
+        }
+        send_next();
     }
     std::uint8_t get(unsigned reg) { return regs_.get(reg); }
     void set(unsigned reg, std::uint8_t value) { regs_.set(reg, value); }
 
     ByteRegisters<B, duart::kLane> regs_;
+    TransmitQueue<kConsoleTransmitCapacity> queue_{};
+    std::uint32_t dropped_ = 0;
+    bool return_sent_ = false;  // the '\r' of the '\n' at the queue's front is out
 };
 
 }  // namespace mitpar::board::iv3201a

@@ -29,8 +29,8 @@ void write_hex(std::uint32_t value, unsigned digits) {
         const unsigned nibble = (value >> (4 * (digits - 1 - i))) & 0xF;
         text[i] = static_cast<char>(nibble < 10 ? '0' + nibble : 'A' + nibble - 10);
     }
-    board_console.write("0x");
-    board_console.write(text);
+    board_console.write_now("0x");
+    board_console.write_now(text);
 }
 
 void write_decimal(unsigned value) {
@@ -40,7 +40,7 @@ void write_decimal(unsigned value) {
         text[i--] = static_cast<char>('0' + value % 10);
         value /= 10;
     } while (value != 0 && i >= 0);
-    board_console.write(&text[i + 1]);
+    board_console.write_now(&text[i + 1]);
 }
 
 const char* vector_name(unsigned number) {
@@ -102,9 +102,9 @@ void enter_safe_state() {
 
 void fatal_stop(const char* what) {
     enter_safe_state();
-    board_console.write("\n*** ");
-    board_console.write(what);
-    board_console.write("\n*** stopped: returning to the monitor\n");
+    board_console.write_now("\n*** ");
+    board_console.write_now(what);
+    board_console.write_now("\n*** stopped: returning to the monitor\n");
     board_return_to_monitor();
 }
 
@@ -115,16 +115,16 @@ extern "C" [[noreturn]] void board_unhandled_exception(const void* frame_address
     const auto& frame = *static_cast<const ExceptionFrame*>(frame_address);
     const unsigned number = (frame.format_vector & 0x0FFF) / 4;
     enter_safe_state();
-    board_console.write("\n*** unhandled exception: vector ");
+    board_console.write_now("\n*** unhandled exception: vector ");
     write_decimal(number);
-    board_console.write(" (");
-    board_console.write(vector_name(number));
-    board_console.write(") PC ");
+    board_console.write_now(" (");
+    board_console.write_now(vector_name(number));
+    board_console.write_now(") PC ");
     write_hex(frame.program_counter, 8);
-    board_console.write(" SR ");
+    board_console.write_now(" SR ");
     write_hex(frame.status_register, 4);
-    board_console.write(" format ");
+    board_console.write_now(" format ");
     write_hex(frame.format_vector >> 12, 1);
-    board_console.write("\n*** stopped: returning to the monitor\n");
+    board_console.write_now("\n*** stopped: returning to the monitor\n");
     board_return_to_monitor();
 }

@@ -10,6 +10,10 @@
 #include "board/ironics_iv3201a/runtime.hpp"
 #include "hal/boot_info.hpp"
 
+// newlib's integer-only printf: its full printf links dtoa, whose big integers come from
+// the heap (sealed by now). Declared here: newlib's stdio.h hides it in strict ISO modes.
+extern "C" int iprintf(const char* format, ...) __attribute__((format(printf, 1, 2)));
+
 extern "C" {
 extern char __bss_start[], __bss_end[];
 extern char __image_start[], __image_end[], __image_budget[];
@@ -63,7 +67,7 @@ extern "C" void board_start() {
     using namespace mitpar::board::iv3201a;
     console().init();
     if (image_has_run) {
-        console().write("\n*** this download has already run: load it again before 'G'\n");
+        console().write_now("\n*** this download has already run: load it again before 'G'\n");
         return;
     }
     image_has_run = true;
@@ -95,5 +99,5 @@ extern "C" void board_start() {
     const int status = firmware_main(boot);
     mitpar::board::iv3201a::CpuInterruptControl().disable();
     enter_safe_state();
-    std::printf("image finished (status %d); returning to the monitor\n", status);
+    iprintf("image finished (status %d); returning to the monitor\n", status);
 }

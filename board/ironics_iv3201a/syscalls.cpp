@@ -53,14 +53,9 @@ _ssize_t write(int fd, const void* buffer, std::size_t length) {
         errno = EBADF;
         return -1;
     }
-    const auto* data = static_cast<const char*>(buffer);
-    auto& console = mitpar::board::iv3201a::console();
-    for (std::size_t i = 0; i < length; ++i) {
-        if (data[i] == '\n') {
-            console.put('\r');
-        }
-        console.put(data[i]);
-    }
+    // Synchronous: stdio is start-up's and the last resort's; the background's replies go
+    // through hal::Console, which never waits.
+    mitpar::board::iv3201a::console().write_now(static_cast<const char*>(buffer), length);
     return static_cast<_ssize_t>(length);
 }
 

@@ -8,11 +8,11 @@
 // (board start-up), so nothing of the board interrupts the monitor.
 #pragma once
 
-#include <cstdio>
 #include <new>
 
 #include "firmware/common/banner.hpp"
 #include "firmware/common/image_contract.hpp"
+#include "firmware/common/integer_printf.hpp"
 #include "hal/boot_info.hpp"
 #include "hal/platform.hpp"
 #include "hal/status.hpp"
@@ -43,7 +43,7 @@ int run_on_board(const char* name, Image& image, hal::ProcessorPlatform& platfor
                            period, [](void* i) { static_cast<Image*>(i)->on_tick(); }, &image);
     }
     if (status != hal::Status::kOk) {
-        std::printf("%s: the image did not start (%s)\n", name, hal::to_string(status));
+        print_text("%s: the image did not start (%s)\n", name, hal::to_string(status));
         return 1;
     }
     while (!image.exit_requested()) {
@@ -69,7 +69,7 @@ int run_board_image(const char* name, const hal::BootInfo& boot, Platform* (*bui
     Platform* platform = build_platform();
     print_banner(name, boot);
     if (platform == nullptr) {
-        std::printf("%s: the board's drivers did not initialise: not started\n", name);
+        print_text("%s: the board's drivers did not initialise: not started\n", name);
         return 1;
     }
     // Static storage, not the heap, and never destroyed: the image runs until the monitor.

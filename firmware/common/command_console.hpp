@@ -2,9 +2,16 @@
 // the waiting characters, hands each complete line to the image, and ends every reply
 // with the prompt, so a host program drives it as a user at the terminal does. Runs in
 // the background loop only. No echo (the terminal does it).
+//
+// A reply is written at once, so it must fit the console's transmit queue: poll() drains
+// the queue (hal::Console::service) and reads a line only while the queue has
+// kReplyRoom free, so no reply is cut short; the rest of the input waits in the
+// receiver, as the operator waits for the prompt. Characters the console dropped all the
+// same (a reply longer than kReplyRoom) are owned up to after the next reply.
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 
 #include "firmware/common/line_reader.hpp"
 #include "hal/console.hpp"
@@ -21,7 +28,12 @@ class CommandConsole {
 
     // The first prompt.
     void begin() { write(prompt_); }
-    // Reads up to `budget` characters; answers every line they complete.
+    // The most a handler writes for one line, its prompt included (the servo's status
+    // text is the longest, firmware/servo/servo_image.hpp).
+    static constexpr std::size_t kReplyRoom = 2304;
+
+    // Drains the console, then reads up to `budget` characters and answers every line
+    // they complete while the console has kReplyRoom free.
     void poll(std::size_t budget = 64);
 
     void write(const char* text);
@@ -35,7 +47,10 @@ class CommandConsole {
     const char* prompt_;
     Handler handler_;
     void* context_;
+    void report_dropped();
+
     LineReader reader_{};
+    std::uint32_t reported_dropped_ = 0;
 };
 
 }  // namespace mitpar::firmware

@@ -23,11 +23,13 @@ class LineReader {
 
     // Reads up to `budget` waiting characters from `console`, calling on_line(text, length)
     // for every line they complete and on_overlong() for every line that was too long.
-    template <typename OnLine, typename OnOverlong>
-    void poll(hal::Console& console, std::size_t budget, OnLine&& on_line,
+    // Stops early, before reading a character, once can_read() is false (the caller has
+    // no room to answer another line yet; the rest waits in the receiver).
+    template <typename CanRead, typename OnLine, typename OnOverlong>
+    void poll(hal::Console& console, std::size_t budget, CanRead&& can_read, OnLine&& on_line,
               OnOverlong&& on_overlong) {
         char c = 0;
-        for (std::size_t i = 0; i < budget && console.read_char(c); ++i) {
+        for (std::size_t i = 0; i < budget && can_read() && console.read_char(c); ++i) {
             switch (push(c)) {
                 case Event::kNone:
                     break;

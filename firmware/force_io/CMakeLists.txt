@@ -12,7 +12,7 @@ mitpar_firmware_library(mitpar_force_io
   force_io_service.cpp
   jr3_port_capture.cpp
   status_text.cpp)
-target_link_libraries(mitpar_force_io PUBLIC mitpar_hal)
+target_link_libraries(mitpar_force_io PUBLIC mitpar_decimal_text mitpar_hal)
 
 # The force/IO image: the service composed with the force/IO platform and the messaging.
 mitpar_firmware_library(mitpar_force_io_image force_io_image.cpp)

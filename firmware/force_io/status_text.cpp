@@ -1,7 +1,9 @@
 #include "firmware/force_io/status_text.hpp"
 
 #include <cstdarg>
-#include <cstdio>
+
+#include "firmware/common/decimal_text.hpp"
+#include "firmware/common/integer_printf.hpp"
 
 namespace mitpar::firmware::force_io {
 
@@ -18,7 +20,7 @@ class TextBuffer {
         std::va_list args;
         va_start(args, format);
         const int written =
-            std::vsnprintf(buffer_.data() + used_, buffer_.size() - used_, format, args);
+            vformat_text(buffer_.data() + used_, buffer_.size() - used_, format, args);
         va_end(args);
         if (written < 0 || static_cast<std::size_t>(written) >= buffer_.size() - used_) {
             overflow_ = true;
@@ -31,8 +33,9 @@ class TextBuffer {
     void wrench(const char* label, const Wrench& values) {
         append("%-8s", label);
         for (std::size_t i = 0; i < kWrenchComponents; ++i) {
-            append(" %s %+8.3f", component_name(static_cast<WrenchComponent>(i)),
-                   static_cast<double>(values[i]));
+            char value[kDecimalTextCapacity];
+            format_fixed(static_cast<double>(values[i]), 3, value, sizeof value, true);
+            append(" %s %8s", component_name(static_cast<WrenchComponent>(i)), value);
         }
         append("\n");
     }
@@ -48,16 +51,18 @@ class TextBuffer {
 
 void append_abort(TextBuffer& text, const AbortEvent& abort) {
     const char* axis = component_name(abort.component);
-    const auto value = static_cast<double>(abort.value);
+    char value[kDecimalTextCapacity];
     switch (abort.reason) {
         case AbortReason::kNone:
             text.append("overload none\n");
             return;
         case AbortReason::kOverload:
-            text.append("overload ABORT: %s %+.3f over its limit\n", axis, value);
+            format_fixed(static_cast<double>(abort.value), 3, value, sizeof value, true);
+            text.append("overload ABORT: %s %s over its limit\n", axis, value);
             return;
         case AbortReason::kSaturation:
-            text.append("overload ABORT: %s channel saturated at %.0f counts\n", axis, value);
+            format_fixed(static_cast<double>(abort.value), 0, value, sizeof value);
+            text.append("overload ABORT: %s channel saturated at %s counts\n", axis, value);
             return;
         case AbortReason::kDisconnected:
             text.append("overload ABORT: sensor disconnected\n");

@@ -1,9 +1,10 @@
 #include "firmware/learner/config_keys.hpp"
 
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <cstring>
+
+#include "firmware/common/decimal_text.hpp"
+#include "firmware/common/integer_printf.hpp"
 
 namespace mitpar::firmware::learner {
 
@@ -147,19 +148,7 @@ bool parse_flag(const char* text, std::size_t length, double* out) {
 }
 
 bool parse_number(const char* text, std::size_t length, double* out) {
-    char buffer[32];
-    if (length == 0 || length >= sizeof(buffer)) {
-        return false;
-    }
-    std::memcpy(buffer, text, length);
-    buffer[length] = '\0';
-    char* end = nullptr;
-    const double value = std::strtod(buffer, &end);
-    if (end != buffer + length || !std::isfinite(value)) {
-        return false;
-    }
-    *out = value;
-    return true;
+    return parse_decimal(text, length, out);
 }
 
 }  // namespace
@@ -220,16 +209,25 @@ ValueError parse_value(const ConfigKey& key, const char* text, std::size_t lengt
 void describe_range(const ConfigKey& key, char* out, std::size_t size) {
     switch (key.kind) {
         case KeyKind::kReal:
-            std::snprintf(out, size, "a number in [%g, %g]", key.min, key.max);
+        case KeyKind::kInteger: {
+            const bool real = key.kind == KeyKind::kReal;
+            char low[kDecimalTextCapacity];
+            char high[kDecimalTextCapacity];
+            if (real) {
+                format_general(key.min, low, sizeof low);
+                format_general(key.max, high, sizeof high);
+            } else {
+                format_fixed(key.min, 0, low, sizeof low);
+                format_fixed(key.max, 0, high, sizeof high);
+            }
+            format_text(out, size, "%s in [%s, %s]", real ? "a number" : "an integer", low, high);
             return;
-        case KeyKind::kInteger:
-            std::snprintf(out, size, "an integer in [%.0f, %.0f]", key.min, key.max);
-            return;
+        }
         case KeyKind::kFlag:
-            std::snprintf(out, size, "on or off (1/0, true/false, yes/no)");
+            format_text(out, size, "on or off (1/0, true/false, yes/no)");
             return;
         case KeyKind::kStateSet:
-            std::snprintf(out, size, "one of default5 full7 test5 test6");
+            format_text(out, size, "one of default5 full7 test5 test6");
             return;
     }
 }
@@ -237,17 +235,17 @@ void describe_range(const ConfigKey& key, char* out, std::size_t size) {
 void format_value(const ConfigKey& key, double value, char* out, std::size_t size) {
     switch (key.kind) {
         case KeyKind::kReal:
-            std::snprintf(out, size, "%g", value);
+            format_general(value, out, size);
             return;
         case KeyKind::kInteger:
-            std::snprintf(out, size, "%.0f", value);
+            format_fixed(value, 0, out, size);
             return;
         case KeyKind::kFlag:
-            std::snprintf(out, size, "%s", value != 0.0 ? "on" : "off");
+            format_text(out, size, "%s", value != 0.0 ? "on" : "off");
             return;
         case KeyKind::kStateSet: {
             const auto index = static_cast<std::size_t>(value);
-            std::snprintf(out, size, "%s", index < 4 ? kStateSets[index].name : "unknown");
+            format_text(out, size, "%s", index < 4 ? kStateSets[index].name : "unknown");
             return;
         }
     }

@@ -1,9 +1,10 @@
 #include "firmware/learner/learner_console.hpp"
 
 #include <cstdarg>
-#include <cstdio>
 #include <cstring>
 
+#include "firmware/common/decimal_text.hpp"
+#include "firmware/common/integer_printf.hpp"
 #include "firmware/learner/config_keys.hpp"
 #include "learner/state_space.hpp"
 #include "learner/table_text_format.hpp"
@@ -48,7 +49,7 @@ void LearnerConsole::print(const char* format, ...) {
     char buffer[256];
     std::va_list args;
     va_start(args, format);
-    const int written = std::vsnprintf(buffer, sizeof(buffer), format, args);
+    const int written = vformat_text(buffer, sizeof(buffer), format, args);
     va_end(args);
     if (written > 0) {
         const auto n = static_cast<std::size_t>(written);
@@ -66,9 +67,51 @@ void LearnerConsole::begin() {
 }
 
 void LearnerConsole::poll(std::size_t budget) {
+    console_.service();
+    continue_reply();
     reader_.poll(
-        console_, budget, [this](const char* text, std::size_t length) { on_line(text, length); },
+        console_, budget,
+        [this] { return reply_ == Reply::kNone && console_.room() >= kReplyRoom; },
+        [this](const char* text, std::size_t length) { on_line(text, length); },
         [this] { on_overlong(); });
+    continue_reply();
+    console_.service();
+}
+
+void LearnerConsole::begin_reply(Reply reply) {
+    reply_ = reply;
+    reply_next_ = 0;
+}
+
+void LearnerConsole::continue_reply() {
+    for (std::size_t pieces = 0;
+         reply_ != Reply::kNone && pieces < kPiecesPerPass && console_.room() >= kPieceRoom;
+         ++pieces) {
+        if (write_piece(reply_, reply_next_)) {
+            ++reply_next_;
+        } else {
+            reply_ = Reply::kNone;
+            prompt();
+        }
+    }
+}
+
+bool LearnerConsole::write_piece(Reply reply, std::size_t index) {
+    switch (reply) {
+        case Reply::kStatus:
+            return status_piece(index);
+        case Reply::kHelp:
+            return help_piece(index);
+        case Reply::kKeys:
+            return key_piece(index);
+        case Reply::kDump:
+            return dump_piece(index);
+        case Reply::kProbeResults:
+            return probe_result_piece(index);
+        case Reply::kNone:
+            break;
+    }
+    return false;
 }
 
 void LearnerConsole::on_overlong() {
@@ -110,14 +153,17 @@ void LearnerConsole::on_line(const char* text, std::size_t length) {
     } else if (count > 0) {
         execute(tokens, count);
     }
-    prompt();
+    if (reply_ == Reply::kNone) {
+        prompt();  // a long reply ends with its own
+    }
 }
 
 void LearnerConsole::execute(const Token* t, std::size_t count) {
     const Token& verb = t[0];
     const bool table = is(verb.text, verb.length, "table");
     if (is(verb.text, verb.length, "status") && count == 1) {
-        status();
+        status_ = service_.status();
+        begin_reply(Reply::kStatus);
     } else if (is(verb.text, verb.length, "start")) {
         start(t, count);
     } else if (is(verb.text, verb.length, "stop") && count == 1) {
@@ -126,17 +172,17 @@ void LearnerConsole::execute(const Token* t, std::size_t count) {
         exit();
     } else if (is(verb.text, verb.length, "probe") && count == 2 &&
                is(t[1].text, t[1].length, "results")) {
-        probe_results();
+        begin_reply(Reply::kProbeResults);
     } else if (is(verb.text, verb.length, "probe")) {
         probe(t, count);
     } else if (is(verb.text, verb.length, "set")) {
         set(t, count);
     } else if (table && count == 2 && is(t[1].text, t[1].length, "dump")) {
-        dump();
+        begin_reply(Reply::kDump);
     } else if (table && count == 2 && is(t[1].text, t[1].length, "load")) {
         begin_load();
     } else if (is(verb.text, verb.length, "help") && count == 1) {
-        help();
+        begin_reply(Reply::kHelp);
     } else {
         print(
             "error: unknown command '%.*s'; commands: status, start N, stop, probe N, "
@@ -145,73 +191,109 @@ void LearnerConsole::execute(const Token* t, std::size_t count) {
     }
 }
 
-void LearnerConsole::help() {
-    print("status          series state, assembly, branch, table, last outcome, PI1/PI2\n");
-    print("start N         run N assemblies (1..%u)\n", static_cast<unsigned>(kMaxSeriesLength));
-    print("stop            end the running assembly and the series (or the probe)\n");
-    print("probe N         N approaches to the force limit, the sec. 4.1 probe (1..%u)\n",
-          static_cast<unsigned>(kMaxProbeApproaches));
-    print("probe results   the last probe's results, one line per approach\n");
-    print("set             list the keys, their values and allowed ranges\n");
-    print("set KEY VALUE   change one key\n");
-    print("table dump      the table as Figure 2.5 rows, then 'end'\n");
-    print(
-        "table load      Figure 2.5 rows up to a line 'end'; replaces the table if all are good\n");
-    print("exit            leave the image for the ROM monitor (not while a series runs)\n");
+bool LearnerConsole::help_piece(std::size_t index) {
+    static constexpr const char* kLines[] = {
+        "status          series state, assembly, branch, table, last outcome, PI1/PI2\n",
+        nullptr,  // start N
+        "stop            end the running assembly and the series (or the probe)\n",
+        nullptr,  // probe N
+        "probe results   the last probe's results, one line per approach\n",
+        "set             list the keys, their values and allowed ranges\n",
+        "set KEY VALUE   change one key\n",
+        "table dump      the table as Figure 2.5 rows, then 'end'\n",
+        "table load      Figure 2.5 rows up to a line 'end'; replaces the table if all are "
+        "good\n",
+        "exit            leave the image for the ROM monitor (not while a series runs)\n",
+    };
+    if (index >= sizeof kLines / sizeof kLines[0]) {
+        return false;
+    }
+    if (index == 1) {
+        print("start N         run N assemblies (1..%u)\n",
+              static_cast<unsigned>(kMaxSeriesLength));
+    } else if (index == 3) {
+        print("probe N         N approaches to the force limit, the sec. 4.1 probe (1..%u)\n",
+              static_cast<unsigned>(kMaxProbeApproaches));
+    } else {
+        console_.write(kLines[index], std::strlen(kLines[index]));
+    }
+    return true;
 }
 
-void LearnerConsole::status() {
-    const LearnerStatus s = service_.status();
-    print("state: %s\n", s.state == SeriesState::kIdle ? "idle" : "running");
-    if (s.kind == RunKind::kProbe) {
-        if (s.state != SeriesState::kIdle) {
-            print("probe: approach %u of %u (%s), %u done\n", static_cast<unsigned>(s.assembly),
-                  static_cast<unsigned>(s.series_length), to_string(s.state),
-                  static_cast<unsigned>(s.completed));
-        } else {
-            print("probe: %u of %u done\n", static_cast<unsigned>(s.completed),
-                  static_cast<unsigned>(s.series_length));
-        }
-    } else if (s.state != SeriesState::kIdle) {
-        print("series: assembly %u of %u (%s), %u done, %u inserted\n",
-              static_cast<unsigned>(s.assembly), static_cast<unsigned>(s.series_length),
-              to_string(s.state), static_cast<unsigned>(s.completed),
-              static_cast<unsigned>(s.inserted));
-    } else {
-        print("series: %u of %u done, %u inserted\n", static_cast<unsigned>(s.completed),
-              static_cast<unsigned>(s.series_length), static_cast<unsigned>(s.inserted));
+bool LearnerConsole::status_piece(std::size_t index) {
+    const LearnerStatus& s = status_;
+    switch (index) {
+        case 0:
+            print("state: %s\n", s.state == SeriesState::kIdle ? "idle" : "running");
+            return true;
+        case 1:
+            if (s.kind == RunKind::kProbe) {
+                if (s.state != SeriesState::kIdle) {
+                    print("probe: approach %u of %u (%s), %u done\n",
+                          static_cast<unsigned>(s.assembly), static_cast<unsigned>(s.series_length),
+                          to_string(s.state), static_cast<unsigned>(s.completed));
+                } else {
+                    print("probe: %u of %u done\n", static_cast<unsigned>(s.completed),
+                          static_cast<unsigned>(s.series_length));
+                }
+            } else if (s.state != SeriesState::kIdle) {
+                print("series: assembly %u of %u (%s), %u done, %u inserted\n",
+                      static_cast<unsigned>(s.assembly), static_cast<unsigned>(s.series_length),
+                      to_string(s.state), static_cast<unsigned>(s.completed),
+                      static_cast<unsigned>(s.inserted));
+            } else {
+                print("series: %u of %u done, %u inserted\n", static_cast<unsigned>(s.completed),
+                      static_cast<unsigned>(s.series_length), static_cast<unsigned>(s.inserted));
+            }
+            return true;
+        case 2:
+            if (s.stopped_between != protocol::AssemblyReason::kNone) {
+                print("stopped: between assemblies (%s)\n", to_string(s.stopped_between));
+            }
+            return true;
+        case 3:
+            print("branch: %s (move %u)\n", to_string(s.branch), static_cast<unsigned>(s.move_id));
+            return true;
+        case 4:
+            print("table: %u of %u states, stored generation %u\n",
+                  static_cast<unsigned>(s.table_size), static_cast<unsigned>(s.table_capacity),
+                  static_cast<unsigned>(s.table_generation));
+            return true;
+        case 5:
+            if (s.have_last) {
+                print("last: %s (%s)\n", to_string(s.last_outcome), to_string(s.last_reason));
+            } else {
+                print("last: none\n");
+            }
+            return true;
+        case 6:
+            if (s.have_window) {
+                char pi1[kDecimalTextCapacity] = "n/a";
+                char pi2[kDecimalTextCapacity] = "n/a";
+                if (s.window.pi1_valid) {
+                    format_fixed(s.window.pi1, 3, pi1, sizeof(pi1));
+                }
+                if (s.window.pi2_valid) {
+                    format_fixed(s.window.pi2, 3, pi2, sizeof(pi2));
+                }
+                print("window: PI1 %s PI2 %s over the last %u counted assemblies\n", pi1, pi2,
+                      static_cast<unsigned>(s.window_assemblies));
+            } else {
+                print("window: no counted assemblies yet\n");
+            }
+            return true;
+        case 7:
+            print(
+                "counters: stale %u, ignored aborts %u, send failures %u, save failures %u, "
+                "states rejected %u, heartbeats %u, console characters dropped %lu\n",
+                static_cast<unsigned>(s.stale_messages), static_cast<unsigned>(s.ignored_aborts),
+                static_cast<unsigned>(s.send_failures), static_cast<unsigned>(s.save_failures),
+                static_cast<unsigned>(s.states_rejected), static_cast<unsigned>(s.heartbeats),
+                static_cast<unsigned long>(console_.dropped()));
+            return true;
+        default:
+            return false;
     }
-    if (s.stopped_between != protocol::AssemblyReason::kNone) {
-        print("stopped: between assemblies (%s)\n", to_string(s.stopped_between));
-    }
-    print("branch: %s (move %u)\n", to_string(s.branch), static_cast<unsigned>(s.move_id));
-    print("table: %u of %u states, stored generation %u\n", static_cast<unsigned>(s.table_size),
-          static_cast<unsigned>(s.table_capacity), static_cast<unsigned>(s.table_generation));
-    if (s.have_last) {
-        print("last: %s (%s)\n", to_string(s.last_outcome), to_string(s.last_reason));
-    } else {
-        print("last: none\n");
-    }
-    if (s.have_window) {
-        char pi1[16] = "n/a";
-        char pi2[16] = "n/a";
-        if (s.window.pi1_valid) {
-            std::snprintf(pi1, sizeof(pi1), "%.3f", s.window.pi1);
-        }
-        if (s.window.pi2_valid) {
-            std::snprintf(pi2, sizeof(pi2), "%.3f", s.window.pi2);
-        }
-        print("window: PI1 %s PI2 %s over the last %u counted assemblies\n", pi1, pi2,
-              static_cast<unsigned>(s.window_assemblies));
-    } else {
-        print("window: no counted assemblies yet\n");
-    }
-    print(
-        "counters: stale %u, ignored aborts %u, send failures %u, save failures %u, "
-        "states rejected %u, heartbeats %u\n",
-        static_cast<unsigned>(s.stale_messages), static_cast<unsigned>(s.ignored_aborts),
-        static_cast<unsigned>(s.send_failures), static_cast<unsigned>(s.save_failures),
-        static_cast<unsigned>(s.states_rejected), static_cast<unsigned>(s.heartbeats));
 }
 
 bool LearnerConsole::take_count(const Token* t, std::size_t count, const char* what,
@@ -275,26 +357,39 @@ void LearnerConsole::probe(const Token* t, std::size_t count) {
     std::uint32_t n = 0;
     if (take_count(t, count, "approaches", kMaxProbeApproaches, &n) &&
         service_.probe(n) == hal::Status::kOk) {
+        char increment[kDecimalTextCapacity];
+        char limit[kDecimalTextCapacity];
+        char travel[kDecimalTextCapacity];
+        format_general(service_.config().increment_z, increment, sizeof increment);
+        format_general(service_.config().force_limit, limit, sizeof limit);
+        format_general(service_.settings().probe_travel, travel, sizeof travel);
         print(
-            "started a probe of %u approaches (increment %g in, force limit %g lb, travel %g "
-            "in)\n",
-            static_cast<unsigned>(n), service_.config().increment_z, service_.config().force_limit,
-            service_.settings().probe_travel);
+            "started a probe of %u approaches (increment %s in, force limit %s lb, travel %s in)\n",
+            static_cast<unsigned>(n), increment, limit, travel);
     }
 }
 
-void LearnerConsole::probe_results() {
+bool LearnerConsole::probe_result_piece(std::size_t index) {
     const std::size_t n = service_.status().probe_results;
-    for (std::size_t i = 0; i < n; ++i) {
-        const protocol::ProbeRecord& r = service_.probe_result(i);
-        print("approach %u: %s (%s), step %u, Z %.4f, F %.6f %.6f %.6f, dF/dZ %.6f %.6f %.6f\n",
-              static_cast<unsigned>(r.number), to_string(r.outcome), to_string(r.reason),
-              static_cast<unsigned>(r.step), static_cast<double>(r.z_in), static_cast<double>(r.fx),
-              static_cast<double>(r.fz), static_cast<double>(r.ftheta),
-              static_cast<double>(r.dfx_dz), static_cast<double>(r.dfz_dz),
-              static_cast<double>(r.dftheta_dz));
+    if (index > n) {
+        return false;
     }
-    print("%u results\n", static_cast<unsigned>(n));
+    if (index == n) {
+        print("%u results\n", static_cast<unsigned>(n));
+        return true;
+    }
+    const protocol::ProbeRecord& r = service_.probe_result(index);
+    const float values[] = {r.fx, r.fz, r.ftheta, r.dfx_dz, r.dfz_dz, r.dftheta_dz};
+    char z[kDecimalTextCapacity];
+    char v[6][kDecimalTextCapacity];
+    format_fixed(static_cast<double>(r.z_in), 4, z, sizeof z);
+    for (std::size_t i = 0; i < 6; ++i) {
+        format_fixed(static_cast<double>(values[i]), 6, v[i], sizeof v[i]);
+    }
+    print("approach %u: %s (%s), step %u, Z %s, F %s %s %s, dF/dZ %s %s %s\n",
+          static_cast<unsigned>(r.number), to_string(r.outcome), to_string(r.reason),
+          static_cast<unsigned>(r.step), z, v[0], v[1], v[2], v[3], v[4], v[5]);
+    return true;
 }
 
 void LearnerConsole::exit() {
@@ -305,20 +400,24 @@ void LearnerConsole::exit() {
     print("back to the monitor\n");
 }
 
-void LearnerConsole::list_keys() {
-    Parameters p{service_.config(), service_.settings()};
-    for (const ConfigKey& key : config_keys()) {
-        char value[32];
-        char range[64];
-        format_value(key, key.get(p), value, sizeof(value));
-        describe_range(key, range, sizeof(range));
-        print("%s = %s (%s%s)\n", key.name, value, range, key.live ? ", live" : "");
+bool LearnerConsole::key_piece(std::size_t index) {
+    const auto keys = config_keys();
+    if (index >= keys.size()) {
+        return false;
     }
+    const ConfigKey& key = keys[index];
+    Parameters p{service_.config(), service_.settings()};
+    char value[32];
+    char range[64];
+    format_value(key, key.get(p), value, sizeof(value));
+    describe_range(key, range, sizeof(range));
+    print("%s = %s (%s%s)\n", key.name, value, range, key.live ? ", live" : "");
+    return true;
 }
 
 void LearnerConsole::set(const Token* t, std::size_t count) {
     if (count == 1) {
-        list_keys();
+        begin_reply(Reply::kKeys);
         return;
     }
     if (count != 3) {
@@ -371,14 +470,19 @@ void LearnerConsole::set(const Token* t, std::size_t count) {
     print("%s = %s\n", key->name, shown);
 }
 
-void LearnerConsole::dump() {
+bool LearnerConsole::dump_piece(std::size_t index) {
     const lrn::StateTable& table = service_.table();
-    char row[LineReader::kCapacity + 1];
-    for (std::size_t i = 0; i < table.size(); ++i) {
-        const std::size_t n = lrn::format_row(table.at(i), row, sizeof(row));
-        console_.write(row, n);
+    if (index > table.size()) {
+        return false;
     }
-    print("end\n");
+    if (index == table.size()) {
+        print("end\n");
+        return true;
+    }
+    char row[LineReader::kCapacity + 1];
+    const std::size_t n = lrn::format_row(table.at(index), row, sizeof(row));
+    console_.write(row, n);
+    return true;
 }
 
 void LearnerConsole::begin_load() {

@@ -22,6 +22,15 @@
 //   help                the list above
 //
 // Every refusal starts with "error: " and leaves the learner's state as it was.
+//
+// Nothing here waits for the transmitter (hal/console.hpp). A reply of a few lines is
+// written at once: a line is read only while the console has kReplyRoom free. The long
+// replies (status, help, set, table dump, probe results) are written a piece (one line)
+// at a time as the console frees room, at most kPiecesPerPass a pass: the reply in
+// progress keeps its cursor (and status its snapshot), no new line is read until it
+// ends with the prompt, so a table of 4,096 states goes out whole while the background
+// keeps its pace. A table dump taken while a series runs may show rows of a table that
+// grew between them.
 #pragma once
 
 #include <cstddef>
@@ -45,8 +54,18 @@ class LearnerConsole {
 
     // The first prompt.
     void begin();
-    // Reads up to `budget` waiting characters and answers every line they complete.
+    // The most one piece of a reply writes (print()'s buffer).
+    static constexpr std::size_t kPieceRoom = 256;
+    // The most a short reply writes (two pieces) with its prompt.
+    static constexpr std::size_t kReplyRoom = 2 * kPieceRoom + 32;
+    // Pieces of a long reply written in one poll.
+    static constexpr std::size_t kPiecesPerPass = 4;
+
+    // Drains the console, goes on with the reply in progress, then reads up to `budget`
+    // waiting characters and answers every line they complete.
     void poll(std::size_t budget = 256);
+    // A long reply is still being written (its prompt not yet out).
+    bool replying() const { return reply_ != Reply::kNone; }
     // `exit` was accepted.
     bool exit_requested() const { return exit_requested_; }
 
@@ -56,28 +75,34 @@ class LearnerConsole {
         std::size_t length = 0;
     };
     static constexpr std::size_t kMaxTokens = 4;
+    enum class Reply : unsigned char { kNone, kStatus, kHelp, kKeys, kDump, kProbeResults };
 
     void on_line(const char* text, std::size_t length);
     void on_overlong();
     void execute(const Token* tokens, std::size_t count);
-    void status();
+    void begin_reply(Reply reply);
+    // Writes pieces of the reply in progress while there is room; its prompt at its end.
+    void continue_reply();
+    // Writes piece `index` of `reply`; false once the reply has no more pieces.
+    bool write_piece(Reply reply, std::size_t index);
+    bool status_piece(std::size_t index);
+    bool help_piece(std::size_t index);
+    bool key_piece(std::size_t index);
+    bool dump_piece(std::size_t index);
+    bool probe_result_piece(std::size_t index);
     void start(const Token* tokens, std::size_t count);
     void stop();
     void exit();
     void probe(const Token* tokens, std::size_t count);
-    void probe_results();
     // The refusal for a command that needs the learner idle; false if it is.
     bool refuse_while_running();
     // `VERB N` with N in 1..most and the learner idle: N, or false once it said what is not.
     bool take_count(const Token* tokens, std::size_t count, const char* what, std::uint32_t most,
                     std::uint32_t* n);
     void set(const Token* tokens, std::size_t count);
-    void list_keys();
-    void dump();
     void begin_load();
     void load_line(const char* text, std::size_t length);
     void finish_load();
-    void help();
     void prompt();
 
     __attribute__((format(printf, 2, 3))) void print(const char* format, ...);
@@ -87,6 +112,9 @@ class LearnerConsole {
     mitpar::learner::StateTable& staging_;
     LineReader reader_{};
     TableLoader loader_{};
+    Reply reply_ = Reply::kNone;
+    std::size_t reply_next_ = 0;  // the piece of reply_ to write next
+    LearnerStatus status_{};      // what the status reply in progress shows
     bool loading_ = false;
     bool exit_requested_ = false;
 };

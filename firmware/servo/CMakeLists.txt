@@ -12,7 +12,7 @@ mitpar_firmware_library(mitpar_servo
   status_format.cpp
   trip.cpp
   velocity_estimator.cpp)
-target_link_libraries(mitpar_servo PUBLIC mitpar_hal)
+target_link_libraries(mitpar_servo PUBLIC mitpar_decimal_text mitpar_hal)
 
 # The servo image: the controller composed with the servo platform and the messaging.
 mitpar_firmware_library(mitpar_servo_image servo_image.cpp)

@@ -2,8 +2,8 @@
 
 #include <array>
 #include <cinttypes>
-#include <cstdio>
 
+#include "firmware/common/integer_printf.hpp"
 #include "firmware/protocol/cell_channels.hpp"
 #include "firmware/servo/status_format.hpp"
 #include "hal/interrupts.hpp"
@@ -351,12 +351,12 @@ void ServoImage::print_status() {
     }
     const FormatResult text = format_status(snapshot, text_, sizeof text_);
     console_.write(text_, text.length);
-    const int n = std::snprintf(text_, sizeof text_,
-                                "moves: %" PRIu32 " done, %" PRIu32
-                                " timed out still moving; set points %" PRIu32 " accepted, %" PRIu32
-                                " rejected\n",
-                                counters_.moves_done, counters_.moves_timed_out,
-                                counters_.set_points, counters_.set_points_rejected);
+    const int n = format_text(text_, sizeof text_,
+                              "moves: %" PRIu32 " done, %" PRIu32
+                              " timed out still moving; set points %" PRIu32 " accepted, %" PRIu32
+                              " rejected\n",
+                              counters_.moves_done, counters_.moves_timed_out, counters_.set_points,
+                              counters_.set_points_rejected);
     if (n > 0) {
         console_.write(text_, static_cast<std::size_t>(n) < sizeof text_
                                   ? static_cast<std::size_t>(n)

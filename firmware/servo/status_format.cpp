@@ -2,9 +2,10 @@
 
 #include <cinttypes>
 #include <cstdarg>
-#include <cstdio>
 #include <cstring>
 
+#include "firmware/common/decimal_text.hpp"
+#include "firmware/common/integer_printf.hpp"
 #include "hal/status.hpp"
 
 namespace mitpar::firmware::servo {
@@ -26,7 +27,7 @@ class Writer {
         }
         va_list args;
         va_start(args, format);
-        const int n = std::vsnprintf(buffer_ + length_, size_ - length_, format, args);
+        const int n = vformat_text(buffer_ + length_, size_ - length_, format, args);
         va_end(args);
         if (n < 0 || static_cast<std::size_t>(n) >= size_ - length_) {
             full_ = true;
@@ -85,11 +86,16 @@ FormatResult format_status(const ServoStatus& status, char* buffer, std::size_t 
         "axis  unit    position   set point      target   following error   velocity"
         "    drive V  dac\n");
     for (const AxisStatus& a : status.axes) {
-        w.print("%-5s %-4s %11.5f %11.5f %11.5f %17.5f %10.4f %10.3f %4d%s\n", a.name, a.unit,
-                static_cast<double>(a.position), static_cast<double>(a.set_point),
-                static_cast<double>(a.target), static_cast<double>(a.following_error),
-                static_cast<double>(a.velocity), static_cast<double>(a.drive_volts),
-                static_cast<int>(a.dac_counts), a.in_position ? " in position" : "");
+        const float values[] = {a.position,        a.set_point, a.target,
+                                a.following_error, a.velocity,  a.drive_volts};
+        constexpr int kDecimals[] = {5, 5, 5, 5, 4, 3};
+        char v[6][kDecimalTextCapacity];
+        for (std::size_t i = 0; i < 6; ++i) {
+            format_fixed(static_cast<double>(values[i]), kDecimals[i], v[i], sizeof v[i]);
+        }
+        w.print("%-5s %-4s %11s %11s %11s %17s %10s %10s %4d%s\n", a.name, a.unit, v[0], v[1], v[2],
+                v[3], v[4], v[5], static_cast<int>(a.dac_counts),
+                a.in_position ? " in position" : "");
     }
     return w.finish();
 }

@@ -19,8 +19,9 @@ void Mc68681Model::push_input(const std::string& text) {
 std::uint8_t Mc68681Model::read_register(unsigned reg) {
     switch (reg) {
         case duart::reg::kStatusA:
-            return static_cast<std::uint8_t>(duart::kStatusTxReady | duart::kStatusTxEmpty |
-                                             (input_.empty() ? 0 : duart::kStatusRxReady));
+            return static_cast<std::uint8_t>(
+                (tx_ready_ ? duart::kStatusTxReady | duart::kStatusTxEmpty : 0) |
+                (input_.empty() ? 0 : duart::kStatusRxReady));
         case duart::reg::kDataA: {
             if (input_.empty()) {
                 return 0;

@@ -1,6 +1,6 @@
 // MC68681 DUART, channel A only, as far as a polled console uses it: mode registers
-// behind the MR pointer, the clock select, commands, a transmitter that is always
-// ready and records what it sends, a receiver fed from a queue.
+// behind the MR pointer, the clock select, commands, a transmitter that is ready (unless
+// a test holds it busy) and records what it sends, a receiver fed from a queue.
 #pragma once
 
 #include <cstdint>
@@ -18,6 +18,8 @@ class Mc68681Model final : public ByteRegisterModel<Mc68681Model, board::iv3201a
     ~Mc68681Model() override;  // the key function: the vtable lives in the devices library
 
     void push_input(const std::string& text);
+    // A transmitter held not ready takes nothing (a test's stand-in for a slow line).
+    void set_transmitter_ready(bool ready) { tx_ready_ = ready; }
     const std::string& transmitted() const { return transmitted_; }
     std::uint8_t mode1() const { return mode1_; }
     std::uint8_t mode2() const { return mode2_; }
@@ -44,6 +46,7 @@ class Mc68681Model final : public ByteRegisterModel<Mc68681Model, board::iv3201a
     std::uint8_t interrupt_mask_ = 0;
     bool rx_enabled_ = false;
     bool tx_enabled_ = false;
+    bool tx_ready_ = true;
 };
 
 extern template class ByteRegisterModel<Mc68681Model, board::iv3201a::duart::kLane>;

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <string>
 #include <vector>
 
 #include "host_sim/devices/mc68681_model.hpp"
@@ -54,21 +55,63 @@ TEST_F(DuartConsoleTest, InitWritesTheMc68681SequenceOnTheOddByteLane) {
     EXPECT_TRUE(duart_.transmitter_enabled());
 }
 
-TEST_F(DuartConsoleTest, WriteTranslatesNewlinesAndPollsTransmitterReady) {
+TEST_F(DuartConsoleTest, WriteQueuesAndServiceSendsWithNewlinesTranslated) {
+    DuartConsole console(bus_, kBase);
+    console.init();
+    hal::Console& as_hal = console;
+    as_hal.write("ok\na\nb", 6);
+    EXPECT_EQ(duart_.transmitted(), "");  // nothing goes out from write()
+    EXPECT_EQ(as_hal.room(), kConsoleTransmitCapacity - 6);
+    as_hal.service();
+    EXPECT_EQ(duart_.transmitted(), "ok\r\na\r\nb");
+    EXPECT_EQ(as_hal.room(), kConsoleTransmitCapacity);
+    EXPECT_EQ(as_hal.dropped(), 0u);
+}
+
+TEST_F(DuartConsoleTest, ServiceSendsOnlyWhileTheTransmitterIsReadyAndNeverWaits) {
     devices::RecordingBus<devices::ModelBus> recorder(bus_);
     DuartConsole console(recorder, kBase);
     console.init();
+    console.write("x\ny", 3);
+    duart_.set_transmitter_ready(false);
     recorder.clear();
-    console.put('x');
-    ASSERT_EQ(recorder.log().size(), 2u);
+    console.service();
+    ASSERT_EQ(recorder.log().size(), 1u);  // one look at the status register, then back
     EXPECT_EQ(recorder.log()[0].kind, devices::Access::Kind::kRead);
     EXPECT_EQ(recorder.log()[0].address, at(duart::reg::kStatusA));
-    EXPECT_EQ(recorder.log()[1], write_access(AccessSize::kByte, at(duart::reg::kDataA), 'x'));
+    EXPECT_EQ(duart_.transmitted(), "");
 
-    console.write("ok\n");
-    hal::Console& as_hal = console;
-    as_hal.write("a\nb", 3);
-    EXPECT_EQ(duart_.transmitted(), "xok\r\na\r\nb");
+    duart_.set_transmitter_ready(true);
+    recorder.clear();
+    console.service();
+    ASSERT_GE(recorder.log().size(), 2u);
+    EXPECT_EQ(recorder.log()[1], write_access(AccessSize::kByte, at(duart::reg::kDataA), 'x'));
+    EXPECT_EQ(duart_.transmitted(), "x\r\ny");
+    EXPECT_EQ(console.room(), kConsoleTransmitCapacity);
+}
+
+TEST_F(DuartConsoleTest, WhatDoesNotFitIsDroppedAndCounted) {
+    DuartConsole console(bus_, kBase);
+    console.init();
+    const std::string text(kConsoleTransmitCapacity + 10, 'z');
+    console.write(text.data(), text.size());
+    EXPECT_EQ(console.room(), 0u);
+    EXPECT_EQ(console.dropped(), 10u);
+    console.service();
+    EXPECT_EQ(duart_.transmitted(), text.substr(0, kConsoleTransmitCapacity));
+    EXPECT_EQ(console.dropped(), 10u);
+}
+
+TEST_F(DuartConsoleTest, WriteNowSendsWhatIsQueuedFirstThenItsOwnText) {
+    DuartConsole console(bus_, kBase);
+    console.init();
+    console.write("queued\n", 7);
+    const std::string longer(kConsoleTransmitCapacity * 2, 'w');  // more than the queue
+    console.write_now(longer.data(), longer.size());
+    console.write_now("\n*** stop\n");
+    EXPECT_EQ(duart_.transmitted(), "queued\r\n" + longer + "\r\n*** stop\r\n");
+    EXPECT_EQ(console.room(), kConsoleTransmitCapacity);
+    EXPECT_EQ(console.dropped(), 0u);
 }
 
 TEST_F(DuartConsoleTest, ReadReturnsQueuedCharactersThenNothing) {

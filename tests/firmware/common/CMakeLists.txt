@@ -1,1 +1,1 @@
-mitpar_add_gtest(firmware_common_test SOURCES links_test.cpp send_failures_test.cpp LIBS mitpar_firmware_common)
+mitpar_add_gtest(firmware_common_test SOURCES decimal_text_test.cpp links_test.cpp send_failures_test.cpp LIBS mitpar_firmware_common)

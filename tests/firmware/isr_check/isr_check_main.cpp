@@ -92,7 +92,7 @@ void run_phase(const char* name, pit::Mc68230Tick<mitpar::board::MmioBus>& tick,
 }
 
 void report_safe_state() {
-    iv::console().write("safe state reached\n");
+    iv::console().write_now("safe state reached\n");
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <deque>
 #include <string>
@@ -19,9 +20,23 @@ using fixture::TestTable;
 using ::testing::HasSubstr;
 using ::testing::Not;
 
+// A terminal whose transmit queue holds kCapacity characters and empties only when the
+// console services it, as a slow line does: a long reply has to come out in pieces.
 class FakeConsole final : public hal::Console {
   public:
-    void write(const char* text, std::size_t length) override { output.append(text, length); }
+    static constexpr std::size_t kCapacity = 600;
+
+    void write(const char* text, std::size_t length) override {
+        const std::size_t taken = std::min(length, room());
+        queued.append(text, taken);
+        lost += static_cast<std::uint32_t>(length - taken);
+    }
+    std::size_t room() const override { return kCapacity - queued.size(); }
+    void service() override {
+        output += queued;
+        queued.clear();
+    }
+    std::uint32_t dropped() const override { return lost; }
     bool read_char(char& c) override {
         if (input.empty()) {
             return false;
@@ -31,19 +46,29 @@ class FakeConsole final : public hal::Console {
         return true;
     }
     std::deque<char> input;
+    std::string queued;
     std::string output;
+    std::uint32_t lost = 0;
 };
 
 struct Terminal {
-    Terminal() { console.begin(); }
+    Terminal() {
+        console.begin();
+        fake.service();
+    }
 
-    // Types a line and returns everything the board answered to it.
+    // Types a line and returns everything the board answered to it, polling as the
+    // background does until the input is read and the reply is out.
     std::string type(const std::string& line, const char* end = "\n") {
         fake.output.clear();
         for (char c : line + end) {
             fake.input.push_back(c);
         }
-        console.poll(100000);
+        for (polls = 0;
+             polls < 100000 && (!fake.input.empty() || console.replying() || !fake.queued.empty());
+             ++polls) {
+            console.poll(100000);
+        }
         return fake.output;
     }
 
@@ -51,6 +76,7 @@ struct Terminal {
     TestTable staging;
     FakeConsole fake;
     LearnerConsole console{fake, rig.service, staging};
+    std::size_t polls = 0;  // of the last type()
 };
 
 bool ends_with(const std::string& s, const std::string& tail) {
@@ -170,7 +196,7 @@ TEST(LearnerConsole, ProbeRunsApproachesAndListsTheirResults) {
                   "dF/dZ %.6f %.6f %.6f\n",
                   static_cast<unsigned>(r[0].step), r[0].z_in, r[0].fx, r[0].fz, r[0].ftheta,
                   r[0].dfx_dz, r[0].dfz_dz, r[0].dftheta_dz);
-    EXPECT_EQ(results.rfind(line, 0), 0u) << results;
+    EXPECT_EQ(results.rfind(line, 0), 0u) << results << "\nexpected " << line;
     EXPECT_THAT(results, HasSubstr("approach 3: reached the limit"));
     EXPECT_TRUE(ends_with(results, std::string("3 results\n") + kPrompt));
 
@@ -276,6 +302,62 @@ TEST(LearnerConsole, TableDumpStreamsFigure25RowsThenEnd) {
     t.rig.pump();
     ASSERT_GT(t.rig.table->size(), 0u);
     EXPECT_EQ(t.type("table dump"), t.rig.table_text() + "end\n" + kPrompt);
+}
+
+// Loads `count` distinct rows of the default state set's five indices.
+void load_rows(Terminal& t, int count) {
+    ASSERT_THAT(t.type("table load"), HasSubstr("then 'end'"));
+    for (int i = 0; i < count; ++i) {
+        char row[80];
+        std::snprintf(row, sizeof row, "%d %d 0 0 0 1 0 0 0 0 0 0 0 0 0 %d", i % 9, i / 9, i + 1);
+        ASSERT_EQ(t.type(row), kTablePrompt) << row;
+    }
+    ASSERT_THAT(t.type("end"), HasSubstr("table loaded"));
+}
+
+TEST(LearnerConsole, LongRepliesComeOutWholeInPiecesThatFitTheConsole) {
+    Terminal t;
+    load_rows(t, 60);
+    const std::string rows = t.rig.table_text();
+    ASSERT_GT(rows.size(), 2 * FakeConsole::kCapacity);  // more than the queue holds
+
+    EXPECT_EQ(t.type("table dump"), rows + "end\n" + kPrompt);
+    EXPECT_GT(t.polls, rows.size() / FakeConsole::kCapacity);  // it took several passes
+    const std::string keys = t.type("set");
+    EXPECT_GT(keys.size(), FakeConsole::kCapacity);
+    EXPECT_THAT(keys, HasSubstr("heartbeat_ms = "));
+    EXPECT_TRUE(ends_with(keys, kPrompt));
+    EXPECT_THAT(t.type("help"), HasSubstr("exit            leave the image"));
+    EXPECT_EQ(t.fake.dropped(), 0u);
+    EXPECT_THAT(t.type("status"), HasSubstr("console characters dropped 0\n"));
+}
+
+TEST(LearnerConsole, ALineTypedDuringALongReplyIsAnsweredAfterIt) {
+    Terminal t;
+    load_rows(t, 60);
+    const std::string rows = t.rig.table_text();
+    ASSERT_GT(rows.size(), 2 * FakeConsole::kCapacity);
+    t.fake.output.clear();
+    for (char c : std::string("table dump\nstatus\n")) {
+        t.fake.input.push_back(c);
+    }
+    t.console.poll();
+    EXPECT_TRUE(t.console.replying());
+    EXPECT_FALSE(t.fake.input.empty());  // status waits in the receiver
+    const std::string first = t.fake.output;
+    const std::string reply = first + t.type("");
+    EXPECT_EQ(reply.find(rows + "end\n" + kPrompt), 0u);
+    EXPECT_THAT(reply.substr(rows.size()), HasSubstr("state: idle"));
+    EXPECT_TRUE(ends_with(reply, std::string(kPrompt) + kPrompt));  // status's, the empty line's
+    EXPECT_EQ(t.fake.dropped(), 0u);
+}
+
+TEST(LearnerConsole, CharactersTheConsoleDroppedShowInStatus) {
+    Terminal t;
+    t.fake.write("x", 1);
+    std::string flood(FakeConsole::kCapacity, 'y');
+    t.fake.write(flood.data(), flood.size());  // one character more than fits
+    EXPECT_THAT(t.type("status"), HasSubstr("console characters dropped 1\n"));
 }
 
 TEST(LearnerConsole, TableLoadReplacesTheTableOnlyWhenEveryRowIsGood) {
