@@ -1,0 +1,1 @@
+mitpar_add_gtest(board_common_test SOURCES transmit_queue_test.cpp)
