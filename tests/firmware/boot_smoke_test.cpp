@@ -177,11 +177,9 @@ TEST(ServoImage, TickInterruptRunsThePdLawWithThe68881SavedAroundIt) {
                                                 {40 * kInstructionsPerMs, "status"},
                                                 {50 * kInstructionsPerMs, "exit"}});
     ASSERT_EQ(result.stop, BootStop::kReturnedToMonitor) << result.console;
-    // The answers take the background tens of ms to print (float formatting on the
-    // 68881): the tick ran on meanwhile.
+    // The tick runs on between the two answers (the first may come before its first tick).
     const std::vector<unsigned long> ticks = reported_ticks(result.console);
     ASSERT_EQ(ticks.size(), 2u) << result.console;
-    EXPECT_GT(ticks[0], 0u);
     EXPECT_GT(ticks[1], ticks[0]);
     const devices::Mc68230Model& timer = run.cage().pit(board::cage::kServoTickPit);
     namespace pit = board::mvme340;

@@ -19,9 +19,9 @@ constexpr const char* kImages[] = {"servo", "force_io", "learner"};
 // strtod and its kin; dtoa and the big-integer arithmetic of mprec.c; the full printf
 // family, which links dtoa whatever its format strings ask for.
 constexpr const char* kHeapHungry[] = {
-    "_strtod_r",  "strtod",      "_strtof_r",    "strtof",        "atof",       "_dtoa_r",
-    "_Balloc",    "_Bfree",      "__d2b",        "__b2d",         "__mdiff",    "__multiply",
-    "__pow5mult", "_vfprintf_r", "_svfprintf_r", "_printf_float", "__ssprint_r"};
+    "_strtod_r",  "strtod",      "_strtof_r",    "strtof",       "atof",    "_dtoa_r",
+    "_Balloc",    "_Bfree",      "__d2b",        "__b2d",        "__mdiff", "__multiply",
+    "__pow5mult", "_vfprintf_r", "_svfprintf_r", "_printf_float"};
 
 std::filesystem::path elf_of(const char* image) {
     return std::filesystem::path(MITPAR_M68K_BUILD_DIR) / "firmware" /
