@@ -26,7 +26,7 @@
 // Nothing here waits for the transmitter (hal/console.hpp). A reply of a few lines is
 // written at once: a line is read only while the console has kReplyRoom free. The long
 // replies (status, help, set, table dump, probe results) are written a piece (one line)
-// at a time as the console frees room, at most kPiecesPerPass a pass: the reply in
+// at a time as the console frees room, kPiecesPerPass a pass: the reply in
 // progress keeps its cursor (and status its snapshot), no new line is read until it
 // ends with the prompt, so a table of 4,096 states goes out whole while the background
 // keeps its pace. A table dump taken while a series runs may show rows of a table that
@@ -58,8 +58,10 @@ class LearnerConsole {
     static constexpr std::size_t kPieceRoom = 256;
     // The most a short reply writes (two pieces) with its prompt.
     static constexpr std::size_t kReplyRoom = 2 * kPieceRoom + 32;
-    // Pieces of a long reply written in one poll.
-    static constexpr std::size_t kPiecesPerPass = 4;
+    // Pieces of a long reply written in one poll: one, so the console's share of a pass
+    // stays at one line's formatting (up to 2 ms on the 68020); the background passes
+    // far more often than a 9600 baud line takes a line, so no reply goes out slower.
+    static constexpr std::size_t kPiecesPerPass = 1;
 
     // Drains the console, goes on with the reply in progress, then reads up to `budget`
     // waiting characters and answers every line they complete.
