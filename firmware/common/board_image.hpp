@@ -46,8 +46,11 @@ int run_on_board(const char* name, Image& image, hal::ProcessorPlatform& platfor
         print_text("%s: the image did not start (%s)\n", name, hal::to_string(status));
         return 1;
     }
+    // The console's queue is drained after every pass, whoever wrote to it
+    // (hal/console.hpp): nothing in the background waits for the transmitter.
     while (!image.exit_requested()) {
         image.run_background_once();
+        platform.console.service();
     }
     platform.interrupts.disable();  // for good: the image leaves masked
     if (tick != nullptr) {

@@ -1,7 +1,9 @@
 // How the scheduler runs an image: a class that meets the image contract
 // (firmware/common/image_contract.hpp, RunnableImage), started before time runs.
 // ImageAdapter wires those to the platform's tick and mailbox drivers, so a tick is the
-// MC68230 model's interrupt through the real Mc68230Tick driver into on_tick().
+// MC68230 model's interrupt through the real Mc68230Tick driver into on_tick(). As on the
+// board (firmware/common/board_image.hpp), the console's queue is drained after every
+// background pass.
 #pragma once
 
 #include <cstdint>
@@ -35,7 +37,11 @@ class ImageAdapter final : public ImageRunner {
     // tick may be null for a board without one (the learner).
     ImageAdapter(const char* name, Image& image, hal::ProcessorPlatform& platform,
                  hal::PeriodicTick* tick)
-        : name_(name), image_(image), mailbox_(platform.mailbox), tick_(tick) {}
+        : name_(name),
+          image_(image),
+          mailbox_(platform.mailbox),
+          console_(platform.console),
+          tick_(tick) {}
 
     const char* name() const override { return name_; }
 
@@ -55,6 +61,7 @@ class ImageAdapter final : public ImageRunner {
     void run_background_once() override {
         ++calls_;
         image_.run_background_once();
+        console_.service();
     }
 
     std::uint64_t progress() const override {
@@ -80,6 +87,7 @@ class ImageAdapter final : public ImageRunner {
     const char* name_;
     Image& image_;
     hal::Mailbox& mailbox_;
+    hal::Console& console_;
     hal::PeriodicTick* tick_;
     std::uint64_t calls_ = 0;
 };
