@@ -12,7 +12,7 @@ mitpar_firmware_library(mitpar_servo
   status_format.cpp
   trip.cpp
   velocity_estimator.cpp)
-target_link_libraries(mitpar_servo PUBLIC mitpar_hal)
+target_link_libraries(mitpar_servo PUBLIC mitpar_decimal_text mitpar_hal)
 # The tick: the control law and the move-done check.
 mitpar_board_speed_critical(servo_controller.cpp move_done_detector.cpp servo_image.cpp)
 

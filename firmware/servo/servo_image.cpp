@@ -2,8 +2,8 @@
 
 #include <array>
 #include <cinttypes>
-#include <cstdio>
 
+#include "firmware/common/integer_printf.hpp"
 #include "firmware/protocol/cell_channels.hpp"
 #include "firmware/servo/status_format.hpp"
 #include "hal/interrupts.hpp"
@@ -15,10 +15,6 @@ using hal::BoardId;
 using hal::Status;
 
 namespace {
-
-// A pass waits for at most this many characters of the console's answers: about 8 ms at
-// 9600 baud, well inside the heartbeat timeout the background's heartbeat read is bound by.
-constexpr std::size_t kConsoleCharsPerPass = 8;
 
 constexpr unsigned kX = hal::index_of(Axis::kX);
 constexpr unsigned kZ = hal::index_of(Axis::kZ);
@@ -80,8 +76,7 @@ ServoImage::ServoImage(hal::ServoPlatform& platform, const ServoImageConfig& con
               PeerLink::topic(status_topic_, BoardId::kLearner, protocol::kServoStatus),
               PeerLink::topic(heartbeat_topic_, BoardId::kLearner, protocol::kServoHeartbeat),
               PeerLink::ring(to_force_io_, BoardId::kForceIo, protocol::kMoveEvents)}),
-      paced_console_(platform.console),
-      console_(paced_console_, "servo> ", &ServoImage::on_command, this) {
+      console_(platform.console, "servo> ", &ServoImage::on_command, this) {
     move_done_.configure(config_.move_done, config_.servo);
 }
 
@@ -208,15 +203,12 @@ void ServoImage::sample_pose() {
     ++poses_head_;
 }
 
-bool ServoImage::exit_requested() const {
-    return exit_requested_ && paced_console_.queued() == 0;
-}
+bool ServoImage::exit_requested() const { return exit_requested_; }
 
 void ServoImage::run_background_once() {
     ++progress_;
     run_bottom_half();
     console_.poll();
-    paced_console_.drain(kConsoleCharsPerPass);
 }
 
 void ServoImage::read_heartbeat() {
@@ -475,12 +467,12 @@ void ServoImage::print_status() {
     }
     const FormatResult text = format_status(snapshot, text_, sizeof text_);
     console_.write(text_, text.length);
-    const int n = std::snprintf(text_, sizeof text_,
-                                "moves: %" PRIu32 " done, %" PRIu32
-                                " timed out still moving; set points %" PRIu32 " accepted, %" PRIu32
-                                " rejected\n",
-                                counters_.moves_done, counters_.moves_timed_out,
-                                counters_.set_points, counters_.set_points_rejected);
+    const int n = format_text(text_, sizeof text_,
+                              "moves: %" PRIu32 " done, %" PRIu32
+                              " timed out still moving; set points %" PRIu32 " accepted, %" PRIu32
+                              " rejected\n",
+                              counters_.moves_done, counters_.moves_timed_out, counters_.set_points,
+                              counters_.set_points_rejected);
     if (n > 0) {
         console_.write(text_, static_cast<std::size_t>(n) < sizeof text_
                                   ? static_cast<std::size_t>(n)

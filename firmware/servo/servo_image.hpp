@@ -16,7 +16,8 @@
 //   on_doorbell()        mailbox interrupt: only counted (the tick drains the aborts after
 //                        one; the background polls both rings).
 //   run_background_once  the bottom half, then the console (`status`, `reset`, `exit`,
-//                        `help`, their answers paced: paced_console.hpp). The bottom half
+//                        `help`; their answers queue and go out as the line takes them:
+//                        hal/console.hpp). The bottom half
 //                        reads the learner heartbeat (noted to the controller with the tick
 //                        masked: a background that stops lets the watchdog trip, as a
 //                        learner that stops does), attaches the links, runs the move-done
@@ -62,7 +63,6 @@
 #include "firmware/protocol/messages.hpp"
 #include "firmware/servo/axis_config.hpp"
 #include "firmware/servo/move_done_detector.hpp"
-#include "firmware/servo/paced_console.hpp"
 #include "firmware/servo/servo_controller.hpp"
 #include "hal/messaging/channel.hpp"
 #include "hal/platform.hpp"
@@ -171,7 +171,6 @@ class ServoImage {
     TopicOut status_topic_{};
     TopicOut heartbeat_topic_{};
     PeerLinks<4> peers_;  // the four above
-    PacedConsole paced_console_;
     CommandConsole console_;
 
     // The tick's.

@@ -264,7 +264,7 @@ TEST(ServoImage, ConsoleAnswersStatusAndReset) {
     ServoCell cell;
     cell.run_with_heartbeat(20 * kMillisecond);
     auto& duart = cell.cage.console(BoardId::kServo);
-    // The answers are paced, a few characters a background pass (paced_console.hpp):
+    // The answers queue and go out as the 9600 baud line takes them (hal/console.hpp):
     // each within a tenth of a second of simulated time.
     auto answered = [&](const char* line, const char* answer) {
         const std::size_t from = duart.transmitted().size();

@@ -14,6 +14,7 @@ namespace mitpar::fuzz {
 class ScriptedConsole final : public hal::Console {
   public:
     static constexpr std::size_t kKept = 1 << 16;
+    static constexpr std::size_t kRoom = 1 << 16;
 
     explicit ScriptedConsole(std::string_view typed) : typed_(typed) {}
 
@@ -23,6 +24,11 @@ class ScriptedConsole final : public hal::Console {
         if (output_.size() > 2 * kKept)
             output_.erase(0, output_.size() - kKept);
     }
+    // The line takes everything at once.
+    std::size_t room() const override { return kRoom; }
+    void service() override {}
+    std::uint32_t dropped() const override { return 0; }
+    bool drained() const override { return true; }
     bool read_char(char& c) override {
         if (at_ == typed_.size())
             return false;
