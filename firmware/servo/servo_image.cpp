@@ -203,7 +203,9 @@ void ServoImage::sample_pose() {
     ++poses_head_;
 }
 
-bool ServoImage::exit_requested() const { return exit_requested_; }
+bool ServoImage::exit_requested() const {
+    return exit_requested_;
+}
 
 void ServoImage::run_background_once() {
     ++progress_;

@@ -17,8 +17,8 @@
 //                        one; the background polls both rings).
 //   run_background_once  the bottom half, then the console (`status`, `reset`, `exit`,
 //                        `help`; their answers queue and go out as the line takes them:
-//                        hal/console.hpp). The bottom half
-//                        reads the learner heartbeat (noted to the controller with the tick
+//                        hal/console.hpp). The bottom half reads the learner heartbeat
+//                        (noted to the controller with the tick
 //                        masked: a background that stops lets the watchdog trip, as a
 //                        learner that stops does), attaches the links, runs the move-done
 //                        detection over the tick's pose samples, tick by tick, and sends
