@@ -237,7 +237,7 @@ PlantConfig load_config_file(const std::string& path) {
 
 std::vector<std::string> config_keys() {
     std::vector<std::string> out;
-    out.push_back("preset  one of: coke_can, steel_peg, test7_wrist");
+    out.push_back("preset  one of: coke_can, steel_peg, steel_peg_compliant, test7_wrist");
     for (const Key& k : schema()) {
         out.push_back(k.name + "  " + (k.flag ? std::string("true|false") : fmt_range(k)));
     }

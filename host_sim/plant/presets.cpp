@@ -45,6 +45,19 @@ PlantConfig steel_peg() {
     return c;
 }
 
+// The steel peg on a wrist compliant in rotation (50 in·lb/deg instead of the arm's 300),
+// §4.4's "more compliance in the system". The tilt table's servo (about 5200 in·lb/rad)
+// is in series with it, so a 0.002 rad Θ step against a peg the bore holds changes Fθ by
+// about 3.7 in·lb instead of 8: less than the 4 in·lb between -2 and +2 that the force
+// limit leaves, so the search's steps no longer jump over the point §4.4 says was "passed
+// over". 50 is the stiffest wrist that keeps one step inside that window.
+PlantConfig steel_peg_compliant() {
+    PlantConfig c = steel_peg();
+    c.name = "steel_peg_compliant";
+    c.model.compliance.ktheta = 50.0 * 180.0 / kPi;
+    return c;
+}
+
 PlantConfig test7_wrist() {
     PlantConfig c = coke_can();
     c.name = "test7_wrist";
@@ -60,7 +73,7 @@ PlantConfig test7_wrist() {
 }  // namespace
 
 std::vector<std::string> preset_names() {
-    return {"coke_can", "steel_peg", "test7_wrist"};
+    return {"coke_can", "steel_peg", "steel_peg_compliant", "test7_wrist"};
 }
 
 PlantConfig preset(const std::string& name) {
@@ -70,11 +83,14 @@ PlantConfig preset(const std::string& name) {
     if (name == "steel_peg") {
         return steel_peg();
     }
+    if (name == "steel_peg_compliant") {
+        return steel_peg_compliant();
+    }
     if (name == "test7_wrist") {
         return test7_wrist();
     }
     throw std::invalid_argument("unknown preset '" + name +
-                                "' (known: coke_can, steel_peg, test7_wrist)");
+                                "' (known: coke_can, steel_peg, steel_peg_compliant, test7_wrist)");
 }
 
 }  // namespace mitpar::plant

@@ -3,16 +3,25 @@
 
 #include <gtest/gtest.h>
 
+#include "firmware/learner/config_keys.hpp"
 #include "host_sim/plant/presets.hpp"
+#include "host_sim/plant/units.hpp"
 #include "host_sim/series/make_plan.hpp"
 
 namespace mitpar::series {
 namespace {
 
 TEST(Experiments, EveryIssueNameResolvesWithAValidConfig) {
-    const std::vector<std::string> expected = {
-        "basic",           "flexible-range", "hysteresis", "force-states", "derivative-states",
-        "compliant-wrist", "two-levels",     "bold-move",  "low-clearance"};
+    const std::vector<std::string> expected = {"basic",
+                                               "flexible-range",
+                                               "hysteresis",
+                                               "force-states",
+                                               "derivative-states",
+                                               "compliant-wrist",
+                                               "two-levels",
+                                               "bold-move",
+                                               "low-clearance",
+                                               "low-clearance-compliant"};
     EXPECT_EQ(experiment_names(), expected);
     for (const std::string& name : expected) {
         const Experiment& e = find_experiment(name);
@@ -51,6 +60,40 @@ TEST(Experiments, SettingsFromTheThesis) {
         EXPECT_EQ(r.levels, 2);
     }
     EXPECT_EQ(find_experiment("low-clearance").plant_preset, "steel_peg");
+}
+
+// §4.4's remedy changes only the NAP step and the wrist's rotational stiffness: the steel
+// peg, its clearance, the 0.002 in / 0.002 rad corrective moves and the rest stay those of
+// the thesis' low-clearance series, so the two can be compared.
+TEST(Experiments, LowClearanceCompliantIsLowClearanceWithAFinerNapStepOnASofterWrist) {
+    const Experiment& thesis = find_experiment("low-clearance");
+    const Experiment& remedy = find_experiment("low-clearance-compliant");
+    EXPECT_DOUBLE_EQ(thesis.learner.increment_z, learner::LearnerConfig{}.increment_z);
+    EXPECT_DOUBLE_EQ(remedy.learner.increment_z, 0.010);
+    firmware::learner::Parameters a;
+    firmware::learner::Parameters b;
+    a.config = thesis.learner;
+    b.config = remedy.learner;
+    for (const firmware::learner::ConfigKey& key : firmware::learner::config_keys()) {
+        if (std::string(key.name) != "increment_z") {
+            EXPECT_EQ(key.get(a), key.get(b)) << key.name;
+        }
+    }
+    EXPECT_EQ(remedy.baseline, thesis.baseline);
+
+    const plant::PlantConfig stiff = plant::preset(thesis.plant_preset);
+    const plant::PlantConfig soft = plant::preset(remedy.plant_preset);
+    EXPECT_NEAR(soft.model.compliance.ktheta * plant::deg_to_rad(1.0), 50.0, 1e-9);
+    EXPECT_LT(soft.model.compliance.ktheta, stiff.model.compliance.ktheta);
+    plant::PlantConfig rest = soft;
+    rest.name = stiff.name;
+    rest.model.compliance.ktheta = stiff.model.compliance.ktheta;
+    EXPECT_DOUBLE_EQ(rest.model.hole.width - rest.model.peg.width,
+                     stiff.model.hole.width - stiff.model.peg.width);
+    EXPECT_DOUBLE_EQ(rest.model.compliance.kx, stiff.model.compliance.kx);
+    EXPECT_DOUBLE_EQ(rest.model.compliance.kz, stiff.model.compliance.kz);
+    EXPECT_DOUBLE_EQ(rest.model.friction.mu_static, stiff.model.friction.mu_static);
+    EXPECT_DOUBLE_EQ(rest.tilt_axis_depth, stiff.tilt_axis_depth);
 }
 
 TEST(Experiments, BasicHasABaselineThatNeitherConsultsNorStores) {

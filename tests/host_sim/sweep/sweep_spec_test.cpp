@@ -98,7 +98,7 @@ TEST(SweepSpec, BadFlagsNameTheFlag) {
     EXPECT_EQ(error_of(std::nullopt, f),
               "--experiments 'basic,test11': unknown experiment 'test11' (known: basic, "
               "flexible-range, hysteresis, force-states, derivative-states, compliant-wrist, "
-              "two-levels, bold-move, low-clearance)");
+              "two-levels, bold-move, low-clearance, low-clearance-compliant)");
     f.experiments = "basic,basic";
     EXPECT_EQ(error_of(std::nullopt, f),
               "--experiments 'basic,basic': experiment 'basic' given twice");
@@ -145,7 +145,7 @@ TEST(SweepSpec, BadFilesNameLineAndKey) {
     EXPECT_EQ(file_error("seeds = 1\nexperiments = [\"basik\"]\n"),
               "sweep.toml:2:15: key 'experiments': unknown experiment 'basik' (known: basic, "
               "flexible-range, hysteresis, force-states, derivative-states, compliant-wrist, "
-              "two-levels, bold-move, low-clearance)");
+              "two-levels, bold-move, low-clearance, low-clearance-compliant)");
     EXPECT_EQ(file_error("seeds = \"1-\"\n"),
               "sweep.toml:1:9: key 'seeds' '1-': '' is not a seed (an integer in [0, "
               "9007199254740992])");
