@@ -45,16 +45,16 @@ PlantConfig steel_peg() {
     return c;
 }
 
-// The steel peg on a wrist compliant in rotation (50 in·lb/deg instead of the arm's 300),
+// The steel peg on a wrist compliant in rotation (25 in·lb/deg instead of the arm's 300),
 // §4.4's "more compliance in the system". The tilt table's servo (about 5200 in·lb/rad)
 // is in series with it, so a 0.002 rad Θ step against a peg the bore holds changes Fθ by
-// about 3.7 in·lb instead of 8: less than the 4 in·lb between -2 and +2 that the force
-// limit leaves, so the search's steps no longer jump over the point §4.4 says was "passed
-// over". 50 is the stiffest wrist that keeps one step inside that window.
+// about 2.2 in·lb instead of 8: about half the 4 in·lb between -2 and +2 that the force
+// limit leaves, so the search's steps land in that window instead of jumping over it (the
+// point §4.4 says was "passed over"), with room for the table's stiction (about 0.0009 rad).
 PlantConfig steel_peg_compliant() {
     PlantConfig c = steel_peg();
     c.name = "steel_peg_compliant";
-    c.model.compliance.ktheta = 50.0 * 180.0 / kPi;
+    c.model.compliance.ktheta = 25.0 * 180.0 / kPi;
     return c;
 }
 

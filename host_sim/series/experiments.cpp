@@ -161,12 +161,12 @@ std::vector<Experiment> make_table() {
         // bore holds the peg, and two things make the forces jump past the limit's window:
         // a NAP step blocked by the jam (Z servo and peg, about 1460 lb/in in series: 29 lb
         // for 0.020 in, 15 lb for 0.010 in, which still passes the 10 lb finish force at the
-        // bottom) and a Θ step against the stiff wrist (steel_peg_compliant says why 50
+        // bottom) and a Θ step against the stiff wrist (steel_peg_compliant says why 25
         // in·lb/deg). X steps (0.002 in at about 560 lb/in: 1.1 lb) already fit.
         Experiment e = t.back();
         e.name = "low-clearance-compliant";
         e.thesis = "§4.4 (its remedy)";
-        e.description = "low-clearance on a 50 in·lb/deg wrist, 0.010 in NAP steps";
+        e.description = "low-clearance on a 25 in·lb/deg wrist, 0.010 in NAP steps";
         e.thesis_result = "\"should be able to assemble these parts without difficulty\"";
         e.learner.increment_z = 0.010;
         e.plant_preset = "steel_peg_compliant";

@@ -83,7 +83,7 @@ TEST(Experiments, LowClearanceCompliantIsLowClearanceWithAFinerNapStepOnASofterW
 
     const plant::PlantConfig stiff = plant::preset(thesis.plant_preset);
     const plant::PlantConfig soft = plant::preset(remedy.plant_preset);
-    EXPECT_NEAR(soft.model.compliance.ktheta * plant::deg_to_rad(1.0), 50.0, 1e-9);
+    EXPECT_NEAR(soft.model.compliance.ktheta * plant::deg_to_rad(1.0), 25.0, 1e-9);
     EXPECT_LT(soft.model.compliance.ktheta, stiff.model.compliance.ktheta);
     plant::PlantConfig rest = soft;
     rest.name = stiff.name;
