@@ -524,7 +524,14 @@ void LearnerConsole::finish_load() {
         return;
     }
     bool saved = false;
-    if (service_.replace_table(staging_, &saved) != hal::Status::kOk) {
+    const hal::Status replaced = service_.replace_table(staging_, &saved);
+    if (replaced == hal::Status::kNotReady) {
+        print(
+            "error: a series runs, or the last assembly's save is not done; the table is "
+            "unchanged\n");
+        return;
+    }
+    if (replaced != hal::Status::kOk) {
         print("error: %u rows do not fit the table (%u states); the table is unchanged\n",
               static_cast<unsigned>(loader_.rows()),
               static_cast<unsigned>(service_.table().capacity()));

@@ -113,6 +113,7 @@ void LearnerImage::run_background_once() {
     endpoint_.on_tick(config_.drain_budget);
     watch_peers(now);
     service_.tick(now);
+    service_.work();
     console_.poll();
 }
 

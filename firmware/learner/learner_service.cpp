@@ -108,7 +108,7 @@ hal::Status LearnerService::begin_run(RunKind kind, std::uint32_t count, std::ui
     inserted_ = 0;
     probe_result_count_ = 0;
     faulted_ = false;
-    begin_assembly();
+    carry_on();
     return hal::Status::kOk;
 }
 
@@ -116,8 +116,9 @@ bool LearnerService::stop() {
     if (!running()) {
         return false;
     }
-    if (state_ == SeriesState::kWithdrawing || state_ == SeriesState::kAwaitingServo) {
-        // Between assemblies: nothing to report.
+    if (state_ == SeriesState::kWithdrawing || state_ == SeriesState::kAwaitingServo ||
+        state_ == SeriesState::kFinishing) {
+        // Between assemblies: nothing to report (the last one's records still go out).
         state_ = SeriesState::kIdle;
         move_id_ = 0;
         return true;
@@ -210,11 +211,7 @@ void LearnerService::on_settled(const protocol::Settled& settled) {
     if (state_ == SeriesState::kWithdrawing && settled.move_id == move_id_) {
         move_id_ = 0;
         withdraw_overloads_ = 0;
-        if (completed_ < series_length_) {
-            begin_assembly();
-        } else {
-            state_ = SeriesState::kIdle;  // the series ends with the peg withdrawn
-        }
+        carry_on();  // the series ends (if it does) with the peg withdrawn
         return;
     }
     if (state_ != SeriesState::kMoving || settled.move_id != move_id_) {
@@ -265,7 +262,8 @@ void LearnerService::on_abort(const protocol::Abort& abort) {
     // until the operator's `reset` has the servo running again (on_servo_status).
     const bool overload = abort.reason == protocol::AbortReason::kForceOverload;
     faulted_ = faulted_ || !overload;
-    if (state_ == SeriesState::kAwaitingServo || state_ == SeriesState::kWithdrawing) {
+    if (state_ == SeriesState::kAwaitingServo || state_ == SeriesState::kWithdrawing ||
+        state_ == SeriesState::kFinishing) {
         // No assembly to end; a fault ends the series (saying why), an overload retries the
         // withdraw once the servo is reset, up to kMaxWithdrawOverloads withdraws.
         const bool withdraw_overloaded = overload && state_ == SeriesState::kWithdrawing;
@@ -304,10 +302,42 @@ void LearnerService::tick(hal::Microseconds now) {
     send_failures_.count(out_.send_heartbeat(heartbeat));
 }
 
+bool LearnerService::finishing_work() const {
+    return reporting_ || (store_ != nullptr && store_->saving());
+}
+
+bool LearnerService::work() {
+    if (!finishing_work()) {
+        return false;
+    }
+    if (reporting_) {
+        send_branch_points();
+    }
+    if (store_ != nullptr && store_->saving() && !store_->save_step() &&
+        store_->last_save() != hal::Status::kOk) {
+        ++save_failures_;
+    }
+    if (!finishing_work() && state_ == SeriesState::kFinishing) {
+        carry_on();
+    }
+    return true;
+}
+
+void LearnerService::carry_on() {
+    if (finishing_work()) {
+        state_ = SeriesState::kFinishing;
+    } else if (completed_ < series_length_) {
+        begin_assembly();
+    } else {
+        state_ = SeriesState::kIdle;
+    }
+}
+
 void LearnerService::learn() {
     const lrn::BacktrackResult result = lrn::backtrack(driver_.record(), table_);
     states_rejected_ += result.rejected;
-    if (store_ != nullptr && store_->save(table_) != hal::Status::kOk) {
+    // The table stays as it is until the save is done: no assembly begins before.
+    if (store_ != nullptr && store_->begin_save(table_) != hal::Status::kOk) {
         ++save_failures_;
     }
 }
@@ -328,9 +358,18 @@ void LearnerService::report(protocol::AssemblyOutcome outcome, protocol::Assembl
     send_failures_.count(out_.send_assembly_record(out));
 
     // The distance backtracking stored for each point (learner/backtracking.cpp).
-    std::int32_t remaining = record.total_net_x;
-    const bool inserted = outcome == protocol::AssemblyOutcome::kInserted;
-    for (std::uint32_t i = 0; i < record.count; ++i) {
+    report_remaining_ = record.total_net_x;
+    report_inserted_ = outcome == protocol::AssemblyOutcome::kInserted;
+    report_next_ = 0;
+    reporting_ = record.count > 0;
+}
+
+void LearnerService::send_branch_points() {
+    const lrn::AssemblyRecord& record = driver_.record();
+    const std::uint32_t end = record.count - report_next_ > kBranchPointsPerWork
+                                  ? report_next_ + kBranchPointsPerWork
+                                  : record.count;
+    for (std::uint32_t i = report_next_; i < end; ++i) {
         const lrn::BranchPoint& p = record.points[i];
         protocol::BranchPointRecord point;
         point.assembly = assembly_;
@@ -341,15 +380,17 @@ void LearnerService::report(protocol::AssemblyOutcome outcome, protocol::Assembl
         }
         point.net_x = p.net_x;
         point.net_theta = p.net_theta;
-        point.distance = inserted ? remaining : 0;
+        point.distance = report_inserted_ ? report_remaining_ : 0;
         point.first_x_direction = p.first_x_direction;
         point.theta_direction_first_x = p.theta_direction_first_x;
         point.theta_direction_second_x = p.theta_direction_second_x;
         point.flags =
             (p.known ? protocol::kBranchKnown : 0u) | (p.bold ? protocol::kBranchBold : 0u);
         send_failures_.count(out_.send_branch_point(point));
-        remaining -= p.net_x;
+        report_remaining_ -= p.net_x;
     }
+    report_next_ = end;
+    reporting_ = report_next_ < record.count;
 }
 
 void LearnerService::end_assembly(protocol::AssemblyOutcome outcome,
@@ -388,8 +429,8 @@ void LearnerService::after_end(std::uint32_t retract_id, Then then) {
     if (then == Then::kCarryOn && retract_id != 0) {
         state_ = SeriesState::kWithdrawing;
         move_id_ = retract_id;  // its Settled begins the next assembly or ends the series
-    } else if (then == Then::kCarryOn && completed_ < series_length_) {
-        begin_assembly();
+    } else if (then == Then::kCarryOn) {
+        carry_on();
     }
 }
 
@@ -474,7 +515,7 @@ void LearnerService::withdraw() {
 }
 
 hal::Status LearnerService::replace_table(const lrn::StateTable& staged, bool* saved) {
-    if (running()) {
+    if (running() || finishing_work()) {
         return hal::Status::kNotReady;
     }
     if (staged.size() > table_.capacity()) {

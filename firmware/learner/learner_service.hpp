@@ -5,12 +5,20 @@
 //     AssemblyRecord{kStarted}  (the host simulation presents a new peg and hole now)
 //     request_offset_reset      -> on_offsets_reset(result)
 //     SetPoint(start pose)      -> on_settled(move id) -> MoveDriver::step -> SetPoint ...
-//     end: inserted  -> backtrack into the table, save it (TableStore)
+//     end: inserted  -> backtrack into the table, start its save (TableStore)
 //          every end -> withdraw (SetPoint straight up to retract_z); the next
 //          assembly begins (or the series ends: idle) when the withdraw settled, since
 //          the offset reset needs the peg out of the hole; at once if the withdraw
 //          could not be sent; a fault Abort or stop() ends the series at once
-//     AssemblyRecord{result} + one BranchPointRecord per branch point
+//     AssemblyRecord{result}, then one BranchPointRecord per branch point, in order
+//
+// The save and the branch-point records go out in pieces, one each per work() call (a
+// background pass), so that no pass holds the learner (and its heartbeat) for long. Until
+// both are out the next assembly does not begin: a withdraw that settles first, or a
+// start() or probe() after an end that left the learner idle, waits in kFinishing, and
+// work() begins it once they are out. Nothing of the next assembly can therefore mix with
+// the last one's records or change the table under its save. stop() in kFinishing ends the
+// run there; the save and records still finish.
 //   then the next assembly, until N are done, stop() or a fault Abort (sensor, servo,
 //   heartbeat: the cell needs the operator; an overload only ends its assembly).
 //
@@ -87,6 +95,10 @@ struct LearnerStatus {
 // more than 30.
 inline constexpr std::uint32_t kMaxWithdrawOverloads = 30;
 
+// Branch-point records one work() call sends at most. Measured on the emulated 68020: see
+// docs/learner-save.md.
+inline constexpr std::uint32_t kBranchPointsPerWork = 8;
+
 class LearnerService {
   public:
     // store may be null (no memory board): nothing is persisted.
@@ -124,10 +136,16 @@ class LearnerService {
     void on_abort(const protocol::Abort& abort);
     // Heartbeat every settings().heartbeat_period, starting with the first tick.
     void tick(hal::Microseconds now);
+    // One piece of the ended assembly's work: up to kBranchPointsPerWork records and one
+    // TableStore::save_step; once both are done, what waited in kFinishing. Every
+    // background pass. False when nothing was left to do.
+    bool work();
+    // The ended assembly's save or records are not all out yet.
+    bool finishing_work() const;
 
     // Replaces the table with `staged` and saves it (*saved: the store took it);
-    // kNotReady while a series runs, kOverflow if it does not fit: the table is then
-    // unchanged.
+    // kNotReady while a series runs or finishing_work(), kOverflow if it does not fit: the table is
+    // then unchanged.
     hal::Status replace_table(const mitpar::learner::StateTable& staged, bool* saved = nullptr);
 
     const mitpar::learner::StateTable& table() const { return table_; }
@@ -163,6 +181,10 @@ class LearnerService {
     void report_probe(protocol::ProbeOutcome outcome, protocol::AssemblyReason reason);
     void learn();
     void report(protocol::AssemblyOutcome outcome, protocol::AssemblyReason reason);
+    void send_branch_points();
+    // Begins the next assembly, or ends the run (idle) if none is left; waits in kFinishing
+    // while finishing_work().
+    void carry_on();
 
     mitpar::learner::StateTable& table_;
     TableStore* store_;
@@ -211,6 +233,12 @@ class LearnerService {
     SendFailures send_failures_{};
     std::uint32_t save_failures_ = 0;
     std::uint32_t states_rejected_ = 0;
+
+    // The ended assembly's branch points still to send (driver_.record()'s, from report_next_).
+    bool reporting_ = false;
+    std::uint32_t report_next_ = 0;
+    std::int32_t report_remaining_ = 0;  // the stored distance of the next one, if inserted
+    bool report_inserted_ = false;
 };
 
 }  // namespace mitpar::firmware::learner

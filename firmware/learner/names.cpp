@@ -16,6 +16,8 @@ const char* to_string(SeriesState state) {
             return "withdrawing";
         case SeriesState::kAwaitingServo:
             return "awaiting the servo (tripped: `reset` it)";
+        case SeriesState::kFinishing:
+            return "finishing the last assembly (table save, records)";
     }
     return "unknown";
 }

@@ -67,61 +67,160 @@ bool TableStore::read_body(unsigned copy, const Header& header) {
     return lrn::crc32(scratch_.data(), header.length) == header.body_crc;
 }
 
-void TableStore::find_newest() {
-    generation_ = 0;
-    for (unsigned copy = 0; copy < 2; ++copy) {
-        const Header h = read_header(copy);
-        if (h.valid && h.generation > generation_ && read_body(copy, h)) {
-            generation_ = h.generation;
-            newest_copy_ = copy;
-        }
+hal::Status TableStore::save(const lrn::StateTable& table) {
+    const hal::Status status = begin_save(table);
+    if (status != hal::Status::kOk) {
+        return status;
     }
+    while (save_step()) {
+    }
+    return last_save_;
 }
 
-hal::Status TableStore::save(const lrn::StateTable& table) {
+hal::Status TableStore::begin_save(const lrn::StateTable& table) {
+    if (saving()) {
+        return hal::Status::kNotReady;
+    }
     if (lrn::table_binary_size(table) > body_capacity() ||
         lrn::table_binary_size(table) > scratch_.size()) {
         return hal::Status::kOverflow;
     }
-    // Bodies are checked too: a newest copy damaged since it was written must not make
-    // the save overwrite the only good one.
-    find_newest();
-    std::size_t length = 0;
-    if (lrn::write_table_binary(table, scratch_.data(), scratch_.size(), &length) !=
-        lrn::BinaryStatus::kOk) {
-        return hal::Status::kOverflow;
+    saving_ = &table;
+    // The valid headers, the higher generation first; of two equal, copy A first.
+    candidate_count_ = 0;
+    for (unsigned copy = 0; copy < 2; ++copy) {
+        const Header h = read_header(copy);
+        if (!h.valid) {
+            continue;
+        }
+        unsigned at = candidate_count_;
+        if (at == 1 && h.generation > candidates_[0].generation) {
+            candidates_[1] = candidates_[0];
+            candidate_copy_[1] = candidate_copy_[0];
+            at = 0;
+        }
+        candidates_[at] = h;
+        candidate_copy_[at] = copy;
+        ++candidate_count_;
     }
-    const unsigned target = generation_ == 0 ? 0 : 1 - newest_copy_;
+    newest_generation_ = 0;
+    candidate_ = 0;
+    offset_ = 0;
+    crc_ = 0;
+    phase_ = candidate_count_ > 0 ? Phase::kCheck : Phase::kSerialise;
+    return hal::Status::kOk;
+}
+
+bool TableStore::save_step() {
+    switch (phase_) {
+        case Phase::kNone:
+            return false;
+        case Phase::kCheck:
+            check_step();
+            break;
+        case Phase::kSerialise:
+            serialise_step();
+            break;
+        case Phase::kBody:
+            body_step();
+            break;
+        case Phase::kSeal:
+            seal_step();
+            break;
+    }
+    return saving();
+}
+
+// The newest good copy is the first candidate whose body passes its CRC; the save then
+// goes over the other copy.
+void TableStore::check_step() {
+    const Header& h = candidates_[candidate_];
+    const std::size_t base = candidate_copy_[candidate_] * copy_words() + kTableCopyHeaderWords;
+    for (std::size_t n = 0; n < kTableSaveWordsPerStep && offset_ < h.length; ++n) {
+        const std::uint32_t word = memory_.load(base + offset_ / 4);
+        std::uint8_t bytes[4];
+        std::size_t count = 0;
+        for (; count < 4 && offset_ + count < h.length; ++count) {
+            bytes[count] = static_cast<std::uint8_t>(word >> (24 - 8 * count));
+        }
+        crc_ = lrn::crc32(bytes, count, crc_);
+        offset_ += count;
+    }
+    if (offset_ < h.length) {
+        return;
+    }
+    if (crc_ == h.body_crc) {
+        newest_generation_ = h.generation;
+        newest_save_copy_ = candidate_copy_[candidate_];
+        phase_ = Phase::kSerialise;
+        return;
+    }
+    offset_ = 0;
+    crc_ = 0;
+    if (++candidate_ >= candidate_count_) {
+        phase_ = Phase::kSerialise;  // no good copy: newest_generation_ stays 0
+    }
+}
+
+void TableStore::serialise_step() {
+    if (lrn::write_table_binary(*saving_, scratch_.data(), scratch_.size(), &length_) !=
+            lrn::BinaryStatus::kOk ||
+        length_ > body_capacity()) {
+        finish(hal::Status::kOverflow);
+        return;
+    }
+    target_ = newest_generation_ == 0 ? 0 : 1 - newest_save_copy_;
     // After the largest generation the count starts again at 1 (0 marks no copy); the other
     // copy, numbered higher, is retired once this one is whole, so load() takes this one.
-    const bool restart = generation_ == kLastGeneration;
-    const std::uint32_t generation = restart ? 1 : generation_ + 1;
-    const std::size_t base = target * copy_words();
+    restart_ = newest_generation_ == kLastGeneration;
+    target_generation_ = restart_ ? 1 : newest_generation_ + 1;
+    offset_ = 0;
+    crc_ = 0;
+    memory_.store(target_ * copy_words() + kMagicWord, 0);
+    phase_ = Phase::kBody;
+}
 
-    memory_.store(base + kMagicWord, 0);
-    for (std::size_t i = 0; i < length; i += 4) {
+void TableStore::body_step() {
+    const std::size_t base = target_ * copy_words() + kTableCopyHeaderWords;
+    const std::size_t begin = offset_;
+    for (std::size_t n = 0; n < kTableSaveWordsPerStep && offset_ < length_; ++n) {
         std::uint32_t word = 0;
         for (std::size_t b = 0; b < 4; ++b) {
-            const std::uint8_t byte = i + b < length ? scratch_[i + b] : 0;
+            const std::uint8_t byte = offset_ + b < length_ ? scratch_[offset_ + b] : 0;
             word |= static_cast<std::uint32_t>(byte) << (24 - 8 * b);
         }
-        memory_.store(base + kTableCopyHeaderWords + i / 4, word);
+        memory_.store(base + offset_ / 4, word);
+        offset_ += 4;
     }
-    const std::uint32_t body_crc = lrn::crc32(scratch_.data(), length);
-    const auto length32 = static_cast<std::uint32_t>(length);
-    memory_.store(base + kGenerationWord, generation);
-    memory_.store(base + kLengthWord, length32);
-    memory_.store(base + kBodyCrcWord, body_crc);
-    memory_.store(base + kHeaderCrcWord,
-                  header_crc(kTableCopyMagic, generation, length32, body_crc));
-    memory_.store(base + kMagicWord, kTableCopyMagic);
-    if (restart) {
-        memory_.store((1 - target) * copy_words() + kMagicWord, 0);
+    const std::size_t end = offset_ < length_ ? offset_ : length_;
+    crc_ = lrn::crc32(scratch_.data() + begin, end - begin, crc_);
+    if (offset_ >= length_) {
+        phase_ = Phase::kSeal;
     }
+}
 
-    generation_ = generation;
-    newest_copy_ = target;
-    return hal::Status::kOk;
+// Words 1..4, then the magic that makes the copy valid.
+void TableStore::seal_step() {
+    const std::size_t base = target_ * copy_words();
+    const auto length32 = static_cast<std::uint32_t>(length_);
+    memory_.store(base + kGenerationWord, target_generation_);
+    memory_.store(base + kLengthWord, length32);
+    memory_.store(base + kBodyCrcWord, crc_);
+    memory_.store(base + kHeaderCrcWord,
+                  header_crc(kTableCopyMagic, target_generation_, length32, crc_));
+    memory_.store(base + kMagicWord, kTableCopyMagic);
+    if (restart_) {
+        memory_.store((1 - target_) * copy_words() + kMagicWord, 0);
+    }
+    generation_ = target_generation_;
+    newest_copy_ = target_;
+    finish(hal::Status::kOk);
+}
+
+void TableStore::finish(hal::Status status) {
+    last_save_ = status;
+    saving_ = nullptr;
+    phase_ = Phase::kNone;
 }
 
 hal::Status TableStore::load(lrn::StateTable& table) {

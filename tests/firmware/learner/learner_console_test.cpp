@@ -157,6 +157,9 @@ TEST(LearnerConsole, StopEndsTheSeries) {
     EXPECT_THAT(t.type("stop"), HasSubstr("error: no series is running"));
     t.type("start 20");
     t.rig.pump(30);
+    while (t.rig.service.status().state != SeriesState::kMoving) {
+        t.rig.pump(1);  // into an assembly's search
+    }
     const std::uint32_t assembly = t.rig.service.status().assembly;
     EXPECT_THAT(t.type("stop"), HasSubstr("stopped during assembly " + std::to_string(assembly)));
     EXPECT_FALSE(t.rig.service.running());

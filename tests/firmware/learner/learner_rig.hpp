@@ -164,10 +164,18 @@ struct Rig {
         out.on_started = [this](std::uint32_t) { goal = draw_goal(errors); };
     }
 
-    // Answers what the service asked for, oldest first; `limit` answers at most.
+    // Answers what the service asked for, oldest first; `limit` answers at most. With
+    // nothing to answer, gives the service background passes (work()) while it has work.
     std::size_t pump(std::size_t limit = 1000000) {
         std::size_t n = 0;
-        while (!out.pending.empty() && n < limit) {
+        while (n < limit) {
+            if (out.pending.empty()) {
+                if (!service.work()) {
+                    break;
+                }
+                ++passes;
+                continue;
+            }
             const Pending p = out.pending.front();
             out.pending.pop_front();
             ++n;
@@ -192,6 +200,16 @@ struct Rig {
 
     // The operator's `reset` as the learner sees it: the servo running again, its trip
     // resets one more.
+    // Finishes the ended assembly's work as the background passes would; their number.
+    std::size_t finish_work() {
+        std::size_t n = 0;
+        while (service.work()) {
+            ++n;
+        }
+        passes += n;
+        return n;
+    }
+
     void reset_servo() {
         protocol::ServoStatus reset;
         reset.amplifiers_enabled = 0x3F;
@@ -216,6 +234,7 @@ struct Rig {
     lrn::Random errors;
     double goal = 0.0;
     std::uint32_t servo_resets = 0;
+    std::size_t passes = 0;  // work() calls that had work
 };
 
 }  // namespace mitpar::firmware::learner::fixture

@@ -534,5 +534,153 @@ TEST(LearnerService, RestoreLoadsTheStoredTableAndSameSeedSameSeries) {
     }
 }
 
+namespace end_work {
+
+// Answers the oldest request the service made, without giving it a background pass.
+void answer_one(Rig& rig) {
+    ASSERT_FALSE(rig.out.pending.empty());
+    const fixture::Pending p = rig.out.pending.front();
+    rig.out.pending.pop_front();
+    if (p.kind == fixture::Pending::kOffsetReset) {
+        rig.service.on_offsets_reset(protocol::OffsetResult::kOk);
+    } else {
+        rig.service.on_settled(fixture::toy_settled(p.set_point, rig.goal));
+    }
+}
+
+// Runs assemblies (with background passes) until one ends inserted with at least
+// `points` branch points; returns when its result record is out, before any work() after.
+void run_to_an_insertion(Rig& rig, std::uint32_t points) {
+    for (;;) {
+        const std::size_t results = rig.out.results().size();
+        answer_one(rig);
+        if (rig.out.results().size() > results) {
+            const protocol::AssemblyRecord last = rig.out.results().back();
+            if (last.outcome == protocol::AssemblyOutcome::kInserted &&
+                last.branch_points >= points) {
+                return;
+            }
+        }
+        while (rig.out.pending.empty() && rig.service.work()) {
+        }
+        ASSERT_FALSE(rig.out.pending.empty()) << "the series ended first";
+    }
+}
+
+}  // namespace end_work
+
+// The inserted assembly's records and table save go out a piece a background pass, in
+// order; the withdraw settling first does not begin the next assembly before they are out.
+TEST(LearnerService, AnAssemblysEndWorkGoesOutInBoundedPiecesBeforeTheNextBegins) {
+    Rig rig;
+    ASSERT_EQ(rig.service.start(30), hal::Status::kOk);
+    end_work::run_to_an_insertion(rig, 2);
+    const protocol::AssemblyRecord result = rig.out.results().back();
+    const std::size_t points_before = rig.out.branch_points.size();
+    const std::size_t records_before = rig.out.records.size();
+    const std::uint32_t generation = rig.service.status().table_generation;
+    EXPECT_TRUE(rig.service.finishing_work());
+    EXPECT_TRUE(rig.store.saving());
+    EXPECT_EQ(rig.out.branch_points.size(), points_before);  // none yet: all go in pieces
+
+    // The withdraw settles at once: the learner waits.
+    ASSERT_EQ(rig.out.pending.size(), 1u);
+    end_work::answer_one(rig);
+    EXPECT_EQ(rig.service.status().state, SeriesState::kFinishing);
+    EXPECT_TRUE(rig.service.running());
+    EXPECT_EQ(rig.out.records.size(), records_before);
+    EXPECT_TRUE(rig.out.pending.empty());
+
+    std::size_t passes = 0;
+    while (rig.service.finishing_work()) {
+        const std::size_t sent = rig.out.branch_points.size();
+        ASSERT_TRUE(rig.service.work());
+        ++passes;
+        EXPECT_LE(rig.out.branch_points.size() - sent, kBranchPointsPerWork);
+        if (rig.service.finishing_work()) {
+            EXPECT_EQ(rig.service.status().state, SeriesState::kFinishing);
+            EXPECT_EQ(rig.out.records.size(), records_before);
+            EXPECT_EQ(rig.service.status().table_generation, generation);
+        }
+    }
+    EXPECT_GT(passes, 1u);
+    EXPECT_EQ(rig.service.status().table_generation, generation + 1);
+    ASSERT_EQ(rig.out.branch_points.size(), points_before + result.branch_points);
+    for (std::uint32_t i = 0; i < result.branch_points; ++i) {
+        EXPECT_EQ(rig.out.branch_points[points_before + i].assembly, result.number);
+        EXPECT_EQ(rig.out.branch_points[points_before + i].index, i);
+    }
+    // The next assembly began in the pass that finished the work.
+    EXPECT_EQ(rig.service.status().state, SeriesState::kResetting);
+    ASSERT_EQ(rig.out.records.size(), records_before + 1);
+    EXPECT_EQ(rig.out.records.back().outcome, protocol::AssemblyOutcome::kStarted);
+    EXPECT_EQ(rig.out.records.back().number, result.number + 1);
+    EXPECT_FALSE(rig.service.work());
+
+    // What is on the memory board is the table, exactly.
+    TestTable loaded;
+    ASSERT_EQ(rig.store.load(loaded), hal::Status::kOk);
+    std::string text(64 * 1024, '\0');
+    text.resize(lrn::dump_table_text(loaded, text.data(), text.size()).bytes);
+    EXPECT_EQ(text, rig.table_text());
+}
+
+// stop() during the withdraw after an insertion leaves the learner idle with the save and
+// records not yet out; a start() then waits for them, and its first record follows them.
+TEST(LearnerService, AStartBeforeTheLastWorkIsOutWaitsForIt) {
+    Rig rig;
+    ASSERT_EQ(rig.service.start(30), hal::Status::kOk);
+    end_work::run_to_an_insertion(rig, 1);
+    const protocol::AssemblyRecord result = rig.out.results().back();
+    const std::size_t points_before = rig.out.branch_points.size();
+    const std::uint32_t generation = rig.service.status().table_generation;
+    ASSERT_EQ(rig.service.status().state, SeriesState::kWithdrawing);
+    EXPECT_TRUE(rig.service.stop());
+    EXPECT_FALSE(rig.service.running());
+    rig.out.pending.clear();
+    ASSERT_TRUE(rig.service.finishing_work());
+    EXPECT_EQ(rig.service.replace_table(TestTable{}), hal::Status::kNotReady);
+
+    ASSERT_EQ(rig.service.start(2), hal::Status::kOk);
+    EXPECT_EQ(rig.service.status().state, SeriesState::kFinishing);
+    EXPECT_TRUE(rig.out.pending.empty());  // no offset reset asked for yet
+    EXPECT_EQ(rig.service.start(2), hal::Status::kNotReady);
+    const std::size_t records_before = rig.out.records.size();
+    while (rig.service.finishing_work()) {
+        EXPECT_EQ(rig.out.records.size(), records_before);
+        ASSERT_TRUE(rig.service.work());
+    }
+    EXPECT_EQ(rig.out.branch_points.size(), points_before + result.branch_points);
+    EXPECT_EQ(rig.service.status().table_generation, generation + 1);
+    ASSERT_EQ(rig.out.records.size(), records_before + 1);
+    EXPECT_EQ(rig.out.records.back().outcome, protocol::AssemblyOutcome::kStarted);
+    EXPECT_EQ(rig.out.records.back().number, 1u);
+    EXPECT_EQ(rig.service.status().state, SeriesState::kResetting);
+}
+
+// stop() while the learner waits for the last assembly's work ends the series there; the
+// work still finishes, and nothing begins after it.
+TEST(LearnerService, StopWhileFinishingEndsTheSeriesAndTheWorkStillFinishes) {
+    Rig rig;
+    ASSERT_EQ(rig.service.start(30), hal::Status::kOk);
+    end_work::run_to_an_insertion(rig, 2);
+    const protocol::AssemblyRecord result = rig.out.results().back();
+    const std::size_t points_before = rig.out.branch_points.size();
+    const std::uint32_t generation = rig.service.status().table_generation;
+    end_work::answer_one(rig);  // the withdraw
+    ASSERT_EQ(rig.service.status().state, SeriesState::kFinishing);
+
+    EXPECT_TRUE(rig.service.stop());
+    EXPECT_FALSE(rig.service.running());
+    const std::size_t records = rig.out.records.size();
+    while (rig.service.work()) {
+    }
+    EXPECT_EQ(rig.out.branch_points.size(), points_before + result.branch_points);
+    EXPECT_EQ(rig.service.status().table_generation, generation + 1);
+    EXPECT_EQ(rig.out.records.size(), records);
+    EXPECT_FALSE(rig.service.running());
+    EXPECT_TRUE(rig.out.pending.empty());
+}
+
 }  // namespace
 }  // namespace mitpar::firmware::learner

@@ -22,7 +22,10 @@ class TearingStore final : public WordStore {
   public:
     explicit TearingStore(std::vector<std::uint32_t>& memory) : memory_(memory) {}
     std::size_t word_count() const override { return memory_.size(); }
-    std::uint32_t load(std::size_t index) const override { return memory_.at(index); }
+    std::uint32_t load(std::size_t index) const override {
+        ++loaded_;
+        return memory_.at(index);
+    }
     void store(std::size_t index, std::uint32_t value) override {
         const std::size_t bytes = budget_ < 4 ? budget_ : 4;
         const std::uint32_t mask = bytes == 4 ? 0xFFFFFFFFu : ~(0xFFFFFFFFu >> (8 * bytes));
@@ -32,11 +35,13 @@ class TearingStore final : public WordStore {
     }
     void set_budget(std::size_t bytes) { budget_ = bytes; }
     std::size_t stored() const { return stored_; }
+    std::size_t loaded() const { return loaded_; }  // words
 
   private:
     std::vector<std::uint32_t>& memory_;
     std::size_t budget_ = std::numeric_limits<std::size_t>::max();
     std::size_t stored_ = 0;
+    mutable std::size_t loaded_ = 0;
 };
 
 void fill(Table& table, int rows, int salt) {
@@ -64,7 +69,10 @@ struct Board {
     TableStore store{words, scratch};
 
     std::string load_text(hal::Status* status = nullptr) {
-        TableStore fresh(words, scratch);  // a reboot: nothing known but the memory
+        // A reboot: nothing known but the memory (a scratch of its own, so that a save in
+        // progress in `store` can go on after the look).
+        std::vector<std::uint8_t> own(scratch.size());
+        TableStore fresh(words, own);
         Table table;
         const hal::Status s = fresh.load(table);
         if (status != nullptr) {
@@ -259,6 +267,43 @@ TEST(TableStore, ASaveThatRestartsTheGenerationsTornAnywhereLeavesATable) {
             break;
         }
     }
+}
+
+// A save in progress, piece by piece: no piece loads or stores more than the bound (the
+// last one adds the header), a full table takes several, and a reset after any piece (the
+// save never finished) leaves the previous table loadable; the finished save, the new one.
+TEST(TableStore, ASaveInProgressIsBoundedAPieceAndAResetAfterAnyPieceKeepsTheTable) {
+    Table previous, next;
+    fill(previous, 60, 1);
+    fill(next, 64, 2);
+    Board board;
+    ASSERT_EQ(board.store.save(previous), hal::Status::kOk);
+    ASSERT_EQ(board.store.save(previous), hal::Status::kOk);  // both copies hold a table
+
+    ASSERT_EQ(board.store.begin_save(next), hal::Status::kOk);
+    EXPECT_TRUE(board.store.saving());
+    EXPECT_EQ(board.store.begin_save(next), hal::Status::kNotReady);
+    std::size_t pieces = 0;
+    bool more = true;
+    while (more) {
+        const std::size_t loads = board.words.loaded();
+        const std::size_t stores = board.words.stored() / 4;
+        more = board.store.save_step();
+        ++pieces;
+        EXPECT_LE(board.words.loaded() - loads + board.words.stored() / 4 - stores,
+                  kTableSaveWordsPerStep + kTableCopyHeaderWords + 1)
+            << "piece " << pieces;
+        const std::string loaded = board.load_text();
+        if (more) {
+            ASSERT_EQ(loaded, text_of(previous)) << "reset after piece " << pieces;
+            EXPECT_EQ(board.store.generation(), 2u);
+        }
+    }
+    EXPECT_GT(pieces, 4u);
+    EXPECT_EQ(board.store.last_save(), hal::Status::kOk);
+    EXPECT_EQ(board.store.generation(), 3u);
+    EXPECT_EQ(board.load_text(), text_of(next));
+    EXPECT_FALSE(board.store.save_step());
 }
 
 TEST(TableStore, RefusesWhatDoesNotFitAndLoadsOnlyIntoAnEmptyTable) {
