@@ -59,33 +59,63 @@ std::size_t table_binary_size(const StateTable& table) {
     return kTableBinaryHeader + table.size() * kTableBinaryEntry + 4;
 }
 
+BinaryStatus TableBinaryWriter::begin(const StateTable& table, std::uint8_t* out,
+                                      std::size_t size) {
+    table_ = &table;
+    out_ = out;
+    p_ = out;
+    next_ = 0;
+    done_ = true;
+    if (size < table_binary_size(table)) {
+        return BinaryStatus::kBufferTooSmall;
+    }
+    for (std::uint8_t c : kMagic) {
+        *p_++ = c;
+    }
+    put16(p_, kTableBinaryVersion);
+    put16(p_, static_cast<std::uint16_t>(kSavedMoves));
+    put32(p_, static_cast<std::uint32_t>(table.size()));
+    crc_ = crc32(out_, kTableBinaryHeader);
+    done_ = false;
+    return BinaryStatus::kOk;
+}
+
+bool TableBinaryWriter::write_entries(std::size_t entries) {
+    if (done_) {
+        return false;
+    }
+    std::uint8_t* const from = p_;
+    for (std::size_t n = 0; n < entries && next_ < table_->size(); ++n, ++next_) {
+        const StateEntry& e = table_->at(next_);
+        *p_++ = e.key.count;
+        for (std::int16_t v : e.key.index) {
+            put16(p_, static_cast<std::uint16_t>(v));
+        }
+        for (std::int16_t v : e.distance) {
+            put16(p_, static_cast<std::uint16_t>(v));
+        }
+        put32(p_, e.visits);
+    }
+    crc_ = crc32(from, static_cast<std::size_t>(p_ - from), crc_);
+    if (next_ < table_->size()) {
+        return true;
+    }
+    put32(p_, crc_);
+    done_ = true;
+    return false;
+}
+
 BinaryStatus write_table_binary(const StateTable& table, std::uint8_t* out, std::size_t size,
                                 std::size_t* written) {
     *written = 0;
-    const std::size_t total = table_binary_size(table);
-    if (size < total) {
-        return BinaryStatus::kBufferTooSmall;
+    TableBinaryWriter writer;
+    const BinaryStatus status = writer.begin(table, out, size);
+    if (status != BinaryStatus::kOk) {
+        return status;
     }
-    std::uint8_t* p = out;
-    for (std::uint8_t c : kMagic) {
-        *p++ = c;
+    while (writer.write_entries(table.size())) {
     }
-    put16(p, kTableBinaryVersion);
-    put16(p, static_cast<std::uint16_t>(kSavedMoves));
-    put32(p, static_cast<std::uint32_t>(table.size()));
-    for (std::size_t i = 0; i < table.size(); ++i) {
-        const StateEntry& e = table.at(i);
-        *p++ = e.key.count;
-        for (std::int16_t v : e.key.index) {
-            put16(p, static_cast<std::uint16_t>(v));
-        }
-        for (std::int16_t v : e.distance) {
-            put16(p, static_cast<std::uint16_t>(v));
-        }
-        put32(p, e.visits);
-    }
-    put32(p, crc32(out, total - 4));
-    *written = total;
+    *written = writer.written();
     return BinaryStatus::kOk;
 }
 

@@ -104,6 +104,7 @@ hal::Status TableStore::begin_save(const lrn::StateTable& table) {
         ++candidate_count_;
     }
     newest_generation_ = 0;
+    binary_begun_ = false;
     candidate_ = 0;
     offset_ = 0;
     crc_ = 0;
@@ -163,9 +164,18 @@ void TableStore::check_step() {
 }
 
 void TableStore::serialise_step() {
-    if (lrn::write_table_binary(*saving_, scratch_.data(), scratch_.size(), &length_) !=
-            lrn::BinaryStatus::kOk ||
-        length_ > body_capacity()) {
+    if (!binary_begun_) {
+        binary_begun_ = true;
+        if (binary_.begin(*saving_, scratch_.data(), scratch_.size()) != lrn::BinaryStatus::kOk) {
+            finish(hal::Status::kOverflow);
+        }
+        return;
+    }
+    if (binary_.write_entries(kTableSaveEntriesPerStep)) {
+        return;
+    }
+    length_ = binary_.written();
+    if (length_ > body_capacity()) {
         finish(hal::Status::kOverflow);
         return;
     }

@@ -19,7 +19,8 @@
 // kTableSaveWordsPerStep words of the memory board: the newest copy's body checked (a copy
 // damaged since it was written must not make the save overwrite the only good one), the
 // table put into the scratch in binary, the body written, and last the header words and
-// the magic. A save left unfinished (a reset) is a save cut short: the previous table loads.
+// the magic (the binary form, kTableSaveEntriesPerStep entries a step, touches only the
+// scratch). A save left unfinished (a reset) is a save cut short: the previous table loads.
 #pragma once
 
 #include <cstddef>
@@ -39,6 +40,9 @@ inline constexpr std::size_t kTableCopyHeaderWords = 5;
 // the 5 header words and, after a generation restart, retires the other copy). Measured
 // on the emulated 68020: see docs/learner-save.md.
 inline constexpr std::size_t kTableSaveWordsPerStep = 48;
+// Table entries one save_step() puts into binary form at most (about 10 words each, no
+// memory-board access); measured the same way.
+inline constexpr std::size_t kTableSaveEntriesPerStep = 8;
 
 // Bytes of write_table_binary's output for a table of `capacity` states.
 constexpr std::size_t table_binary_capacity(std::size_t capacity) {
@@ -118,6 +122,8 @@ class TableStore {
     unsigned newest_save_copy_ = 0;
     std::size_t offset_ = 0;  // bytes of the body checked or written
     std::uint32_t crc_ = 0;   // of those bytes
+    mitpar::learner::TableBinaryWriter binary_{};
+    bool binary_begun_ = false;
     std::size_t length_ = 0;  // of the body being written
     unsigned target_ = 0;
     std::uint32_t target_generation_ = 0;

@@ -59,6 +59,30 @@ TEST_F(TableBinaryFormat, RoundTrips) {
     EXPECT_EQ(text_of(copy), kRows);
 }
 
+// Written in pieces of any size, the bytes are write_table_binary's.
+TEST_F(TableBinaryFormat, ThePiecewiseWriterWritesTheSameBytes) {
+    std::vector<std::uint8_t> whole(table_binary_size(source_) + 8, 0xAA);
+    std::size_t written = 0;
+    ASSERT_EQ(write_table_binary(source_, whole.data(), whole.size(), &written), BinaryStatus::kOk);
+    for (std::size_t piece = 1; piece <= source_.size() + 1; ++piece) {
+        std::vector<std::uint8_t> out(whole.size(), 0xAA);
+        TableBinaryWriter writer;
+        ASSERT_EQ(writer.begin(source_, out.data(), out.size()), BinaryStatus::kOk);
+        std::size_t calls = 1;
+        while (writer.write_entries(piece)) {
+            ++calls;
+        }
+        EXPECT_EQ(calls, (source_.size() + piece - 1) / piece) << "pieces of " << piece;
+        EXPECT_EQ(writer.written(), written);
+        EXPECT_EQ(out, whole) << "pieces of " << piece;
+        EXPECT_FALSE(writer.write_entries(piece));
+    }
+    TableBinaryWriter small;
+    std::vector<std::uint8_t> out(table_binary_size(source_) - 1);
+    EXPECT_EQ(small.begin(source_, out.data(), out.size()), BinaryStatus::kBufferTooSmall);
+    EXPECT_FALSE(small.write_entries(1));
+}
+
 TEST_F(TableBinaryFormat, EveryFlippedBitIsCaught) {
     const std::vector<std::uint8_t> image = image_of(source_);
     for (std::size_t byte = 0; byte < image.size(); ++byte) {
