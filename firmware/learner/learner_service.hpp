@@ -96,7 +96,7 @@ struct LearnerStatus {
 inline constexpr std::uint32_t kMaxWithdrawOverloads = 30;
 
 // Branch-point records one work() call sends at most. Measured on the emulated 68020: see
-// docs/learner-save.md.
+// docs/architecture.md ("The learner's end of an assembly").
 inline constexpr std::uint32_t kBranchPointsPerWork = 8;
 
 class LearnerService {

@@ -38,7 +38,7 @@ inline constexpr std::uint32_t kTableCopyMagic = 0x4D4C5443u;  // "MLTC"
 inline constexpr std::size_t kTableCopyHeaderWords = 5;
 // Memory-board words one save_step() loads or stores at most (its last piece also stores
 // the 5 header words and, after a generation restart, retires the other copy). Measured
-// on the emulated 68020: see docs/learner-save.md.
+// on the emulated 68020: see docs/architecture.md ("The learner's end of an assembly").
 inline constexpr std::size_t kTableSaveWordsPerStep = 48;
 // Table entries one save_step() puts into binary form at most (about 10 words each, no
 // memory-board access); measured the same way.
