@@ -310,11 +310,10 @@ bool LearnerService::work() {
     if (!finishing_work()) {
         return false;
     }
+    // One piece a pass: the records first (the host waits for them), then the save.
     if (reporting_) {
         send_branch_points();
-    }
-    if (store_ != nullptr && store_->saving() && !store_->save_step() &&
-        store_->last_save() != hal::Status::kOk) {
+    } else if (!store_->save_step() && store_->last_save() != hal::Status::kOk) {
         ++save_failures_;
     }
     if (!finishing_work() && state_ == SeriesState::kFinishing) {

@@ -12,7 +12,7 @@
 //          could not be sent; a fault Abort or stop() ends the series at once
 //     AssemblyRecord{result}, then one BranchPointRecord per branch point, in order
 //
-// The save and the branch-point records go out in pieces, one each per work() call (a
+// The branch-point records and then the save go out in pieces, one per work() call (a
 // background pass), so that no pass holds the learner (and its heartbeat) for long. Until
 // both are out the next assembly does not begin: a withdraw that settles first, or a
 // start() or probe() after an end that left the learner idle, waits in kFinishing, and
@@ -136,9 +136,9 @@ class LearnerService {
     void on_abort(const protocol::Abort& abort);
     // Heartbeat every settings().heartbeat_period, starting with the first tick.
     void tick(hal::Microseconds now);
-    // One piece of the ended assembly's work: up to kBranchPointsPerWork records and one
-    // TableStore::save_step; once both are done, what waited in kFinishing. Every
-    // background pass. False when nothing was left to do.
+    // One piece of the ended assembly's work: up to kBranchPointsPerWork records, or once
+    // they are out one TableStore::save_step; once both are done, what waited in
+    // kFinishing. Every background pass. False when nothing was left to do.
     bool work();
     // The ended assembly's save or records are not all out yet.
     bool finishing_work() const;

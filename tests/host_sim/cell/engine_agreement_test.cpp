@@ -57,10 +57,12 @@ TEST(EngineAgreement, BasicSeriesSucceedAndLearnAlikeOnBothEngines) {
                                   emulated_engine(images::image_dir())));
         ASSERT_TRUE(native.back().outcome.completed) << native.back().outcome.error;
         ASSERT_TRUE(emulated.back().outcome.completed) << emulated.back().outcome.error;
-        std::printf("seed %llu: success native %.3f emulated %.3f\n",
-                    static_cast<unsigned long long>(seed),
-                    native.back().summary.success_rate.value_or(0.0),
-                    emulated.back().summary.success_rate.value_or(0.0));
+        std::printf(
+            "seed %llu: success native %.3f emulated %.3f; mean PI1 native %.3f emulated "
+            "%.3f\n",
+            static_cast<unsigned long long>(seed), native.back().summary.success_rate.value_or(0.0),
+            emulated.back().summary.success_rate.value_or(0.0),
+            figures_of({native.back()}).mean_pi1, figures_of({emulated.back()}).mean_pi1);
     }
     const Figures n = figures_of(native);
     const Figures e = figures_of(emulated);
