@@ -308,7 +308,14 @@ bool LearnerService::finishing_work() const {
 
 bool LearnerService::work() {
     if (!finishing_work()) {
+        just_ended_ = false;
         return false;
+    }
+    if (just_ended_) {
+        // The pass that ended the assembly (backtracking, its result record, the withdraw)
+        // has had its share.
+        just_ended_ = false;
+        return true;
     }
     // One piece a pass: the records first (the host waits for them), then the save.
     if (reporting_) {
@@ -361,6 +368,7 @@ void LearnerService::report(protocol::AssemblyOutcome outcome, protocol::Assembl
     report_inserted_ = outcome == protocol::AssemblyOutcome::kInserted;
     report_next_ = 0;
     reporting_ = record.count > 0;
+    just_ended_ = true;
 }
 
 void LearnerService::send_branch_points() {

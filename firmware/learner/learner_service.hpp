@@ -11,16 +11,18 @@
 //          the offset reset needs the peg out of the hole; at once if the withdraw
 //          could not be sent; a fault Abort or stop() ends the series at once
 //     AssemblyRecord{result}, then one BranchPointRecord per branch point, in order
+//   then the next assembly, until N are done, stop() or a fault Abort (sensor, servo,
+//   heartbeat: the cell needs the operator; an overload only ends its assembly).
 //
 // The branch-point records and then the save go out in pieces, one per work() call (a
-// background pass), so that no pass holds the learner (and its heartbeat) for long. Until
+// background pass; none in the pass that ended the assembly), so that no pass holds the
+// learner (and its heartbeat) for long. An Abort in kFinishing is taken as one between
+// assemblies. Until
 // both are out the next assembly does not begin: a withdraw that settles first, or a
 // start() or probe() after an end that left the learner idle, waits in kFinishing, and
 // work() begins it once they are out. Nothing of the next assembly can therefore mix with
 // the last one's records or change the table under its save. stop() in kFinishing ends the
 // run there; the save and records still finish.
-//   then the next assembly, until N are done, stop() or a fault Abort (sensor, servo,
-//   heartbeat: the cell needs the operator; an overload only ends its assembly).
 //
 // The §4.1 probe (probe(N)) runs through the same machine: each approach is announced
 // (ProbeRecord{kStarted}: the host presents the tilted hole), starts like an assembly
@@ -239,6 +241,7 @@ class LearnerService {
     std::uint32_t report_next_ = 0;
     std::int32_t report_remaining_ = 0;  // the stored distance of the next one, if inserted
     bool report_inserted_ = false;
+    bool just_ended_ = false;  // an assembly ended since the last work()
 };
 
 }  // namespace mitpar::firmware::learner
