@@ -14,24 +14,6 @@
 namespace mitpar::sim {
 namespace {
 
-struct MeanSd {
-    double mean = 0.0;
-    double sd = 0.0;
-};
-
-// Population sd, as the table above it.
-MeanSd mean_sd(const std::vector<double>& v) {
-    MeanSd s;
-    for (double x : v) {
-        s.mean += x / static_cast<double>(v.size());
-    }
-    for (double x : v) {
-        s.sd += (x - s.mean) * (x - s.mean) / static_cast<double>(v.size());
-    }
-    s.sd = std::sqrt(s.sd);
-    return s;
-}
-
 constexpr std::size_t kQuantities = 4;
 constexpr const char* kNames[kQuantities] = {"Fx", "Ft", "DFx/DZ", "DFt/DZ"};
 constexpr std::size_t kFigureColumn[kQuantities] = {0, 2, 3, 5};  // in a Figure41Row
@@ -66,6 +48,18 @@ std::optional<double> mean_of(const std::map<double, Quantities>& at, double deg
 }
 
 }  // namespace
+
+MeanSd mean_sd(const std::vector<double>& v) {
+    MeanSd s;
+    for (double x : v) {
+        s.mean += x / static_cast<double>(v.size());
+    }
+    for (double x : v) {
+        s.sd += (x - s.mean) * (x - s.mean) / static_cast<double>(v.size());
+    }
+    s.sd = std::sqrt(s.sd);
+    return s;
+}
 
 void print_figure_4_1_comparison(const cell::ProbeResult& result, std::ostream& out) {
     std::map<double, Quantities> at;

@@ -6,10 +6,18 @@
 // 10.19 / 6.78).
 
 #include <iosfwd>
+#include <vector>
 
 #include "host_sim/cell/cell_probe.hpp"
 
 namespace mitpar::sim {
+
+struct MeanSd {
+    double mean = 0.0;
+    double sd = 0.0;
+};
+// The population sd, as Figure 4.1 gives it.
+MeanSd mean_sd(const std::vector<double>& values);
 
 void print_figure_4_1_comparison(const cell::ProbeResult& result, std::ostream& out);
 

@@ -9,6 +9,7 @@
 
 #include "host_sim/cell/cell_probe.hpp"
 #include "host_sim/cli/figure_4_1.hpp"
+#include "host_sim/cli/figure_4_1_comparison.hpp"
 #include "host_sim/cli/probe_command.hpp"
 #include "host_sim/plant/presets.hpp"
 #include "host_sim/plant/units.hpp"
@@ -54,23 +55,6 @@ ProbeRun probe(const ProbeOptions& o) {
     });
     EXPECT_EQ(run.approaches.size(), run.result.results.size());
     return run;
-}
-
-struct Stats {
-    double mean = 0.0;
-    double sd = 0.0;
-};
-
-Stats stats(const std::vector<double>& v) {
-    Stats s;
-    for (double x : v) {
-        s.mean += x / static_cast<double>(v.size());
-    }
-    for (double x : v) {
-        s.sd += (x - s.mean) * (x - s.mean) / static_cast<double>(v.size());
-    }
-    s.sd = std::sqrt(s.sd);
-    return s;
 }
 
 struct AtAngle {
@@ -122,8 +106,8 @@ TEST(Probe, Figure41TrendsThroughTheCell) {
     for (const AtAngle& a : at) {
         ASSERT_EQ(a.dfx.size(), 3u);
         // No more scattered than Figure 4.1's own (bimodal) 1° data: sd 18% of the mean.
-        const Stats fx = stats(a.fx);
-        const Stats ft = stats(a.ft);
+        const MeanSd fx = mean_sd(a.fx);
+        const MeanSd ft = mean_sd(a.ft);
         EXPECT_LT(fx.sd, 0.2 * std::fabs(fx.mean));
         EXPECT_LT(ft.sd, 0.2 * std::fabs(ft.mean));
         // The lever about 3.45 in; the table's rest a count either way near the limit moves
@@ -133,15 +117,15 @@ TEST(Probe, Figure41TrendsThroughTheCell) {
     }
     // One-point: the tip slides down the inclined wall, dF/dZ = K tan(theta).
     const double expected = std::tan(plant::deg_to_rad(1.5)) / std::tan(plant::deg_to_rad(1.0));
-    const double dfx_ratio = stats(at[1].dfx).mean / stats(at[0].dfx).mean;
-    const double dft_ratio = stats(at[1].dft).mean / stats(at[0].dft).mean;
+    const double dfx_ratio = mean_sd(at[1].dfx).mean / mean_sd(at[0].dfx).mean;
+    const double dft_ratio = mean_sd(at[1].dft).mean / mean_sd(at[0].dft).mean;
     EXPECT_NEAR(dfx_ratio, expected, 0.15 * expected);
     EXPECT_NEAR(dft_ratio, expected, 0.15 * expected);
     // The magnitudes of Figure 4.1 (1°: 5.9..7.6 lb/in and -20.6..-25.8 in·lb/in).
-    EXPECT_GT(stats(at[0].dfx).mean, 5.0);
-    EXPECT_LT(stats(at[0].dfx).mean, 9.0);
-    EXPECT_LT(stats(at[0].dft).mean, -18.0);
-    EXPECT_GT(stats(at[0].dft).mean, -30.0);
+    EXPECT_GT(mean_sd(at[0].dfx).mean, 5.0);
+    EXPECT_LT(mean_sd(at[0].dfx).mean, 9.0);
+    EXPECT_LT(mean_sd(at[0].dft).mean, -18.0);
+    EXPECT_GT(mean_sd(at[0].dft).mean, -30.0);
 }
 
 // Figure 4.1's 1.5° derivatives scatter by 0.23 lb/in: the table under the hole held still
@@ -162,8 +146,8 @@ TEST(Probe, TheTableHoldsTheHoleSoTheLimitStepKeepsFigure41sRatioAndSpread) {
         EXPECT_NEAR(a.result.theta, a.steps.front().theta, 0.5 * count);
         dfx[a.result.angle_deg < 1.25 ? 0 : 1].push_back(a.result.dfx);
     }
-    const Stats one = stats(dfx[0]);
-    const Stats one_and_a_half = stats(dfx[1]);
+    const MeanSd one = mean_sd(dfx[0]);
+    const MeanSd one_and_a_half = mean_sd(dfx[1]);
     const double expected = std::tan(plant::deg_to_rad(1.5)) / std::tan(plant::deg_to_rad(1.0));
     EXPECT_NEAR(one_and_a_half.mean / one.mean, expected, 0.1 * expected);
     // No more scattered than twice Figure 4.1's own.
@@ -172,7 +156,7 @@ TEST(Probe, TheTableHoldsTheHoleSoTheLimitStepKeepsFigure41sRatioAndSpread) {
         for (const Figure41Row& row : figure_4_1(deg)) {
             v.push_back(row[3]);
         }
-        return stats(v).sd;
+        return mean_sd(v).sd;
     };
     EXPECT_LE(one.sd, 2.0 * figure_sd(1.0));
     EXPECT_LE(one_and_a_half.sd, 2.0 * figure_sd(1.5));
@@ -190,7 +174,7 @@ TEST(Probe, TheLimitStepsDerivativeGrowsWithTheTilt) {
     ASSERT_EQ(dfx.size(), 9u);
     double previous = 0.0;
     for (const auto& [deg, values] : dfx) {
-        const double mean = stats(values).mean;
+        const double mean = mean_sd(values).mean;
         EXPECT_GT(mean, previous) << deg << " deg";
         previous = mean;
     }
