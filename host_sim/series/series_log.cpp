@@ -86,6 +86,17 @@ void SeriesLog::finish() {
     waiting_counted_ = 0;
 }
 
+void SeriesLog::on_console(const std::string& board, std::string_view text) {
+    if (sink_ == nullptr) {
+        consoles_[board].append(text);
+    }
+}
+
+std::string_view SeriesLog::console(const std::string& board) const {
+    const auto found = consoles_.find(board);
+    return found == consoles_.end() ? std::string_view{} : std::string_view{found->second};
+}
+
 void SeriesLog::on_branch_point(const protocol::BranchPointRecord& record) {
     // Its assembly's finishing record came just before it: that row's position.
     const bool last = finished_ > 0 && record.assembly == last_number_;

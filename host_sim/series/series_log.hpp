@@ -10,7 +10,10 @@
 
 #include <cstdint>
 #include <deque>
+#include <map>
 #include <optional>
+#include <string>
+#include <string_view>
 #include <vector>
 
 #include "firmware/protocol/messages.hpp"
@@ -38,6 +41,9 @@ class SeriesLog : public SeriesObserver {
 
     void on_assembly(const protocol::AssemblyRecord& record, std::uint64_t sim_time_us) override;
     void on_branch_point(const protocol::BranchPointRecord& record) override;
+    // Kept by a log that keeps everything; a log with a sink leaves the consoles to its
+    // owner (SeriesFiles writes them as they come).
+    void on_console(const std::string& board, std::string_view text) override;
 
     // Hands the rows still waiting to the sink, without windows (none can come now).
     void finish();
@@ -46,6 +52,8 @@ class SeriesLog : public SeriesObserver {
     std::vector<AssemblyRow> rows() const;
     // The branch points kept (none with a sink).
     const std::vector<protocol::BranchPointRecord>& branch_points() const { return branch_points_; }
+    // What `board` printed that the runner handed on (a log without a sink; else empty).
+    std::string_view console(const std::string& board) const;
     // Rows waiting for their window.
     std::size_t held_rows() const { return waiting_.size(); }
     std::size_t finished() const { return finished_; }
@@ -66,6 +74,7 @@ class SeriesLog : public SeriesObserver {
     SeriesRowSink* sink_ = nullptr;
     std::vector<AssemblyRow> kept_;
     std::vector<protocol::BranchPointRecord> branch_points_;
+    std::map<std::string, std::string> consoles_;            // by board
     std::deque<AssemblyRow> waiting_;                        // without windows yet
     std::vector<learner::AssemblyMetrics> waiting_metrics_;  // one per waiting row
     std::size_t waiting_counted_ = 0;                        // waiting rows not zero-move

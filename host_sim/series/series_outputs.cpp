@@ -44,8 +44,9 @@ SeriesSummary write_series_outputs(const fs::path& dir, const SeriesLog& log,
         create_output_dir(dir / "consoles");
     }
     for (const SeriesOutcome::Console& console : outcome.consoles) {
-        write_output_file(dir / "consoles" / (console.board + ".log"),
-                          [&](std::ostream& o) { o << console.text; });
+        write_output_file(dir / "consoles" / (console.board + ".log"), [&](std::ostream& o) {
+            o << log.console(console.board) << console.text;
+        });
     }
     return summary;
 }

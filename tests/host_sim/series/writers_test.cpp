@@ -149,6 +149,21 @@ TEST(Writers, TableTxtIsFigure25) {
     fs::remove_all(dir);
 }
 
+// A log that keeps everything keeps what the runner handed on of each console while the
+// series ran: the console file has it, then the outcome's rest, nothing lost.
+TEST(Writers, ConsoleLogsHaveWhatWasHandedOnThenTheRest) {
+    const fs::path dir = fresh_dir("consoles");
+    SeriesLog log = small_series();
+    log.on_console("learner", "MITPAR learner image\n");
+    log.on_console("learner", "learner> ");
+    SeriesOutcome outcome = small_outcome();
+    outcome.consoles = {{"servo", "servo> "}, {"learner", "status\n"}};
+    write_series_outputs(dir, log, outcome, {"basic", 1, true, ""}, 0.0);
+    EXPECT_EQ(slurp(dir / "consoles" / "learner.log"), "MITPAR learner image\nlearner> status\n");
+    EXPECT_EQ(slurp(dir / "consoles" / "servo.log"), "servo> ");
+    fs::remove_all(dir);
+}
+
 TEST(Writers, SummaryJsonTakesTheLearningFiguresFromTheContextsBaseline) {
     const fs::path dir = fresh_dir("baseline");
     write_series_outputs(dir, small_series(), small_outcome(), {"basic", 1, true, "", 1}, 0.0);
