@@ -104,6 +104,9 @@ struct Learner {
     fl::LearnerService service;
 };
 
+// More than the longest reply's lines (a table dump of the fuzz table's 256 states).
+constexpr int kPassesToFinishAReply = 4096;
+
 bool ends_with(const std::string& text, std::string_view tail) {
     return text.size() >= tail.size() &&
            text.compare(text.size() - tail.size(), tail.size(), tail.data(), tail.size()) == 0;
@@ -123,11 +126,24 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     fl::LearnerConsole console(terminal, learner.service, staging);
     console.begin();
     hal::Microseconds now = 0;
-    while (!terminal.typed_all()) {
+    // Background passes as the image runs them, until every line is read and the last
+    // reply is out (a long one goes out a line a pass): bounded, so a reply that never
+    // ends fails the prompt check below.
+    auto pass = [&] {
         console.poll(budget);
         now += 1000;
         learner.service.tick(now);
+        learner.service.work();
         learner.cell.pump(learner.service, 4);
+    };
+    while (!terminal.typed_all()) {
+        pass();
+    }
+    for (int extra = 0;
+         extra < kPassesToFinishAReply && !ends_with(terminal.output(), fl::kPrompt) &&
+         !ends_with(terminal.output(), fl::kTablePrompt);
+         ++extra) {
+        pass();
     }
     MITPAR_FUZZ_CHECK(lrn::validate(learner.service.config()) == lrn::ConfigField::kNone);
     MITPAR_FUZZ_CHECK(learner.table.size() <= learner.table.capacity());
