@@ -45,15 +45,22 @@ struct ServoView {
     int learner_doorbells = 0;
 };
 
-TEST(PeerLinks, AttachWhatIsFormattedAndTheRestOnALaterTry) {
+// The servo's links to both peers: two in the learner's block, one in force_io's.
+struct ServoLinks {
     ServoView view;
     RingLink to_learner;
     TopicOut status;
     RingLink to_force_io;
-    PeerLinks<3> peers(view.peer_dpram, view.bus.port(BoardId::kServo),
+    PeerLinks<3> peers{view.peer_dpram,
+                       view.bus.port(BoardId::kServo),
                        {PeerLink::ring(to_learner, BoardId::kLearner, protocol::kServoEvents),
                         PeerLink::topic(status, BoardId::kLearner, protocol::kServoStatus),
-                        PeerLink::ring(to_force_io, BoardId::kForceIo, protocol::kMoveEvents)});
+                        PeerLink::ring(to_force_io, BoardId::kForceIo, protocol::kMoveEvents)}};
+};
+
+TEST(PeerLinks, AttachWhatIsFormattedAndTheRestOnALaterTry) {
+    ServoLinks links;
+    auto& [view, to_learner, status, to_force_io, peers] = links;
 
     view.format_learner();
     peers.try_attach();
@@ -69,14 +76,8 @@ TEST(PeerLinks, AttachWhatIsFormattedAndTheRestOnALaterTry) {
 }
 
 TEST(PeerLinks, TryAttachNextTriesOneLinkATimeTakingTurns) {
-    ServoView view;
-    RingLink to_learner;
-    TopicOut status;
-    RingLink to_force_io;
-    PeerLinks<3> peers(view.peer_dpram, view.bus.port(BoardId::kServo),
-                       {PeerLink::ring(to_learner, BoardId::kLearner, protocol::kServoEvents),
-                        PeerLink::topic(status, BoardId::kLearner, protocol::kServoStatus),
-                        PeerLink::ring(to_force_io, BoardId::kForceIo, protocol::kMoveEvents)});
+    ServoLinks links;
+    auto& [view, to_learner, status, to_force_io, peers] = links;
 
     // The learner has not formatted its block: its two links fail in turn, and force_io's
     // is not held up behind them.
